@@ -1,0 +1,1 @@
+//! cfd-core (in progress).

@@ -1,0 +1,1 @@
+//! dem-hertz (in progress).

@@ -1,0 +1,1 @@
+//! fem-tet (in progress).

@@ -1,0 +1,1 @@
+//! propeller-geom (in progress).

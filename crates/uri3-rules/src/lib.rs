@@ -1,0 +1,1 @@
+//! uri3-rules (in progress).
