@@ -11,3 +11,5 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod report;
+pub mod scenario;

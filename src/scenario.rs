@@ -1,0 +1,478 @@
+//! Scenario files: everything a `brash run` needs, as validated TOML.
+//!
+//! A scenario names the propeller, the water, the operating points, the ice condition and
+//! its injector, the fidelity, the FEM options, the blade material, the polar class of the
+//! rule check and the outputs. Every table rejects unknown keys, so a misspelt key is an
+//! error that names it instead of a silently ignored setting.
+//!
+//! The default scenario ([`Scenario::seed_default`]) is the seed paper's case: the P1489R
+//! surrogate (D 0.22 m) at 10 rps, J = 0.4, 0.5, 0.6 and bollard, 5 mm ice spheres per the
+//! seed's Tables 4 and 5 and section 3.1, injected over the UR I3 load-case-2 patch.
+
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+/// The default scenario, embedded so that `brash run` needs no file.
+pub const SEED_DEFAULT_TOML: &str = include_str!("../data/scenarios/seed-default.toml");
+
+/// Errors in a scenario file.
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    /// The file could not be read.
+    #[error("cannot read scenario file {path}: {source}")]
+    Io {
+        /// The path that failed.
+        path: PathBuf,
+        /// The underlying error.
+        source: std::io::Error,
+    },
+    /// The TOML is malformed or has an unknown key.
+    #[error("scenario is not valid: {0}")]
+    Parse(#[from] toml::de::Error),
+    /// A value is out of its admissible range.
+    #[error("scenario field `{field}` = {value} is invalid: {limit}")]
+    Invalid {
+        /// The dotted path of the field.
+        field: &'static str,
+        /// The value found.
+        value: String,
+        /// What the value must satisfy.
+        limit: &'static str,
+    },
+}
+
+/// How much modelling a run may spend; the planner maps it to tiers (DESIGN.md, "Fidelity").
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Fidelity {
+    /// Minutes on a laptop: coarse grids, short ice windows, TET10 coarse.
+    Quick,
+    /// Tens of minutes: medium grids, the seed's ice window.
+    Standard,
+    /// Fine grids and the FEM convergence study.
+    Fine,
+}
+
+/// A complete scenario.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// Short name, used for the run folder.
+    pub name: String,
+    /// One-line description for the report.
+    #[serde(default)]
+    pub description: String,
+    /// The propeller.
+    pub propeller: PropellerSource,
+    /// The water.
+    #[serde(default)]
+    pub water: Water,
+    /// Operating points.
+    pub operation: Operation,
+    /// The ice condition; absent or `enabled = false` means open water only.
+    #[serde(default)]
+    pub ice: Option<Ice>,
+    /// Fidelity and grids.
+    #[serde(default)]
+    pub fidelity: FidelitySettings,
+    /// Finite-element options.
+    #[serde(default)]
+    pub fem: FemSettings,
+    /// Blade material.
+    #[serde(default)]
+    pub material: MaterialChoice,
+    /// UR I3 rule check.
+    #[serde(default)]
+    pub rules: RuleSettings,
+    /// Outputs.
+    #[serde(default)]
+    pub output: OutputSettings,
+}
+
+/// Where the propeller comes from.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PropellerSource {
+    /// `builtin:p1489r-surrogate`, `builtin:b4-60`, `b-series:Z:EAR:PD:D`, or a path to an
+    /// offset file (relative to the scenario file).
+    pub spec: String,
+}
+
+/// Water properties (SI).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Water {
+    /// Density, kg/m³.
+    pub density: f64,
+    /// Dynamic viscosity, Pa s.
+    pub viscosity: f64,
+    /// Gravitational acceleration, m/s².
+    pub gravity: f64,
+}
+
+impl Default for Water {
+    fn default() -> Self {
+        Self {
+            density: 1000.0,
+            viscosity: 1.0e-3,
+            gravity: 9.81,
+        }
+    }
+}
+
+/// Operating points.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Operation {
+    /// Shaft speed, rev/s.
+    pub rps: f64,
+    /// Advance coefficients of the open-water sweep (seed Table 6).
+    pub open_water_j: Vec<f64>,
+    /// Advance coefficients of the ice-flow runs (seed Table 7).
+    pub ice_j: Vec<f64>,
+    /// Also run the bollard condition J = 0 (seed section 4.3).
+    #[serde(default)]
+    pub bollard: bool,
+}
+
+/// Contact properties of one material pair (seed Table 5).
+#[derive(Debug, Clone, Copy, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ContactPair {
+    /// Coulomb friction coefficient.
+    pub friction: f64,
+    /// Normal coefficient of restitution.
+    pub restitution_normal: f64,
+    /// Tangential coefficient of restitution.
+    pub restitution_tangential: f64,
+}
+
+/// The ice condition (seed Tables 4 and 5, section 3.1).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Ice {
+    /// Whether ice is present at all.
+    #[serde(default = "yes")]
+    pub enabled: bool,
+    /// Sphere diameter, m.
+    pub particle_diameter: f64,
+    /// Ice density, kg/m³.
+    pub density: f64,
+    /// Young's modulus, Pa.
+    pub youngs_modulus: f64,
+    /// Poisson ratio.
+    pub poisson: f64,
+    /// Ice–ice contact.
+    pub particle_particle: ContactPair,
+    /// Ice–blade contact.
+    pub particle_wall: ContactPair,
+    /// Where and when the ice is released.
+    pub injector: Injector,
+}
+
+fn yes() -> bool {
+    true
+}
+
+/// A lattice injector upstream of the propeller.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Injector {
+    /// Lattice rows (along the radius).
+    pub rows: usize,
+    /// Lattice columns (across the chord).
+    pub columns: usize,
+    /// Radial extent of the patch, r/R.
+    pub r_over_r: [f64; 2],
+    /// Distance upstream of the propeller plane, in diameters.
+    pub distance_diameters: f64,
+    /// Release rate, particles per second.
+    pub rate_per_s: f64,
+    /// Release window, s (after the open-water run-in).
+    pub window_s: [f64; 2],
+    /// Initial particle speed along +x, m/s; `None` means the advance speed.
+    #[serde(default)]
+    pub initial_speed: Option<f64>,
+}
+
+/// Fidelity and grids.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FidelitySettings {
+    /// The fidelity level; `brash run --fidelity` overrides it.
+    pub level: Fidelity,
+}
+
+impl Default for FidelitySettings {
+    fn default() -> Self {
+        Self {
+            level: Fidelity::Quick,
+        }
+    }
+}
+
+/// Finite-element options.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct FemSettings {
+    /// Element order: 1 (TET4) or 2 (TET10).
+    pub order: u8,
+    /// Radial strips of the seed's strip method (Table 9: 3, 7 or 11).
+    pub strips: usize,
+    /// Also solve the full-field load (no strip averaging).
+    pub full_field: bool,
+}
+
+impl Default for FemSettings {
+    fn default() -> Self {
+        Self {
+            order: 2,
+            strips: 7,
+            full_field: true,
+        }
+    }
+}
+
+/// The blade material, by library name (see `uri3_rules` materials).
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MaterialChoice {
+    /// Library key, e.g. `nab` (seed Table 3).
+    pub name: String,
+}
+
+impl Default for MaterialChoice {
+    fn default() -> Self {
+        Self { name: "nab".into() }
+    }
+}
+
+/// The UR I3 rule check at full scale.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RuleSettings {
+    /// Polar class, `PC1` … `PC7`.
+    pub class: String,
+    /// Full-scale diameter, m (seed Table 2: 3.19 m).
+    pub full_scale_diameter: f64,
+    /// Full-scale shaft speed, rev/s; `None` scales the model speed by Froude similarity.
+    #[serde(default)]
+    pub full_scale_rps: Option<f64>,
+}
+
+impl Default for RuleSettings {
+    fn default() -> Self {
+        Self {
+            class: "PC5".into(),
+            full_scale_diameter: 3.19,
+            full_scale_rps: None,
+        }
+    }
+}
+
+/// Outputs.
+#[derive(Debug, Clone, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct OutputSettings {
+    /// Write VTU/VTP files for ParaView.
+    pub vtk: bool,
+    /// Write SVG plots.
+    pub plots: bool,
+}
+
+impl Default for OutputSettings {
+    fn default() -> Self {
+        Self {
+            vtk: true,
+            plots: true,
+        }
+    }
+}
+
+impl Scenario {
+    /// The embedded default: the seed paper's case.
+    pub fn seed_default() -> Self {
+        Self::from_toml_str(SEED_DEFAULT_TOML).expect("the embedded default scenario is valid")
+    }
+
+    /// Parses and validates a scenario from TOML text.
+    pub fn from_toml_str(text: &str) -> Result<Self, ScenarioError> {
+        let scenario: Scenario = toml::from_str(text)?;
+        scenario.validate()?;
+        Ok(scenario)
+    }
+
+    /// Reads, parses and validates a scenario file. Relative propeller paths are resolved
+    /// against the file's folder.
+    pub fn from_file(path: &Path) -> Result<Self, ScenarioError> {
+        let text = std::fs::read_to_string(path).map_err(|source| ScenarioError::Io {
+            path: path.to_owned(),
+            source,
+        })?;
+        let mut scenario = Self::from_toml_str(&text)?;
+        let spec = &scenario.propeller.spec;
+        if !spec.contains(':') {
+            let base = path.parent().unwrap_or(Path::new("."));
+            scenario.propeller.spec = base.join(spec).to_string_lossy().into_owned();
+        }
+        Ok(scenario)
+    }
+
+    /// The ice condition, if ice is present.
+    pub fn active_ice(&self) -> Option<&Ice> {
+        self.ice.as_ref().filter(|ice| ice.enabled)
+    }
+
+    /// Checks every range; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), ScenarioError> {
+        positive("water.density", self.water.density)?;
+        positive("water.viscosity", self.water.viscosity)?;
+        finite("water.gravity", self.water.gravity)?;
+        positive("operation.rps", self.operation.rps)?;
+        for &j in self
+            .operation
+            .open_water_j
+            .iter()
+            .chain(&self.operation.ice_j)
+        {
+            if !(j.is_finite() && (0.0..=2.0).contains(&j)) {
+                return invalid("operation.j", j, "each J must be in [0, 2]");
+            }
+        }
+        if self.operation.open_water_j.is_empty() {
+            return invalid("operation.open_water_j", "[]", "at least one J is needed");
+        }
+        if let Some(ice) = self.active_ice() {
+            validate_ice(ice)?;
+        }
+        if !(1..=2).contains(&self.fem.order) {
+            return invalid("fem.order", self.fem.order, "must be 1 (TET4) or 2 (TET10)");
+        }
+        if !(1..=40).contains(&self.fem.strips) {
+            return invalid("fem.strips", self.fem.strips, "must be in 1..=40");
+        }
+        positive("rules.full_scale_diameter", self.rules.full_scale_diameter)?;
+        if let Some(n) = self.rules.full_scale_rps {
+            positive("rules.full_scale_rps", n)?;
+        }
+        Ok(())
+    }
+}
+
+fn validate_ice(ice: &Ice) -> Result<(), ScenarioError> {
+    positive("ice.particle_diameter", ice.particle_diameter)?;
+    positive("ice.density", ice.density)?;
+    positive("ice.youngs_modulus", ice.youngs_modulus)?;
+    if !(ice.poisson.is_finite() && (0.0..0.5).contains(&ice.poisson)) {
+        return invalid("ice.poisson", ice.poisson, "must be in [0, 0.5)");
+    }
+    for (field, pair) in [
+        ("ice.particle_particle", &ice.particle_particle),
+        ("ice.particle_wall", &ice.particle_wall),
+    ] {
+        let ok = |v: f64, hi: f64| v.is_finite() && v > 0.0 && v <= hi;
+        if !(pair.friction.is_finite() && pair.friction >= 0.0)
+            || !ok(pair.restitution_normal, 1.0)
+            || !ok(pair.restitution_tangential, 1.0)
+        {
+            return invalid(
+                field,
+                format!("{pair:?}"),
+                "friction >= 0 and restitutions in (0, 1]",
+            );
+        }
+    }
+    let inj = &ice.injector;
+    if inj.rows == 0 || inj.columns == 0 {
+        return invalid(
+            "ice.injector.rows/columns",
+            format!("{}x{}", inj.rows, inj.columns),
+            "must be >= 1",
+        );
+    }
+    let [r0, r1] = inj.r_over_r;
+    if !(r0.is_finite() && r1.is_finite() && 0.0 < r0 && r0 < r1 && r1 <= 1.0) {
+        return invalid(
+            "ice.injector.r_over_r",
+            format!("[{r0}, {r1}]"),
+            "0 < r0 < r1 <= 1",
+        );
+    }
+    positive("ice.injector.distance_diameters", inj.distance_diameters)?;
+    positive("ice.injector.rate_per_s", inj.rate_per_s)?;
+    let [t0, t1] = inj.window_s;
+    if !(t0.is_finite() && t1.is_finite() && 0.0 <= t0 && t0 < t1) {
+        return invalid(
+            "ice.injector.window_s",
+            format!("[{t0}, {t1}]"),
+            "0 <= t0 < t1",
+        );
+    }
+    if let Some(v) = inj.initial_speed {
+        finite("ice.injector.initial_speed", v)?;
+    }
+    Ok(())
+}
+
+fn invalid<T>(
+    field: &'static str,
+    value: impl ToString,
+    limit: &'static str,
+) -> Result<T, ScenarioError> {
+    Err(ScenarioError::Invalid {
+        field,
+        value: value.to_string(),
+        limit,
+    })
+}
+
+fn positive(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v > 0.0 {
+        Ok(())
+    } else {
+        invalid(field, v, "must be finite and > 0")
+    }
+}
+
+fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        invalid(field, v, "must be finite")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_scenario_is_the_seed_case() {
+        let s = Scenario::seed_default();
+        assert_eq!(s.operation.rps, 10.0);
+        assert_eq!(s.operation.ice_j, vec![0.4, 0.5, 0.6]);
+        assert!(s.operation.bollard);
+        let ice = s.active_ice().expect("ice is on");
+        assert_eq!(ice.particle_diameter, 0.005);
+        assert_eq!((ice.injector.rows, ice.injector.columns), (4, 30));
+        assert_eq!(ice.particle_wall.friction, 0.05);
+    }
+
+    #[test]
+    fn unknown_key_is_named() {
+        let text = SEED_DEFAULT_TOML.replace("[water]", "[water]\ntemprature = 4.0");
+        let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+        assert!(err.contains("temprature"), "{err}");
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        let text = SEED_DEFAULT_TOML.replace("rps = 10.0", "rps = -1.0");
+        let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+        assert!(err.contains("operation.rps"), "{err}");
+        let text =
+            SEED_DEFAULT_TOML.replace("particle_diameter = 0.005", "particle_diameter = nan");
+        let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+        assert!(err.contains("ice.particle_diameter"), "{err}");
+    }
+}
