@@ -11,5 +11,6 @@
 #![warn(missing_docs)]
 
 pub mod cli;
+pub mod plan;
 pub mod report;
 pub mod scenario;
