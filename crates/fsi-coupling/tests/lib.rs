@@ -1,0 +1,9 @@
+//! Verification of the coupling layer (one test binary so that linking stays fast).
+
+mod beds;
+mod drag_laws;
+mod failure_modes;
+mod interpolation;
+mod reference;
+mod single_sphere;
+mod void_fraction;
