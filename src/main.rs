@@ -10,11 +10,16 @@ struct Cli {
 }
 
 #[derive(Subcommand)]
-enum Command {}
+enum Command {
+    /// IACS UR I3 polar-class propeller ice loads, load cases and blade checks.
+    Uri3(brash::cli::uri3::Args),
+}
 
 fn main() {
     let cli = Cli::parse();
-    let result: brash::cli::CliResult = match cli.command {};
+    let result: brash::cli::CliResult = match cli.command {
+        Command::Uri3(a) => brash::cli::uri3::run(a),
+    };
     if let Err(e) = result {
         eprintln!("error: {e}");
         std::process::exit(1);

@@ -3,6 +3,8 @@
 //! Each subcommand is a module with an `Args` struct (clap) and a `run` function, so the
 //! binary in `src/main.rs` only dispatches.
 
+pub mod uri3;
+
 /// The result every subcommand returns: a printable error on failure.
 pub type CliResult = Result<(), Box<dyn std::error::Error>>;
 
