@@ -1,0 +1,1031 @@
+//! The DEM system: configuration, time stepping, contact evaluation and wall loads.
+
+use crate::contact::{ContactForce, ContactInput, HertzImpact, hertz_mindlin};
+use crate::error::{DemError, Result, finite3, non_negative, positive};
+use crate::injector::Injector;
+use crate::material::{DampingModel, MaterialRole, MaterialTable, PairLaw};
+use crate::math::{Vec3, v3};
+use crate::neighbor::{CellGrid, build_pairs, min_image};
+use crate::particles::{Particles, SphereSpec};
+use crate::wall::{Impact, Wall};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+/// The simulation box. Particles leaving it through a non-periodic face are removed (domain
+/// exits); periodic axes wrap.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Domain {
+    /// Lower corner [m].
+    pub min: [f64; 3],
+    /// Upper corner [m].
+    pub max: [f64; 3],
+    /// Periodic axes.
+    pub periodic: [bool; 3],
+}
+
+impl Domain {
+    /// A validated box (`max > min` on every axis).
+    pub fn new(min: [f64; 3], max: [f64; 3], periodic: [bool; 3]) -> Result<Self> {
+        finite3("domain.min", min)?;
+        finite3("domain.max", max)?;
+        for k in 0..3 {
+            if max[k] <= min[k] {
+                return Err(DemError::InvalidInput {
+                    field: "domain.max",
+                    value: max[k],
+                    limit: "> domain.min on every axis",
+                });
+            }
+        }
+        Ok(Self { min, max, periodic })
+    }
+
+    fn period(&self) -> [f64; 3] {
+        std::array::from_fn(|k| if self.periodic[k] { self.max[k] - self.min[k] } else { 0.0 })
+    }
+
+    fn contains(&self, p: [f64; 3]) -> bool {
+        (0..3).all(|k| self.periodic[k] || (p[k] >= self.min[k] && p[k] <= self.max[k]))
+    }
+}
+
+/// Run settings.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SimConfig {
+    /// Time step [s]. Must not exceed [`SimConfig::safety`] x min(Rayleigh, Hertz time).
+    pub dt: f64,
+    /// The simulation box.
+    pub domain: Domain,
+    /// Gravitational acceleration [m/s^2].
+    pub gravity: [f64; 3],
+    /// Density of the surrounding fluid for buoyancy, `-rho_f V g` [kg/m^3] (0: none).
+    pub fluid_density: f64,
+    /// Verlet skin [m]: pairs closer than `r_i + r_j + skin` are listed.
+    pub skin: f64,
+    /// End-of-contact treatment of the normal damping.
+    pub damping: DampingModel,
+    /// Safety factor on min(Rayleigh time, Hertz contact time).
+    pub safety: f64,
+    /// Expected impact speed for the Hertz time [m/s]; the larger of this and the speeds
+    /// present (particles, injectors, wall surfaces) is used.
+    pub expected_speed: f64,
+    /// Overlap / radius of the smaller sphere above which the run is stopped as unstable.
+    pub max_overlap_ratio: f64,
+    /// Particle speed [m/s] above which the run is stopped as unstable.
+    pub max_speed: f64,
+}
+
+impl SimConfig {
+    /// Defaults around a time step and a box: gravity -9.81 e_z, no buoyancy, skin 1 mm,
+    /// seed damping with the tensile end allowed, safety 0.2, overlap limit 0.2 R,
+    /// speed limit 1000 m/s.
+    pub fn new(dt: f64, domain: Domain) -> Self {
+        Self {
+            dt,
+            domain,
+            gravity: [0.0, 0.0, -9.81],
+            fluid_density: 0.0,
+            skin: 1e-3,
+            damping: DampingModel::default(),
+            safety: 0.2,
+            expected_speed: 0.0,
+            max_overlap_ratio: 0.2,
+            max_speed: 1e3,
+        }
+    }
+
+    fn validate(&self) -> Result<()> {
+        positive("config.dt", self.dt)?;
+        Domain::new(self.domain.min, self.domain.max, self.domain.periodic)?;
+        finite3("config.gravity", self.gravity)?;
+        non_negative("config.fluid_density", self.fluid_density)?;
+        positive("config.skin", self.skin)?;
+        positive("config.safety", self.safety)?;
+        non_negative("config.expected_speed", self.expected_speed)?;
+        positive("config.max_overlap_ratio", self.max_overlap_ratio)?;
+        positive("config.max_speed", self.max_speed)?;
+        Ok(())
+    }
+}
+
+/// The critical time step and where it comes from.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct TimeStepReport {
+    /// Smallest Rayleigh time of the spheres present [s].
+    pub rayleigh: f64,
+    /// Smallest Hertz contact time at the impact speed [s].
+    pub hertz: f64,
+    /// Impact speed used for the Hertz time [m/s].
+    pub speed: f64,
+    /// Safety factor.
+    pub safety: f64,
+    /// `safety * min(rayleigh, hertz)` [s].
+    pub critical: f64,
+}
+
+/// Per-particle forces from outside the DEM, e.g. fluid forces (drag, pressure gradient,
+/// virtual mass) supplied by a CFD coupling.
+///
+/// Called once per step, after the contact forces, with the positions at the new time and the
+/// half-step velocities (velocity Verlet). `force` and `torque` arrive zeroed, one entry per
+/// particle slot; what the hook writes is added to the particles' forces.
+pub trait ExternalForces {
+    /// Writes the external force and torque of every particle.
+    fn add_forces(
+        &mut self,
+        time: f64,
+        particles: &Particles,
+        force: &mut [[f64; 3]],
+        torque: &mut [[f64; 3]],
+    );
+}
+
+impl<F> ExternalForces for F
+where
+    F: FnMut(f64, &Particles, &mut [[f64; 3]], &mut [[f64; 3]]),
+{
+    fn add_forces(
+        &mut self,
+        time: f64,
+        particles: &Particles,
+        force: &mut [[f64; 3]],
+        torque: &mut [[f64; 3]],
+    ) {
+        self(time, particles, force, torque)
+    }
+}
+
+/// No external force.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct NoExternalForces;
+
+impl ExternalForces for NoExternalForces {
+    fn add_forces(&mut self, _: f64, _: &Particles, _: &mut [[f64; 3]], _: &mut [[f64; 3]]) {}
+}
+
+/// Output of one particle-particle pair of the Verlet list for one step.
+#[derive(Debug, Clone, Copy, Default)]
+struct PairOut {
+    force: Vec3,
+    torque_i: Vec3,
+    torque_j: Vec3,
+    overlap_ratio: f64,
+    active: bool,
+}
+
+/// One (particle, wall triangle) candidate of the wall Verlet list.
+#[derive(Debug, Clone, Copy)]
+struct WallCandidate {
+    wall: u32,
+    triangle: u32,
+    history: Vec3,
+    was_active: bool,
+    active: bool,
+    /// Geometry of this step (body frame).
+    distance: f64,
+    point_body: Vec3,
+    normal_body: Vec3,
+    /// Results of this step (world frame): force on the particle and contact point.
+    force: Vec3,
+    point: Vec3,
+    normal_speed: f64,
+}
+
+/// The wall candidates of one particle.
+#[derive(Debug, Clone)]
+struct WallGroup {
+    particle: u32,
+    candidates: Vec<WallCandidate>,
+    force: Vec3,
+    torque: Vec3,
+    overlap_ratio: f64,
+}
+
+/// A sphere DEM system: particles, walls, injectors and the state of the contact lists.
+pub struct Simulation {
+    config: SimConfig,
+    materials: MaterialTable,
+    /// Particle-particle laws, `n x n`.
+    laws: Vec<PairLaw>,
+    /// Particle-wall laws, `walls x n`.
+    wall_laws: Vec<Vec<PairLaw>>,
+    particles: Particles,
+    walls: Vec<Wall>,
+    injectors: Vec<(Injector, u64)>,
+    time: f64,
+    steps: u64,
+    // Verlet lists.
+    pair_i: Vec<u32>,
+    pair_j: Vec<u32>,
+    pair_history: Vec<Vec3>,
+    pair_out: Vec<PairOut>,
+    groups: Vec<WallGroup>,
+    reference_positions: Vec<[f64; 3]>,
+    build_time: f64,
+    max_displacement: f64,
+    exits: bool,
+    lists_valid: bool,
+    forces_valid: bool,
+    time_step_checked: bool,
+    touched: Vec<Vec<u32>>,
+    ext_force: Vec<[f64; 3]>,
+    ext_torque: Vec<[f64; 3]>,
+    neighbour_builds: u64,
+}
+
+impl Simulation {
+    /// A system without particles or walls.
+    pub fn new(config: SimConfig, materials: MaterialTable) -> Result<Self> {
+        config.validate()?;
+        if materials.is_empty() {
+            return Err(DemError::IndexOutOfRange { field: "materials", index: 0, len: 0 });
+        }
+        let mut sim = Self {
+            config,
+            materials,
+            laws: Vec::new(),
+            wall_laws: Vec::new(),
+            particles: Particles::default(),
+            walls: Vec::new(),
+            injectors: Vec::new(),
+            time: 0.0,
+            steps: 0,
+            pair_i: Vec::new(),
+            pair_j: Vec::new(),
+            pair_history: Vec::new(),
+            pair_out: Vec::new(),
+            groups: Vec::new(),
+            reference_positions: Vec::new(),
+            build_time: 0.0,
+            max_displacement: 0.0,
+            exits: false,
+            lists_valid: false,
+            forces_valid: false,
+            time_step_checked: false,
+            touched: Vec::new(),
+            ext_force: Vec::new(),
+            ext_torque: Vec::new(),
+            neighbour_builds: 0,
+        };
+        sim.laws = sim.particle_laws();
+        Ok(sim)
+    }
+
+    fn particle_laws(&self) -> Vec<PairLaw> {
+        let m = self.materials.materials();
+        let n = m.len();
+        let mut laws = Vec::with_capacity(n * n);
+        for a in 0..n {
+            for b in 0..n {
+                let p = self.materials.contact(a, b);
+                laws.push(PairLaw::new(&m[a], Some(&m[b]), &p, self.config.damping));
+            }
+        }
+        laws
+    }
+
+    fn wall_law_row(&self, wall: &Wall) -> Vec<PairLaw> {
+        let m = self.materials.materials();
+        let wm = (!wall.rigid).then(|| &m[wall.material]);
+        (0..m.len())
+            .map(|a| {
+                let p = self.materials.contact(a, wall.material);
+                PairLaw::new(&m[a], wm, &p, self.config.damping)
+            })
+            .collect()
+    }
+
+    /// Adds one sphere and returns its identity.
+    pub fn add_sphere(&mut self, spec: SphereSpec) -> Result<u64> {
+        positive("sphere.radius", spec.radius)?;
+        self.materials.check_index("sphere.material", spec.material)?;
+        if self.materials.role(spec.material) != Some(MaterialRole::Particle) {
+            return Err(DemError::InvalidInput {
+                field: "sphere.material",
+                value: spec.material as f64,
+                limit: "a particle material",
+            });
+        }
+        finite3("sphere.position", spec.position)?;
+        finite3("sphere.velocity", spec.velocity)?;
+        finite3("sphere.angular_velocity", spec.angular_velocity)?;
+        let density = self.materials.materials()[spec.material].density;
+        let id = self.particles.push(&spec, density);
+        self.lists_valid = false;
+        self.forces_valid = false;
+        self.time_step_checked = false;
+        Ok(id)
+    }
+
+    /// Adds a wall and returns its index.
+    pub fn add_wall(&mut self, wall: Wall) -> Result<usize> {
+        self.materials.check_index("wall.material", wall.material)?;
+        let mut wall = wall;
+        wall.set_pose(self.time);
+        self.wall_laws.push(self.wall_law_row(&wall));
+        self.walls.push(wall);
+        self.touched.push(Vec::new());
+        self.lists_valid = false;
+        self.forces_valid = false;
+        self.time_step_checked = false;
+        Ok(self.walls.len() - 1)
+    }
+
+    /// Adds an injector.
+    pub fn add_injector(&mut self, injector: Injector) -> Result<()> {
+        injector.validate()?;
+        self.materials.check_index("injector.material", injector.material)?;
+        self.injectors.push((injector, 0));
+        self.time_step_checked = false;
+        Ok(())
+    }
+
+    /// The particles.
+    pub fn particles(&self) -> &Particles {
+        &self.particles
+    }
+
+    /// The particles, mutable (velocities only; positions move through [`Simulation::step`]).
+    pub fn particles_mut(&mut self) -> &mut Particles {
+        self.forces_valid = false;
+        &mut self.particles
+    }
+
+    /// The walls, by index.
+    pub fn walls(&self) -> &[Wall] {
+        &self.walls
+    }
+
+    /// Wall `i`, mutable (e.g. to reset its loads).
+    pub fn wall_mut(&mut self, i: usize) -> Option<&mut Wall> {
+        self.walls.get_mut(i)
+    }
+
+    /// The run settings.
+    pub fn config(&self) -> &SimConfig {
+        &self.config
+    }
+
+    /// The material table.
+    pub fn materials(&self) -> &MaterialTable {
+        &self.materials
+    }
+
+    /// Simulated time [s].
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Number of Verlet list builds so far.
+    pub fn neighbour_builds(&self) -> u64 {
+        self.neighbour_builds
+    }
+
+    /// Number of particle-particle pairs in contact after the last step.
+    pub fn contact_count(&self) -> usize {
+        self.pair_out.iter().filter(|o| o.active).count()
+    }
+
+    /// The critical time step for the spheres, injectors and walls present.
+    pub fn time_step_report(&self) -> TimeStepReport {
+        let n = self.materials.len();
+        // Smallest radius per particle material: Rayleigh and Hertz times both scale with R.
+        let mut r_min = vec![f64::INFINITY; n];
+        let mut speed = self.config.expected_speed;
+        for (i, &r) in self.particles.radius.iter().enumerate() {
+            let m = self.particles.material[i] as usize;
+            r_min[m] = r_min[m].min(r);
+            speed = speed.max(2.0 * v3(self.particles.velocity[i]).length());
+        }
+        for (inj, _) in &self.injectors {
+            r_min[inj.material] = r_min[inj.material].min(inj.radius);
+            speed = speed.max(2.0 * v3(inj.velocity).length());
+        }
+        let wall_speed = self.walls.iter().map(Wall::max_surface_speed).fold(0.0, f64::max);
+        speed = speed.max(speed * 0.5 + wall_speed).max(1e-3);
+        let mats = self.materials.materials();
+        let sphere_mass = |m: usize| mats[m].density * 4.0 / 3.0 * std::f64::consts::PI * r_min[m].powi(3);
+        let mut rayleigh = f64::INFINITY;
+        let mut hertz = f64::INFINITY;
+        for a in (0..n).filter(|&a| r_min[a].is_finite()) {
+            rayleigh = rayleigh.min(mats[a].rayleigh_time(r_min[a]));
+            for b in (0..n).filter(|&b| r_min[b].is_finite()) {
+                let (ma, mb) = (sphere_mass(a), sphere_mass(b));
+                let r = r_min[a] * r_min[b] / (r_min[a] + r_min[b]);
+                let law = &self.laws[a * n + b];
+                let t = HertzImpact::new(ma * mb / (ma + mb), r, law.e_star, speed).contact_time;
+                hertz = hertz.min(t);
+            }
+            for row in &self.wall_laws {
+                let t = HertzImpact::new(sphere_mass(a), r_min[a], row[a].e_star, speed).contact_time;
+                hertz = hertz.min(t);
+            }
+        }
+        let critical = self.config.safety * rayleigh.min(hertz);
+        TimeStepReport { rayleigh, hertz, speed, safety: self.config.safety, critical }
+    }
+
+    /// Checks the time step against [`Simulation::time_step_report`].
+    pub fn check_time_step(&self) -> Result<TimeStepReport> {
+        let r = self.time_step_report();
+        if self.config.dt > r.critical {
+            return Err(DemError::TimeStepTooLarge {
+                dt: self.config.dt,
+                critical: r.critical,
+                rayleigh: r.rayleigh,
+                hertz: r.hertz,
+                safety: r.safety,
+            });
+        }
+        Ok(r)
+    }
+
+    /// Advances `steps` steps without external forces.
+    pub fn run(&mut self, steps: u64) -> Result<()> {
+        self.run_with(steps, &mut NoExternalForces)
+    }
+
+    /// Advances `steps` steps with an external force hook.
+    pub fn run_with(&mut self, steps: u64, external: &mut dyn ExternalForces) -> Result<()> {
+        for _ in 0..steps {
+            self.step_with(external)?;
+        }
+        Ok(())
+    }
+
+    /// One velocity-Verlet step without external forces.
+    pub fn step(&mut self) -> Result<()> {
+        self.step_with(&mut NoExternalForces)
+    }
+
+    /// One velocity-Verlet step (seed eqs. 3-4):
+    /// half kick, drift, walls moved, injection, contacts and external forces, half kick.
+    pub fn step_with(&mut self, external: &mut dyn ExternalForces) -> Result<()> {
+        if !self.time_step_checked {
+            self.check_time_step()?;
+            self.time_step_checked = true;
+        }
+        if !self.forces_valid {
+            self.rebuild_lists()?;
+            self.compute_forces(external)?;
+        }
+        self.kick_and_drift();
+        self.time += self.config.dt;
+        self.steps += 1;
+        for w in &mut self.walls {
+            w.set_pose(self.time);
+        }
+        self.inject()?;
+        if self.needs_rebuild() {
+            self.rebuild_lists()?;
+        }
+        self.compute_forces(external)?;
+        self.kick();
+        self.check_speeds()
+    }
+
+    fn kick_and_drift(&mut self) {
+        let dt = self.config.dt;
+        let domain = self.config.domain;
+        let period = domain.period();
+        let p = &mut self.particles;
+        let (force, torque, inv_m, inv_i) = (&p.force, &p.torque, &p.inv_mass, &p.inv_inertia);
+        let reference = &self.reference_positions;
+        let (disp, exits) = p
+            .position
+            .par_iter_mut()
+            .zip(p.velocity.par_iter_mut())
+            .zip(p.angular_velocity.par_iter_mut())
+            .enumerate()
+            .with_min_len(1024)
+            .map(|(i, ((x, v), w))| {
+                for k in 0..3 {
+                    v[k] += 0.5 * dt * force[i][k] * inv_m[i];
+                    w[k] += 0.5 * dt * torque[i][k] * inv_i[i];
+                    x[k] += dt * v[k];
+                    if period[k] > 0.0 {
+                        if x[k] < domain.min[k] {
+                            x[k] += period[k];
+                        } else if x[k] >= domain.max[k] {
+                            x[k] -= period[k];
+                        }
+                    }
+                }
+                let d = min_image(v3(*x) - v3(reference[i]), &period).length_squared();
+                (d, !domain.contains(*x))
+            })
+            .reduce(|| (0.0, false), |a, b| (a.0.max(b.0), a.1 || b.1));
+        self.max_displacement = disp.sqrt();
+        self.exits = exits;
+    }
+
+    fn kick(&mut self) {
+        let dt = self.config.dt;
+        let p = &mut self.particles;
+        let (force, torque, inv_m, inv_i) = (&p.force, &p.torque, &p.inv_mass, &p.inv_inertia);
+        p.velocity
+            .par_iter_mut()
+            .zip(p.angular_velocity.par_iter_mut())
+            .enumerate()
+            .with_min_len(1024)
+            .for_each(|(i, (v, w))| {
+                for k in 0..3 {
+                    v[k] += 0.5 * dt * force[i][k] * inv_m[i];
+                    w[k] += 0.5 * dt * torque[i][k] * inv_i[i];
+                }
+            });
+    }
+
+    fn check_speeds(&self) -> Result<()> {
+        let max2 = self
+            .particles
+            .velocity
+            .par_iter()
+            .with_min_len(4096)
+            .map(|v| {
+                let s = v3(*v).length_squared();
+                if s.is_nan() { f64::INFINITY } else { s }
+            })
+            .reduce(|| 0.0, f64::max);
+        if max2 > self.config.max_speed * self.config.max_speed {
+            return Err(self.unstable(format!(
+                "particle speed {:e} m/s exceeds max_speed {} m/s (energy blow-up; reduce dt)",
+                max2.sqrt(),
+                self.config.max_speed
+            )));
+        }
+        Ok(())
+    }
+
+    fn unstable(&self, reason: String) -> DemError {
+        DemError::Unstable { time: self.time, step: self.steps, reason }
+    }
+
+    fn needs_rebuild(&self) -> bool {
+        if !self.lists_valid || self.exits {
+            return true;
+        }
+        let skin = self.config.skin;
+        let wall_travel = self.walls.iter().map(Wall::max_surface_speed).fold(0.0, f64::max)
+            * (self.time - self.build_time);
+        2.0 * self.max_displacement > skin || self.max_displacement + wall_travel > skin
+    }
+
+    fn inject(&mut self) -> Result<()> {
+        for k in 0..self.injectors.len() {
+            loop {
+                let (inj, wave) = self.injectors[k];
+                match inj.wave_time(wave) {
+                    Some(t) if t <= self.time => {
+                        self.release_wave(&inj);
+                        self.injectors[k].1 += 1;
+                    }
+                    _ => break,
+                }
+            }
+        }
+        Ok(())
+    }
+
+    fn release_wave(&mut self, inj: &Injector) {
+        let density = self.materials.materials()[inj.material].density;
+        for p in inj.points() {
+            let x = v3(p);
+            let free = (0..self.particles.len()).all(|i| {
+                let gap = inj.radius + self.particles.radius[i];
+                (v3(self.particles.position[i]) - x).length_squared() >= gap * gap
+            });
+            if free && self.config.domain.contains(p) {
+                let spec = SphereSpec {
+                    radius: inj.radius,
+                    material: inj.material,
+                    position: p,
+                    velocity: inj.velocity,
+                    angular_velocity: [0.0; 3],
+                };
+                self.particles.push(&spec, density);
+                self.lists_valid = false;
+            }
+        }
+    }
+
+    /// Removes exited particles and rebuilds both Verlet lists, carrying the tangential
+    /// histories over by particle identity.
+    fn rebuild_lists(&mut self) -> Result<()> {
+        let saved_pairs = self.saved_pair_histories();
+        let saved_walls = self.saved_wall_histories();
+        self.remove_exited();
+        let p = &self.particles;
+        let skin = self.config.skin;
+        let r_max = p.radius.iter().copied().fold(0.0, f64::max);
+        let grid = CellGrid::build(&self.config.domain, &p.position, 2.0 * r_max + skin)?;
+        let period = self.config.domain.period();
+        let (pi, pj) = build_pairs(&grid, &p.position, &p.radius, skin, &period);
+        self.pair_history = pi
+            .iter()
+            .zip(&pj)
+            .map(|(&i, &j)| {
+                let key = (p.id[i as usize], p.id[j as usize]);
+                saved_pairs
+                    .binary_search_by(|probe| probe.0.cmp(&key))
+                    .map_or(Vec3::ZERO, |k| saved_pairs[k].1)
+            })
+            .collect();
+        self.pair_out = vec![PairOut::default(); pi.len()];
+        self.pair_i = pi;
+        self.pair_j = pj;
+        self.groups = self.build_wall_groups(&saved_walls);
+        self.reference_positions.clone_from(&self.particles.position);
+        self.ext_force = vec![[0.0; 3]; self.particles.len()];
+        self.ext_torque = vec![[0.0; 3]; self.particles.len()];
+        self.build_time = self.time;
+        self.max_displacement = 0.0;
+        self.exits = false;
+        self.lists_valid = true;
+        self.neighbour_builds += 1;
+        Ok(())
+    }
+
+    fn saved_pair_histories(&self) -> Vec<((u64, u64), Vec3)> {
+        let id = &self.particles.id;
+        let mut saved: Vec<_> = (0..self.pair_i.len())
+            .filter(|&k| self.pair_out[k].active)
+            .map(|k| {
+                let (i, j) = (self.pair_i[k] as usize, self.pair_j[k] as usize);
+                ((id[i], id[j]), self.pair_history[k])
+            })
+            .collect();
+        saved.sort_by_key(|s| s.0);
+        saved
+    }
+
+    fn saved_wall_histories(&self) -> Vec<((u64, u32, u32), Vec3)> {
+        let id = &self.particles.id;
+        let mut saved: Vec<_> = self
+            .groups
+            .iter()
+            .flat_map(|g| {
+                g.candidates
+                    .iter()
+                    .filter(|c| c.active)
+                    .map(move |c| ((id[g.particle as usize], c.wall, c.triangle), c.history))
+            })
+            .collect();
+        saved.sort_by_key(|s| s.0);
+        saved
+    }
+
+    fn remove_exited(&mut self) {
+        let domain = self.config.domain;
+        let keep: Vec<bool> = self.particles.position.iter().map(|&x| domain.contains(x)).collect();
+        if keep.iter().all(|&k| k) {
+            return;
+        }
+        self.particles.retain(&keep);
+        // Contact outputs refer to old slots: they were saved by identity already.
+        self.pair_out.clear();
+        self.groups.clear();
+    }
+
+    fn build_wall_groups(&self, saved: &[((u64, u32, u32), Vec3)]) -> Vec<WallGroup> {
+        if self.walls.is_empty() {
+            return Vec::new();
+        }
+        let p = &self.particles;
+        let skin = self.config.skin;
+        let walls = &self.walls;
+        let groups: Vec<Option<WallGroup>> = (0..p.len())
+            .into_par_iter()
+            .with_min_len(256)
+            .map_init(Vec::new, |tris, i| {
+                let x = v3(p.position[i]);
+                let mut candidates = Vec::new();
+                for (w, wall) in walls.iter().enumerate() {
+                    tris.clear();
+                    wall.candidates(wall.world_to_body(x), p.radius[i] + skin, tris);
+                    tris.sort_unstable();
+                    for &t in tris.iter() {
+                        let key = (p.id[i], w as u32, t);
+                        let found = saved.binary_search_by(|s| s.0.cmp(&key)).ok();
+                        candidates.push(WallCandidate {
+                            wall: w as u32,
+                            triangle: t,
+                            history: found.map_or(Vec3::ZERO, |k| saved[k].1),
+                            was_active: found.is_some(),
+                            active: found.is_some(),
+                            distance: 0.0,
+                            point_body: Vec3::ZERO,
+                            normal_body: Vec3::ZERO,
+                            force: Vec3::ZERO,
+                            point: Vec3::ZERO,
+                            normal_speed: 0.0,
+                        });
+                    }
+                }
+                (!candidates.is_empty()).then(|| WallGroup {
+                    particle: i as u32,
+                    candidates,
+                    force: Vec3::ZERO,
+                    torque: Vec3::ZERO,
+                    overlap_ratio: 0.0,
+                })
+            })
+            .collect();
+        groups.into_iter().flatten().collect()
+    }
+
+    /// Contact, body and external forces at the current positions.
+    fn compute_forces(&mut self, external: &mut dyn ExternalForces) -> Result<()> {
+        self.pair_forces();
+        self.wall_forces();
+        let worst = self.reduce_forces();
+        if worst > self.config.max_overlap_ratio || worst.is_nan() {
+            return Err(self.unstable(format!(
+                "overlap / radius = {worst:.3e} exceeds max_overlap_ratio {} \
+                 (energy blow-up; reduce dt)",
+                self.config.max_overlap_ratio
+            )));
+        }
+        self.add_body_forces();
+        self.add_external(external);
+        self.forces_valid = true;
+        Ok(())
+    }
+
+    fn pair_forces(&mut self) {
+        let p = &self.particles;
+        let n_mat = self.materials.len();
+        let (laws, dt, period) = (&self.laws, self.config.dt, self.config.domain.period());
+        let (pi, pj) = (&self.pair_i, &self.pair_j);
+        self.pair_history
+            .par_iter_mut()
+            .zip(self.pair_out.par_iter_mut())
+            .enumerate()
+            .with_min_len(2048)
+            .for_each(|(k, (history, out))| {
+                let (i, j) = (pi[k] as usize, pj[k] as usize);
+                let d = min_image(v3(p.position[i]) - v3(p.position[j]), &period);
+                let (ri, rj) = (p.radius[i], p.radius[j]);
+                let sum = ri + rj;
+                let dist2 = d.length_squared();
+                if dist2 >= sum * sum {
+                    *history = Vec3::ZERO;
+                    out.active = false;
+                    return;
+                }
+                let dist = dist2.sqrt();
+                let n = d / dist;
+                let overlap = sum - dist;
+                let (ai, aj) = (ri - 0.5 * overlap, rj - 0.5 * overlap);
+                let (wi, wj) = (v3(p.angular_velocity[i]), v3(p.angular_velocity[j]));
+                let v_rel = v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai
+                    - wj.cross(n) * aj;
+                let law = &laws[p.material[i] as usize * n_mat + p.material[j] as usize];
+                let input = ContactInput {
+                    normal: n,
+                    overlap,
+                    r_eff: ri * rj / sum,
+                    m_eff: 1.0 / (p.inv_mass[i] + p.inv_mass[j]),
+                    v_rel,
+                    w_rel: wi - wj,
+                    inv_inertia_sum: p.inv_inertia[i] + p.inv_inertia[j],
+                    dt,
+                };
+                let f: ContactForce = hertz_mindlin(law, &input, history);
+                *out = PairOut {
+                    force: f.force,
+                    torque_i: (n * -ai).cross(f.tangential) + f.rolling_torque,
+                    torque_j: (n * aj).cross(-f.tangential) - f.rolling_torque,
+                    overlap_ratio: overlap / ri.min(rj),
+                    active: true,
+                };
+            });
+    }
+
+    fn wall_forces(&mut self) {
+        let p = &self.particles;
+        let (walls, laws, dt) = (&self.walls, &self.wall_laws, self.config.dt);
+        self.groups.par_iter_mut().with_min_len(64).for_each(|g| {
+            let i = g.particle as usize;
+            let x = v3(p.position[i]);
+            let r = p.radius[i];
+            g.force = Vec3::ZERO;
+            g.torque = Vec3::ZERO;
+            g.overlap_ratio = 0.0;
+            find_wall_contacts(&mut g.candidates, walls, x, r);
+            for k in 0..g.candidates.len() {
+                if !g.candidates[k].active {
+                    continue;
+                }
+                inherit_history(&mut g.candidates, k);
+                let c = &mut g.candidates[k];
+                let wall = &walls[c.wall as usize];
+                let n = wall.rotation.apply(c.normal_body);
+                let overlap = r - c.distance;
+                let lever = r - 0.5 * overlap;
+                let point = x - n * lever;
+                let w = v3(p.angular_velocity[i]);
+                let v_rel = v3(p.velocity[i]) - w.cross(n) * lever - wall.point_velocity(point);
+                let input = ContactInput {
+                    normal: n,
+                    overlap,
+                    r_eff: r,
+                    m_eff: p.mass[i],
+                    v_rel,
+                    w_rel: w - v3(wall.motion.angular_velocity),
+                    inv_inertia_sum: p.inv_inertia[i],
+                    dt,
+                };
+                let f = hertz_mindlin(&laws[c.wall as usize][p.material[i] as usize], &input, &mut c.history);
+                c.force = f.force;
+                c.point = point;
+                c.normal_speed = -v_rel.dot(n);
+                g.force += f.force;
+                g.torque += (n * -lever).cross(f.tangential) + f.rolling_torque;
+                g.overlap_ratio = g.overlap_ratio.max(overlap / r);
+            }
+            for c in &mut g.candidates {
+                if !c.active {
+                    c.history = Vec3::ZERO;
+                }
+            }
+        });
+    }
+
+    /// Sums the contact outputs into particle forces and wall loads in a fixed order (so the
+    /// result does not depend on the thread count). Returns the largest overlap ratio.
+    fn reduce_forces(&mut self) -> f64 {
+        let p = &mut self.particles;
+        p.force.fill([0.0; 3]);
+        p.torque.fill([0.0; 3]);
+        let mut worst: f64 = 0.0;
+        for k in 0..self.pair_out.len() {
+            let o = &self.pair_out[k];
+            if !o.active {
+                continue;
+            }
+            let (i, j) = (self.pair_i[k] as usize, self.pair_j[k] as usize);
+            add(&mut p.force[i], o.force);
+            add(&mut p.force[j], -o.force);
+            add(&mut p.torque[i], o.torque_i);
+            add(&mut p.torque[j], o.torque_j);
+            worst = worst.max(o.overlap_ratio);
+        }
+        self.reduce_wall_loads(&mut worst);
+        worst
+    }
+
+    fn reduce_wall_loads(&mut self, worst: &mut f64) {
+        let dt = self.config.dt;
+        for (w, wall) in self.walls.iter_mut().enumerate() {
+            for &t in &self.touched[w] {
+                wall.loads.triangle_force[t as usize] = [0.0; 3];
+            }
+            self.touched[w].clear();
+            wall.loads.force = [0.0; 3];
+            wall.loads.torque = [0.0; 3];
+        }
+        let p = &mut self.particles;
+        for g in &mut self.groups {
+            let i = g.particle as usize;
+            add(&mut p.force[i], g.force);
+            add(&mut p.torque[i], g.torque);
+            *worst = worst.max(g.overlap_ratio);
+            let mut first_seen = u32::MAX;
+            for k in 0..g.candidates.len() {
+                let c = g.candidates[k];
+                if !c.active {
+                    continue;
+                }
+                let wall = &mut self.walls[c.wall as usize];
+                let on_wall = -c.force;
+                let body = wall.rotation.apply_inverse(on_wall);
+                let t = c.triangle as usize;
+                if wall.loads.triangle_force[t] == [0.0; 3] {
+                    self.touched[c.wall as usize].push(c.triangle);
+                }
+                add(&mut wall.loads.triangle_force[t], body);
+                add(&mut wall.loads.triangle_impulse[t], body * dt);
+                add(&mut wall.loads.force, on_wall);
+                add(&mut wall.loads.torque, (c.point - wall.center_now).cross(on_wall));
+                add(&mut wall.loads.impulse, on_wall * dt);
+                let new_contact = !g.candidates.iter().any(|o| o.wall == c.wall && o.was_active);
+                if new_contact && first_seen != c.wall {
+                    first_seen = c.wall;
+                    wall.loads.impact_count += 1;
+                    wall.loads.impacts.push(Impact {
+                        time: self.time,
+                        particle_id: p.id[i],
+                        triangle: c.triangle,
+                        position: c.point.to_array(),
+                        position_body: wall.world_to_body(c.point).to_array(),
+                        normal_speed: c.normal_speed,
+                    });
+                }
+            }
+            for c in &mut g.candidates {
+                c.was_active = c.active;
+            }
+        }
+    }
+
+    fn add_body_forces(&mut self) {
+        let g = v3(self.config.gravity);
+        let rho_f = self.config.fluid_density;
+        let mats = self.materials.materials();
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            // m g - rho_f V g = m (1 - rho_f / rho_p) g (gravity and buoyancy, seed eq. 3).
+            let rho_p = mats[p.material[i] as usize].density;
+            add(&mut p.force[i], g * (p.mass[i] * (1.0 - rho_f / rho_p)));
+        }
+    }
+
+    fn add_external(&mut self, external: &mut dyn ExternalForces) {
+        self.ext_force.fill([0.0; 3]);
+        self.ext_torque.fill([0.0; 3]);
+        external.add_forces(self.time, &self.particles, &mut self.ext_force, &mut self.ext_torque);
+        let p = &mut self.particles;
+        for i in 0..p.len() {
+            add(&mut p.force[i], v3(self.ext_force[i]));
+            add(&mut p.torque[i], v3(self.ext_torque[i]));
+        }
+    }
+}
+
+#[inline]
+fn add(a: &mut [f64; 3], b: Vec3) {
+    a[0] += b.x;
+    a[1] += b.y;
+    a[2] += b.z;
+}
+
+/// Finds which wall candidates touch the sphere at `x` (world frame) of radius `r`.
+///
+/// A sphere near a shared edge or vertex of a mesh sees several triangles. Contacts are taken
+/// nearest first; a further contact is dropped if its point lies on or behind the plane of an
+/// accepted contact (shared edge of a flat or convex surface) or if its normal is within 20 deg
+/// of an accepted one (a smooth surface approximated by triangles). Concave corners keep both.
+fn find_wall_contacts(cands: &mut [WallCandidate], walls: &[Wall], x: Vec3, r: f64) {
+    const COS_MERGE: f64 = 0.939_692_620_785_908_4; // cos 20 deg
+    let mut body = Vec3::ZERO;
+    let mut last_wall = u32::MAX;
+    for c in cands.iter_mut() {
+        let wall = &walls[c.wall as usize];
+        if c.wall != last_wall {
+            body = wall.world_to_body(x);
+            last_wall = c.wall;
+        }
+        let q = wall.closest_point(c.triangle, body);
+        let d = body - q;
+        c.distance = d.length();
+        c.point_body = q;
+        c.normal_body = if c.distance > 0.0 { d / c.distance } else { Vec3::ZERO };
+        c.active = false;
+    }
+    let tol = 1e-9 * r;
+    loop {
+        // Nearest remaining touching candidate (ties: list order).
+        let mut best: Option<usize> = None;
+        for (k, c) in cands.iter().enumerate() {
+            let touching = c.distance < r && c.distance > 0.0 && !c.active;
+            if touching && best.is_none_or(|b| c.distance < cands[b].distance) {
+                best = Some(k);
+            }
+        }
+        let Some(b) = best else { break };
+        let cb = cands[b];
+        let shadowed = cands.iter().any(|a| {
+            a.active
+                && a.wall == cb.wall
+                && ((cb.point_body - a.point_body).dot(a.normal_body) <= tol
+                    || cb.normal_body.dot(a.normal_body) > COS_MERGE)
+        });
+        if shadowed {
+            cands[b].distance = f64::INFINITY;
+        } else {
+            cands[b].active = true;
+        }
+    }
+}
+
+/// A new contact on a wall takes over the spring of a contact of the same particle and wall
+/// that just ended (the sphere slid onto the next triangle).
+fn inherit_history(cands: &mut [WallCandidate], k: usize) {
+    if cands[k].was_active {
+        return;
+    }
+    let wall = cands[k].wall;
+    if let Some(o) = cands
+        .iter()
+        .position(|o| o.wall == wall && o.was_active && !o.active && o.history != Vec3::ZERO)
+    {
+        cands[k].history = cands[o].history;
+        cands[o].history = Vec3::ZERO;
+    }
+}
