@@ -43,7 +43,9 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod backend;
 pub mod bed;
+pub mod coupled;
 pub mod drag;
 pub mod error;
 pub mod forces;

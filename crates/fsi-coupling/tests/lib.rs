@@ -1,6 +1,7 @@
 //! Verification of the coupling layer (one test binary so that linking stays fast).
 
 mod beds;
+mod coupled;
 mod drag_laws;
 mod failure_modes;
 mod interpolation;

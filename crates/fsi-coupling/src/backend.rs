@@ -1,0 +1,289 @@
+//! What the coupled driver needs from a flow solver and a particle solver, and two small
+//! built-in implementations: a fluid at rest ([`StillFluid`]) and contact-free point
+//! particles ([`PointParticles`]). The adapters to `cfd-core` and `dem-hertz` implement the
+//! same traits.
+
+use crate::error::{CouplingError, Result, finite3, positive};
+use crate::grid::{CartesianGrid, check_len};
+use crate::interp::Lattice;
+use serde::{Deserialize, Serialize};
+
+/// The fluid fields the coupling reads, on a MAC grid: face velocities and cell pressure.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FlowFields {
+    /// Lattices of `u`, `v`, `w` (faces) and of the pressure (cell centres).
+    pub lattices: [Lattice; 4],
+    /// Face velocity components (m/s).
+    pub velocity: [Vec<f64>; 3],
+    /// Cell-centred pressure (Pa), including the hydrostatic part.
+    pub pressure: Vec<f64>,
+}
+
+impl FlowFields {
+    /// Zeroed fields of a grid.
+    pub fn zeros(grid: &CartesianGrid) -> Self {
+        let lattices = [
+            Lattice::faces(grid, 0),
+            Lattice::faces(grid, 1),
+            Lattice::faces(grid, 2),
+            Lattice::cell_centres(grid),
+        ];
+        Self {
+            velocity: std::array::from_fn(|a| vec![0.0; lattices[a].len()]),
+            pressure: vec![0.0; lattices[3].len()],
+            lattices,
+        }
+    }
+}
+
+/// A flow solver of eqs. 1–2 as the coupling drives it.
+pub trait FlowBackend {
+    /// The fluid grid (cell-centred numbering, x fastest).
+    fn grid(&self) -> CartesianGrid;
+    /// Fluid density (kg/m³).
+    fn density(&self) -> f64;
+    /// Dynamic viscosity (Pa s).
+    fn viscosity(&self) -> f64;
+    /// Copies the current velocity and pressure into `out` (sized by [`FlowFields::zeros`]).
+    fn export_fields(&self, out: &mut FlowFields);
+    /// Sets `eps_f` per fluid cell, the value the next step ends at (eq. 1's `d eps/dt`).
+    fn set_fluid_fraction(&mut self, eps: &[f64]) -> Result<()>;
+    /// Replaces the momentum source (N/m³ acting on the fluid, per fluid cell): `-F` of eq. 2
+    /// plus body forces.
+    fn set_momentum_source(&mut self, source: &[[f64; 3]]) -> Result<()>;
+    /// Advances the flow by `dt`.
+    fn step(&mut self, dt: f64) -> Result<()>;
+    /// The largest stable step now (CFL and viscous limits), s.
+    fn stable_dt(&mut self) -> f64;
+    /// Total fluid momentum `sum rho eps u V` (kg m/s).
+    fn momentum(&self) -> [f64; 3];
+}
+
+/// The per-substep hook the driver passes to a particle solver: given positions, velocities
+/// and the non-fluid forces (contacts, gravity) of every particle, it writes the fluid force.
+pub type FluidForceHook<'a> =
+    dyn FnMut(f64, &[[f64; 3]], &[[f64; 3]], &[[f64; 3]], &mut [[f64; 3]]) + 'a;
+
+/// A particle solver as the coupling drives it.
+pub trait ParticleBackend {
+    /// Number of particles.
+    fn len(&self) -> usize;
+    /// Whether there are no particles.
+    fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+    /// Particle centres (m).
+    fn positions(&self) -> &[[f64; 3]];
+    /// Particle velocities (m/s).
+    fn velocities(&self) -> &[[f64; 3]];
+    /// Diameter of particle `i` (m).
+    fn diameter(&self, i: usize) -> f64;
+    /// Density of particle `i` (kg/m³).
+    fn density(&self, i: usize) -> f64;
+    /// The particle solver's own time step (s).
+    fn time_step(&self) -> f64;
+    /// Advances `substeps` steps, calling `hook(dt, x, v, f_other, f_fluid)` for the fluid force
+    /// of every step; afterwards [`Self::applied_fluid_impulse`] holds what was applied.
+    fn advance(&mut self, substeps: usize, hook: &mut FluidForceHook<'_>) -> Result<()>;
+    /// Impulse of the hook forces actually applied to each particle over the last `advance`
+    /// (N s), with the integrator's own weights.
+    fn applied_fluid_impulse(&self) -> &[[f64; 3]];
+    /// Total particle momentum (kg m/s).
+    fn momentum(&self) -> [f64; 3];
+}
+
+/// A fluid at rest in hydrostatic balance: `u = 0`, `p = rho g . x`. Its momentum is zero and
+/// it ignores sources (an infinite reservoir): the single-particle verification cases.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct StillFluid {
+    grid: CartesianGrid,
+    density: f64,
+    viscosity: f64,
+    gravity: [f64; 3],
+}
+
+impl StillFluid {
+    /// Validated still fluid.
+    pub fn new(
+        grid: CartesianGrid,
+        density: f64,
+        viscosity: f64,
+        gravity: [f64; 3],
+    ) -> Result<Self> {
+        Ok(Self {
+            grid,
+            density: positive("density", density)?,
+            viscosity: positive("viscosity", viscosity)?,
+            gravity: finite3("gravity", gravity)?,
+        })
+    }
+}
+
+impl FlowBackend for StillFluid {
+    fn grid(&self) -> CartesianGrid {
+        self.grid
+    }
+    fn density(&self) -> f64 {
+        self.density
+    }
+    fn viscosity(&self) -> f64 {
+        self.viscosity
+    }
+    fn export_fields(&self, out: &mut FlowFields) {
+        for v in &mut out.velocity {
+            v.fill(0.0);
+        }
+        let l = out.lattices[3];
+        for (idx, p) in out.pressure.iter_mut().enumerate() {
+            let c = [
+                idx % l.dims[0],
+                (idx / l.dims[0]) % l.dims[1],
+                idx / (l.dims[0] * l.dims[1]),
+            ];
+            let x: [f64; 3] = std::array::from_fn(|k| l.origin[k] + c[k] as f64 * l.spacing[k]);
+            *p = self.density * (0..3).map(|k| self.gravity[k] * x[k]).sum::<f64>();
+        }
+    }
+    fn set_fluid_fraction(&mut self, eps: &[f64]) -> Result<()> {
+        check_len("fluid fraction", eps.len(), self.grid.cell_count())
+    }
+    fn set_momentum_source(&mut self, source: &[[f64; 3]]) -> Result<()> {
+        check_len("momentum source", source.len(), self.grid.cell_count())
+    }
+    fn step(&mut self, dt: f64) -> Result<()> {
+        positive("dt", dt).map(|_| ())
+    }
+    fn stable_dt(&mut self) -> f64 {
+        f64::INFINITY
+    }
+    fn momentum(&self) -> [f64; 3] {
+        [0.0; 3]
+    }
+}
+
+/// Contact-free spheres under gravity, integrated by symplectic Euler (`v += dt F/m`,
+/// `x += dt v`), wrapped into a periodic box where the grid is periodic.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct PointParticles {
+    positions: Vec<[f64; 3]>,
+    velocities: Vec<[f64; 3]>,
+    diameters: Vec<f64>,
+    densities: Vec<f64>,
+    gravity: [f64; 3],
+    dt: f64,
+    domain: CartesianGrid,
+    impulse: Vec<[f64; 3]>,
+    #[serde(skip)]
+    scratch: (Vec<[f64; 3]>, Vec<[f64; 3]>),
+}
+
+impl PointParticles {
+    /// Particles with step `dt` in `domain` (positions are wrapped on its periodic axes).
+    pub fn new(dt: f64, gravity: [f64; 3], domain: CartesianGrid) -> Result<Self> {
+        Ok(Self {
+            positions: Vec::new(),
+            velocities: Vec::new(),
+            diameters: Vec::new(),
+            densities: Vec::new(),
+            gravity: finite3("gravity", gravity)?,
+            dt: positive("dt", dt)?,
+            domain,
+            impulse: Vec::new(),
+            scratch: (Vec::new(), Vec::new()),
+        })
+    }
+
+    /// Adds a sphere.
+    pub fn add(
+        &mut self,
+        position: [f64; 3],
+        velocity: [f64; 3],
+        diameter: f64,
+        density: f64,
+    ) -> Result<usize> {
+        finite3("position", position)?;
+        finite3("velocity", velocity)?;
+        if !self.domain.contains(position) {
+            return Err(CouplingError::OutsideGrid {
+                index: self.positions.len(),
+                position,
+            });
+        }
+        self.diameters.push(positive("diameter", diameter)?);
+        self.densities.push(positive("density", density)?);
+        self.positions.push(self.domain.wrap(position));
+        self.velocities.push(velocity);
+        self.impulse.push([0.0; 3]);
+        Ok(self.positions.len() - 1)
+    }
+
+    fn mass(&self, i: usize) -> f64 {
+        self.densities[i] * std::f64::consts::PI * self.diameters[i].powi(3) / 6.0
+    }
+}
+
+impl ParticleBackend for PointParticles {
+    fn len(&self) -> usize {
+        self.positions.len()
+    }
+    fn positions(&self) -> &[[f64; 3]] {
+        &self.positions
+    }
+    fn velocities(&self) -> &[[f64; 3]] {
+        &self.velocities
+    }
+    fn diameter(&self, i: usize) -> f64 {
+        self.diameters[i]
+    }
+    fn density(&self, i: usize) -> f64 {
+        self.densities[i]
+    }
+    fn time_step(&self) -> f64 {
+        self.dt
+    }
+    fn advance(&mut self, substeps: usize, hook: &mut FluidForceHook<'_>) -> Result<()> {
+        let n = self.len();
+        let (mut other, mut fluid) = std::mem::take(&mut self.scratch);
+        other.resize(n, [0.0; 3]);
+        fluid.resize(n, [0.0; 3]);
+        self.impulse.iter_mut().for_each(|j| *j = [0.0; 3]);
+        for _ in 0..substeps {
+            for (i, o) in other.iter_mut().enumerate() {
+                let m = self.mass(i);
+                *o = self.gravity.map(|g| m * g);
+            }
+            fluid.fill([0.0; 3]);
+            hook(
+                self.dt,
+                &self.positions,
+                &self.velocities,
+                &other,
+                &mut fluid,
+            );
+            for i in 0..n {
+                let inv_m = 1.0 / self.mass(i);
+                for k in 0..3 {
+                    self.velocities[i][k] += self.dt * (other[i][k] + fluid[i][k]) * inv_m;
+                    self.positions[i][k] += self.dt * self.velocities[i][k];
+                    self.impulse[i][k] += self.dt * fluid[i][k];
+                }
+                self.positions[i] = self.domain.wrap(self.positions[i]);
+            }
+        }
+        self.scratch = (other, fluid);
+        Ok(())
+    }
+    fn applied_fluid_impulse(&self) -> &[[f64; 3]] {
+        &self.impulse
+    }
+    fn momentum(&self) -> [f64; 3] {
+        let mut p = [0.0; 3];
+        for (i, v) in self.velocities.iter().enumerate() {
+            let m = self.mass(i);
+            for k in 0..3 {
+                p[k] += m * v[k];
+            }
+        }
+        p
+    }
+}
