@@ -13,4 +13,5 @@
 pub mod cli;
 pub mod plan;
 pub mod report;
+pub mod results;
 pub mod scenario;

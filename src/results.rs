@@ -1,0 +1,93 @@
+//! The results of a run, as plain serialisable data: what `brash run --json` prints and
+//! what the report tabulates.
+
+use crate::plan::Plan;
+use serde::Serialize;
+
+/// The open-water sweep (seed Table 6).
+#[derive(Debug, Clone, Default, Serialize)]
+pub struct OpenWater {
+    /// The model that produced it.
+    pub model: String,
+    /// Advance coefficients.
+    pub j: Vec<f64>,
+    /// Thrust coefficients.
+    pub kt: Vec<f64>,
+    /// Torque coefficients.
+    pub kq: Vec<f64>,
+    /// Open-water efficiencies.
+    pub eta: Vec<f64>,
+}
+
+impl OpenWater {
+    /// Linear interpolation of (KT, KQ, eta) at `j` inside the swept range.
+    pub fn at(&self, j: f64) -> Option<(f64, f64, f64)> {
+        let k = self.j.windows(2).position(|w| w[0] <= j && j <= w[1])?;
+        let t = (j - self.j[k]) / (self.j[k + 1] - self.j[k]);
+        let lerp = |v: &[f64]| v[k] + t * (v[k + 1] - v[k]);
+        Some((lerp(&self.kt), lerp(&self.kq), lerp(&self.eta)))
+    }
+}
+
+/// One ice-flow run (seed Table 7): means over the interaction window.
+#[derive(Debug, Clone, Serialize)]
+pub struct IceFlowPoint {
+    /// Advance coefficient.
+    pub j: f64,
+    /// Mean thrust coefficient in ice.
+    pub kt: f64,
+    /// Mean torque coefficient in ice.
+    pub kq: f64,
+    /// Efficiency in ice.
+    pub eta: f64,
+    /// Mean thrust coefficient over the open-water run-in of the same run.
+    pub kt_open_water: f64,
+    /// Mean torque coefficient over the open-water run-in of the same run.
+    pub kq_open_water: f64,
+    /// Efficiency in open water (same run, before the ice).
+    pub eta_open_water: f64,
+    /// Relative efficiency drop |eta_ice − eta_ow| / eta_ow.
+    pub eta_drop: f64,
+    /// Ice impacts on the blades during the window.
+    pub impacts: usize,
+    /// Share of impacts on the face (pressure side).
+    pub face_share: f64,
+    /// Share of impacts in the leading 30 % of the chord.
+    pub leading_edge_share: f64,
+}
+
+/// One strength case: a load set applied to the FEM blade.
+#[derive(Debug, Clone, Serialize)]
+pub struct StrengthCase {
+    /// Name of the case, e.g. `J=0.6 ice, 7 strips`.
+    pub case: String,
+    /// Maximum von Mises stress, MPa.
+    pub max_von_mises_mpa: f64,
+    /// Safety factor sigma_ref / sigma_max (seed eq. 19).
+    pub safety_factor: f64,
+    /// Maximum displacement, m.
+    pub max_displacement_m: f64,
+    /// Relative equilibrium residual |reactions + applied| / |applied|.
+    pub equilibrium_residual: f64,
+}
+
+/// Everything a run produced.
+#[derive(Debug, Clone, Serialize)]
+pub struct RunResults {
+    /// The scenario's name.
+    pub scenario: String,
+    /// The plan that was followed.
+    pub plan: Plan,
+    /// Open-water sweep.
+    pub open_water: OpenWater,
+    /// Ice-flow runs.
+    pub ice_flow: Vec<IceFlowPoint>,
+    /// Superposition strength cases.
+    pub strength: Vec<StrengthCase>,
+    /// UR I3 load cases on the same blade at full scale.
+    pub uri3: Vec<StrengthCase>,
+    /// Stages that did not complete, with the reason.
+    pub missing: Vec<String>,
+    /// Total wall time, s.
+    pub wall_time_s: f64,
+}
