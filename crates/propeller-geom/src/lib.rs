@@ -1,1 +1,75 @@
-//! propeller-geom (in progress).
+//! # propeller-geom
+//!
+//! Marine propeller blade geometry for Brash: a validated description (blade number,
+//! diameter, hub, radial distributions of chord, pitch, skew, rake, thickness and camber,
+//! a section family), the Wageningen B-series, geometry services (surface points,
+//! sections, area ratios, section and mass properties) and meshes.
+//!
+//! ## Frame and conventions (DESIGN.md)
+//!
+//! SI units. x is the shaft axis pointing downstream; blade 0's reference line lies along
+//! +z; a right-handed propeller turns with omega = -2 pi n e_x. The face is the pressure
+//! (downstream) side, the back the suction (upstream) side. Chord fraction runs from 0 at
+//! the leading edge to 1 at the trailing edge.
+//!
+//! A section at radius r lies on the cylinder of that radius. With pitch angle
+//! phi = atan(P / (2 pi r)), chordwise coordinate s along the pitch helix (from the
+//! reference line, positive towards the leading edge) and offset y from the pitch line
+//! (positive towards the back), a point is
+//!
+//! x = rake - s sin(phi) - y cos(phi),  theta = (s cos(phi) - y sin(phi)) / r,
+//! (y, z) = (r sin(theta), r cos(theta)),
+//!
+//! with the mid-chord at s = -theta_skew r / cos(phi) (skew positive towards the trailing
+//! edge, which adds the skew-induced rake r theta_skew tan(phi); Carlton, *Marine
+//! Propellers and Propulsion*, ch. 3). Left-handed propellers are the mirror image in y.
+//!
+//! ## Sources
+//!
+//! - Wageningen B-series outline, thickness, pitch and rake: Oosterveld and van Oossanen
+//!   (1975); Kuiper (1992), *The Wageningen Propeller Series*; section ordinates V1/V2
+//!   (Kuiper 1992) as collected in `data/reference/wageningen-b-sections.md`.
+//! - NACA 66 (DTRC modified) thickness: Brockett (1966), DTMB report 1780; NACA a = 0.8
+//!   meanline: Abbott and von Doenhoff (1959), *Theory of Wing Sections*, eq. 4.26.
+//! - Interpolation along the radius: Akima (1970).
+//!
+//! ## Example
+//!
+//! ```
+//! use propeller_geom::{Propeller, Side};
+//!
+//! // The seed paper's surrogate: B4-60, P/D 0.80, D = 0.22 m.
+//! let prop = Propeller::wageningen_b(4, 0.60, 0.80, 0.22)?;
+//! assert!((prop.expanded_area_ratio() / 0.60 - 1.0).abs() < 0.01);
+//!
+//! // A point on the face at 0.7 R, mid-chord, lies on the 0.7 R cylinder.
+//! let p = prop.surface_point(0.7, 0.5, Side::Face);
+//! let r = (p[1] * p[1] + p[2] * p[2]).sqrt();
+//! assert!((r - 0.7 * prop.radius()).abs() < 1e-12);
+//!
+//! // Nickel-aluminium bronze blade mass.
+//! let mass = prop.blade_mass(7600.0)?;
+//! assert!(mass > 0.0);
+//! # Ok::<(), propeller_geom::GeomError>(())
+//! ```
+#![warn(missing_docs)]
+
+mod bseries;
+mod description;
+mod error;
+mod io;
+mod propeller;
+pub mod section;
+mod spec;
+mod spline;
+
+pub use bseries::{BSERIES_HUB_RATIO, BSERIES_RAKE_DEG, wageningen_b_description};
+pub use description::{
+    DEFAULT_EDGE_THICKNESS_RATIO, MAX_BLADES, MIN_EDGE_THICKNESS_RATIO, PropellerDescription,
+    RadialDistribution, Rotation,
+};
+pub use error::GeomError;
+pub use propeller::{MassProperties, Propeller, SectionGeometry, SectionProperties, Side};
+pub use section::SectionFamily;
+pub use spec::PropellerSpec;
+pub use spline::Akima;

@@ -1,0 +1,127 @@
+//! Bad offset files and bad specs give errors that name the field.
+
+use propeller_geom::{GeomError, Propeller};
+
+const GOOD: &str = r#"
+blades = 4
+diameter_m = 0.22
+hub_ratio = 0.2
+section = "naca66-a08"
+[radial]
+r_over_r = [0.2, 0.5, 0.8, 1.0]
+chord_over_d = [0.2, 0.3, 0.25, 0.0]
+pitch_over_d = [0.8, 0.8, 0.8, 0.8]
+skew_deg = [0.0, 2.0, 5.0, 9.0]
+rake_over_d = [0.0, 0.0, 0.0, 0.0]
+thickness_over_d = [0.04, 0.025, 0.012, 0.003]
+camber_over_c = [0.02, 0.02, 0.015, 0.01]
+"#;
+
+fn err_of(text: &str) -> String {
+    match Propeller::from_toml_str(text) {
+        Ok(_) => panic!("accepted bad input:\n{text}"),
+        Err(e) => e.to_string(),
+    }
+}
+
+#[test]
+fn good_file_is_accepted() {
+    Propeller::from_toml_str(GOOD).unwrap();
+}
+
+/// Each broken file's error names the field (and for arrays the index).
+#[test]
+fn bad_offset_files_name_the_field() {
+    let cases = [
+        (
+            "r_over_r = [0.2, 0.5, 0.8, 1.0]",
+            "r_over_r = [0.2, 0.8, 0.5, 1.0]",
+            "radial.r_over_r[2]",
+        ),
+        (
+            "chord_over_d = [0.2, 0.3, 0.25, 0.0]",
+            "chord_over_d = [0.2, -0.3, 0.25, 0.0]",
+            "radial.chord_over_d[1]",
+        ),
+        (
+            "thickness_over_d = [0.04, 0.025, 0.012, 0.003]",
+            "thickness_over_d = [0.04, 0.0, 0.012, 0.003]",
+            "radial.thickness_over_d[1]",
+        ),
+        ("hub_ratio = 0.2", "hub_ratio = 1.2", "hub_ratio"),
+        ("section = \"naca66-a08\"", "section = \"naca00\"", "section"),
+        (
+            "pitch_over_d = [0.8, 0.8, 0.8, 0.8]",
+            "pitch_over_d = [0.8, nan, 0.8, 0.8]",
+            "radial.pitch_over_d[1]",
+        ),
+        ("blades = 4", "blades = 4\nblade_count = 4", "blade_count"),
+        ("skew_deg = [", "skew = 3.0\nskew_deg = [", "skew"),
+        ("camber_over_c = [0.02, 0.02, 0.015, 0.01]", "", "radial.camber_over_c"),
+    ];
+    for (from, to, field) in cases {
+        let text = GOOD.replace(from, to);
+        let msg = err_of(&text);
+        assert!(msg.contains(field), "error `{msg}` does not name `{field}`");
+    }
+}
+
+/// The hub must lie inside the tip, and stations must not start outside the hub.
+#[test]
+fn hub_at_or_beyond_tip_is_rejected() {
+    let msg = err_of(&GOOD.replace("hub_ratio = 0.2", "hub_ratio = 1.0"));
+    assert!(msg.contains("hub_ratio") && msg.contains("< 1"), "{msg}");
+}
+
+/// JSON files: unknown keys are rejected by name, type errors quote the line.
+#[test]
+fn bad_json_names_the_field() {
+    let json = r#"{
+  "blades": 4, "diameter_m": 0.22, "hub_ratio": 0.2, "section": "wageningen-b",
+  "radial": {
+    "r_over_r": [0.2, 0.6, 1.0], "chord_over_d": [0.2, 0.3, 0.0],
+    "pitch_over_d": [0.8, 0.8, 0.8], "skew_deg": [0, 0, 0],
+    "rake_over_d": [0, 0, 0], "thickness_over_d": [0.04, 0.02, 0.003],
+    "tmax_position": [0.35, 0.4, 0.5]
+  }
+}"#;
+    Propeller::from_json_str(json).unwrap();
+    let bad = json.replace("\"blades\": 4", "\"blades\": 4, \"colour\": 1");
+    let msg = Propeller::from_json_str(&bad).unwrap_err().to_string();
+    assert!(msg.contains("colour"), "{msg}");
+    let bad = json.replace("\"hub_ratio\": 0.2", "\"hub_ratio\": \"big\"");
+    let msg = Propeller::from_json_str(&bad).unwrap_err().to_string();
+    assert!(msg.contains("hub_ratio"), "{msg}");
+}
+
+/// b-series specs: each malformed field is named.
+#[test]
+fn bad_bseries_specs_name_the_field() {
+    let cases = [
+        ("b-series:x:0.6:0.8:0.22", "Z"),
+        ("b-series:9:0.6:0.8:0.22", "blades"),
+        ("b-series:4:abc:0.8:0.22", "EAR"),
+        ("b-series:4:0.1:0.8:0.22", "ear"),
+        ("b-series:4:0.6:0.8", "4 fields"),
+        ("b-series:4:0.6:3.0:0.22", "pitch_ratio"),
+        ("b-series:4:0.6:0.8:-1", "diameter_m"),
+        ("b-series:4:0.6:0.8:nan", "D (diameter"),
+    ];
+    for (spec, field) in cases {
+        let msg = Propeller::from_spec(spec).unwrap_err().to_string();
+        assert!(msg.contains(field), "`{spec}`: error `{msg}` does not name `{field}`");
+    }
+    assert!(matches!(
+        Propeller::from_spec("no/such/file.toml"),
+        Err(GeomError::Io { .. })
+    ));
+    Propeller::from_spec("b-series:4:0.60:0.80:0.22").unwrap();
+}
+
+/// Density for the blade mass must be positive.
+#[test]
+fn negative_density_is_rejected() {
+    let p = Propeller::from_toml_str(GOOD).unwrap();
+    let msg = p.blade_mass(-1.0).unwrap_err().to_string();
+    assert!(msg.contains("density"), "{msg}");
+}
