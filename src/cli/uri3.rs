@@ -324,3 +324,84 @@ fn table(a: &Assessment) -> String {
     }
     s
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        args: Args,
+    }
+
+    fn parse(extra: &[&str]) -> Args {
+        let base = [
+            "uri3",
+            "--class",
+            "PC5",
+            "--diameter",
+            "4.0",
+            "--hub-ratio",
+            "0.3",
+            "--ear",
+            "0.6",
+            "--blades",
+            "4",
+            "--rps",
+            "2.5",
+        ];
+        Cli::parse_from(base.iter().chain(extra)).args
+    }
+
+    #[test]
+    fn json_has_the_documented_fields() {
+        let args = parse(&["--pitch-ratio-07", "0.9", "--thickness-ratio-07", "0.02"]);
+        let a = assessment(&args).unwrap();
+        let value = serde_json::to_value(Output {
+            loads: &a.loads,
+            sigma_ref_mpa: a.sigma_ref_mpa,
+            required_sf: a.required_sf,
+            material: &a.material,
+            root: a.root.as_ref(),
+            n_ice: a.n_ice,
+            fatigue_exemption: &a.fatigue_exemption,
+            propeller: &a.propeller,
+        })
+        .unwrap();
+        for key in [
+            "fb_kn",
+            "ff_kn",
+            "tb_kn",
+            "tf_kn",
+            "qmax_knm",
+            "sigma_ref_mpa",
+        ] {
+            assert!(value[key].as_f64().is_some(), "{key}");
+        }
+        let cases = value["load_cases"].as_array().unwrap();
+        assert_eq!(cases.len(), 5);
+        for key in [
+            "force_kn",
+            "side",
+            "r_over_r",
+            "chord_fraction",
+            "from_edge",
+        ] {
+            assert!(!cases[0][key].is_null(), "{key}");
+        }
+        assert!((value["sigma_ref_mpa"].as_f64().unwrap() - 364.04).abs() < 0.005);
+    }
+
+    #[test]
+    fn ducted_cp_and_bad_input() {
+        let a = assessment(&parse(&["--ducted", "--cp"])).unwrap();
+        assert_eq!(a.loads.load_cases.len(), 3);
+        assert_eq!(a.loads.design_rps, 2.5);
+        let e = assessment(&parse(&["--material", "gold"])).unwrap_err();
+        assert!(e.to_string().contains("unknown material"));
+        let table = table(&a);
+        assert!(table.contains("Fb  backward blade force") && table.contains("20 % from TE"));
+    }
+}
