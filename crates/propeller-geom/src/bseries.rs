@@ -46,10 +46,12 @@ impl Propeller {
     ///
     /// Chords from the K table (the Z = 3 outline also for Z = 2), skew from the a/c
     /// generator-line distances, thickness t/D = A - B Z, 15 degree rake aft, the
-    /// four-blade root pitch reduction, B-series V1/V2 sections. The tip is closed like
-    /// an ellipse (c ~ sqrt(1 - r/R)) through an extra station at r/R = 0.95 whose chord
-    /// is solved so that the expanded area ratio equals `ear` (the tabulated points alone
-    /// give only 0.94-0.96 of it).
+    /// four-blade root pitch reduction, B-series V1/V2 sections. The tip closes like an
+    /// ellipse, c ~ sqrt(1 - r/R) (see [`crate::Propeller::chord`]); with the tabulated
+    /// chords that recovers 0.96-0.97 of the nominal EAR (straight lines between the
+    /// points give only 0.94-0.95), so the chords are scaled by the factor
+    /// [`wageningen_chord_scale`] (about 1.04) that makes the expanded area ratio equal
+    /// `ear`. The outline keeps its tabulated shape.
     pub fn wageningen_b(
         z: u32,
         ear: f64,
@@ -100,64 +102,44 @@ pub fn wageningen_b_description(
             format!("must be finite and > 0, got {diameter}"),
         ));
     }
-    let tip_k = solve_tip_station(z, ear, p_over_d, diameter)?;
-    Ok(build(z, ear, p_over_d, diameter, tip_k))
+    let scale = solve_chord_scale(z, ear, p_over_d, diameter)?;
+    Ok(build(z, ear, p_over_d, diameter, scale))
 }
 
-/// The K value at r/R = 0.95 that makes the computed EAR equal the nominal one
-/// (secant iteration; the EAR is almost linear in it).
-fn solve_tip_station(z: u32, ear: f64, pd: f64, d: f64) -> Result<f64, GeomError> {
-    let ratio = |k95: f64| -> Result<f64, GeomError> {
-        let p = Propeller::new(build(z, ear, pd, d, k95))?;
-        Ok(p.expanded_area_ratio() / ear - 1.0)
-    };
-    let k90 = if z == 3 || z == 2 { K3[7] } else { K4[7] };
-    let (mut k0, mut k1) = (0.7 * k90, 0.9 * k90);
-    let (mut f0, mut f1) = (ratio(k0)?, ratio(k1)?);
-    for _ in 0..40 {
-        if f1.abs() < 1e-12 || (f1 - f0).abs() < 1e-300 {
-            break;
-        }
-        let k2 = k1 - f1 * (k1 - k0) / (f1 - f0);
-        (k0, f0) = (k1, f1);
-        k1 = k2;
-        f1 = ratio(k1)?;
-    }
-    if f1.abs() > 1e-9 || !(k1 > 0.0) {
-        return Err(GeomError::Mesh(format!(
-            "B-series tip closure did not recover EAR {ear} (residual {f1:e})"
-        )));
-    }
-    Ok(k1)
+/// Factor on the tabulated chords that makes the expanded area ratio nominal. The
+/// Akima interpolant is homogeneous in its data, so the EAR is linear in the factor and
+/// one evaluation at factor 1 gives it.
+fn solve_chord_scale(z: u32, ear: f64, pd: f64, d: f64) -> Result<f64, GeomError> {
+    let unscaled = Propeller::new(build(z, ear, pd, d, 1.0))?.expanded_area_ratio();
+    Ok(ear / unscaled)
 }
 
-fn build(z: u32, ear: f64, pd: f64, d: f64, k95: f64) -> PropellerDescription {
+/// Factor on the tabulated B-series chords (K table) that recovers the nominal EAR with
+/// the elliptic tip closure c ~ sqrt(1 - r/R): about 1.04 for Z >= 4 and 1.03 for Z <= 3
+/// (the closure alone gives 0.96-0.97 of the nominal area, the tabulated points with
+/// straight lines 0.94-0.95).
+pub fn wageningen_chord_scale(z: u32) -> Result<f64, GeomError> {
+    let d = wageningen_b_description(z, 0.6, 1.0, 1.0)?;
+    Ok(d.radial.chord_over_d[5] / (if z <= 3 { K3[5] } else { K4[5] } * 0.6 / z as f64))
+}
+
+fn build(z: u32, ear: f64, pd: f64, d: f64, chord_scale: f64) -> PropellerDescription {
     let three = z <= 3;
     let (k, a, b) = if three { (K3, A3, B3) } else { (K4, A4, B4) };
     let zf = z as f64;
-    // Stations 0.2..0.9, the closure station 0.95, the tip.
-    let mut x: Vec<f64> = R[..8].to_vec();
-    x.extend([0.95, 1.0]);
-    let at = |t: &[f64; 9]| -> Vec<f64> {
-        let mut v = t[..8].to_vec();
-        v.push(0.5 * (t[7] + t[8]));
-        v.push(t[8]);
-        v
-    };
-    let mut kk = k[..8].to_vec();
-    kk.extend([k95, 0.0]);
-    let chord: Vec<f64> = kk.iter().map(|k| k * ear / zf).collect();
-    let pitch_factor = if z == 4 { at(&PITCH4) } else { vec![1.0; 10] };
+    let x: Vec<f64> = R.to_vec();
+    let at = |t: &[f64; 9]| -> Vec<f64> { t.to_vec() };
+    let chord: Vec<f64> = k.iter().map(|k| chord_scale * k * ear / zf).collect();
+    let pitch_factor = if z == 4 { at(&PITCH4) } else { vec![1.0; 9] };
     let pitch: Vec<f64> = pitch_factor.iter().map(|f| f * pd).collect();
     let thickness: Vec<f64> = at(&TA)
         .iter()
         .zip(at(&TB))
         .map(|(ta, tb)| ta - tb * zf)
         .collect();
-    // a/c extrapolated linearly to 0.95; irrelevant at the tip, where the chord is 0.
-    let mut ac = a[..8].to_vec();
-    ac.extend([a[7] + 0.5 * (a[7] - a[6]), 0.0]);
-    let skew: Vec<f64> = (0..10)
+    // a/c at the tip is irrelevant: the chord is 0 there, so is the mid-chord offset.
+    let ac = at(&a);
+    let skew: Vec<f64> = (0..9)
         .map(|i| {
             let phi = (pitch[i] / (PI * x[i])).atan();
             let r_over_d = 0.5 * x[i];
@@ -166,8 +148,7 @@ fn build(z: u32, ear: f64, pd: f64, d: f64, k95: f64) -> PropellerDescription {
         .collect();
     let rake_tan = BSERIES_RAKE_DEG.to_radians().tan();
     let rake = x.iter().map(|xi| 0.5 * (xi - R[0]) * rake_tan).collect();
-    let mut bb = b[..8].to_vec();
-    bb.extend([0.5, 0.5]);
+    let bb = at(&b);
     PropellerDescription {
         name: format!("B{z}-{:.0} P/D {pd:.3}", ear * 100.0),
         blades: z,

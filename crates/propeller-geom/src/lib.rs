@@ -58,17 +58,24 @@ mod bseries;
 mod description;
 mod error;
 mod io;
+pub mod mesh;
 mod propeller;
 pub mod section;
 mod spec;
 mod spline;
 
-pub use bseries::{BSERIES_HUB_RATIO, BSERIES_RAKE_DEG, wageningen_b_description};
+pub use bseries::{
+    BSERIES_HUB_RATIO, BSERIES_RAKE_DEG, wageningen_b_description, wageningen_chord_scale,
+};
 pub use description::{
     DEFAULT_EDGE_THICKNESS_RATIO, MAX_BLADES, MIN_EDGE_THICKNESS_RATIO, PropellerDescription,
     RadialDistribution, Rotation,
 };
 pub use error::GeomError;
+pub use mesh::{
+    BoundaryTag, ChordFrom, Patch, SolidMesh, SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions,
+    TET10_EDGES, TetOrder,
+};
 pub use propeller::{MassProperties, Propeller, SectionGeometry, SectionProperties, Side};
 pub use section::SectionFamily;
 pub use spec::PropellerSpec;

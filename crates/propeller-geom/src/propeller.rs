@@ -138,8 +138,8 @@ pub(crate) struct Station {
     pub chord: f64,
     pub pitch: f64,
     pub phi: f64,
-    sin_phi: f64,
-    cos_phi: f64,
+    pub sin_phi: f64,
+    pub cos_phi: f64,
     pub skew: f64,
     s_mid: f64,
     pub rake: f64,
@@ -178,7 +178,11 @@ impl Station {
     /// line, wrapped onto the cylinder of radius r:
     /// x = rake - s sin(phi) - y cos(phi), theta = (s cos(phi) - y sin(phi)) / r.
     pub fn point(&self, u: f64, y: f64) -> [f64; 3] {
-        let s = self.s(u);
+        self.point_sy(self.s(u), y)
+    }
+
+    /// The point at chordwise coordinate s and offset y of this station's frame.
+    pub fn point_sy(&self, s: f64, y: f64) -> [f64; 3] {
         let x = self.rake - s * self.sin_phi - y * self.cos_phi;
         let theta = (s * self.cos_phi - y * self.sin_phi) / self.r;
         [x, self.hand * self.r * theta.sin(), self.r * theta.cos()]

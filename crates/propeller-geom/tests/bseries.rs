@@ -1,12 +1,12 @@
 //! The Wageningen B-series constructor against its dimension tables.
 
 use approx::assert_relative_eq;
-use propeller_geom::{Propeller, Side};
+use propeller_geom::{Propeller, Side, wageningen_chord_scale};
 
 /// Issue 2 "Done when": the EAR integrated from the chord distribution is within 1 % of
-/// nominal for B4-40, B4-60, B5-75 and B3-50. The tip closure is solved for the nominal
-/// value; the integral here is an independent composite Simpson rule on 4000 intervals
-/// in sqrt(1 - r/R), so it also checks the quadrature inside the crate.
+/// nominal for B4-40, B4-60, B5-75 and B3-50. The chord scale is solved for the nominal
+/// value with the crate's quadrature; the integral here is an independent composite
+/// Simpson rule on 4000 intervals in sqrt(1 - r/R), so it checks that quadrature too.
 #[test]
 fn ear_recovered_within_one_percent() {
     for (z, ear) in [(4, 0.40), (4, 0.60), (5, 0.75), (3, 0.50)] {
@@ -30,8 +30,9 @@ fn ear_recovered_within_one_percent() {
     }
 }
 
-/// The tabulated chords, thicknesses and pitches are reproduced at the stations
-/// (reference: the B4-60 radial table in wageningen-b.md, 4 decimals).
+/// The tabulated chords (times the EAR-recovering scale, 1.00-1.05), thicknesses and
+/// pitches are reproduced at the stations (reference: the B4-60 radial table in
+/// wageningen-b.md, 4 decimals).
 #[test]
 fn b4_60_reproduces_table_at_stations() {
     let d = 0.22;
@@ -43,8 +44,10 @@ fn b4_60_reproduces_table_at_stations() {
         (0.7, 0.3216, 0.0156, 1.0),
         (0.9, 0.2373, 0.0072, 1.0),
     ];
+    let f = wageningen_chord_scale(4).unwrap();
+    assert!(f > 1.0 && f < 1.05, "chord scale {f}");
     for (x, c, t, k) in table {
-        assert_relative_eq!(p.chord(x) / d, c, epsilon = 6e-5);
+        assert_relative_eq!(p.chord(x) / d, f * c, epsilon = 6e-5);
         assert_relative_eq!(p.thickness_max(x) / d, t, epsilon = 1e-9);
         assert_relative_eq!(p.pitch(x) / d, 0.9 * k, epsilon = 1e-9);
     }

@@ -2,4 +2,10 @@
 
 mod bad_input;
 mod bseries;
+mod common;
+mod data_files;
+mod patches;
+mod properties;
 mod sections;
+mod solid;
+mod surface;

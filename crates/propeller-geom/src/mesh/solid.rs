@@ -1,0 +1,401 @@
+//! Mapped solid mesh of one blade: a structured (span x chord x thickness) grid of hexahedra,
+//! each split into six tetrahedra (Kuhn), linear or quadratic.
+
+use crate::error::GeomError;
+use crate::mesh::{BoundaryTag, Patch, chord_stations, check_count, cross, dot, span_stations, sub};
+use crate::propeller::Propeller;
+use serde::{Deserialize, Serialize};
+use std::collections::HashMap;
+
+/// Element order of a solid mesh.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum TetOrder {
+    /// Four-node tetrahedra (TET4).
+    Linear,
+    /// Ten-node tetrahedra (TET10), midside nodes on the true geometry.
+    Quadratic,
+}
+
+/// TET10 node order, VTK's `QUADRATIC_TETRA`: corners 0-3, then the midside nodes of the
+/// edges 0-1, 1-2, 2-0, 0-3, 1-3, 2-3. (Gmsh's 10-node tetrahedron lists the last two
+/// midside nodes the other way round, 2-3 before 1-3.)
+pub const TET10_EDGES: [[usize; 2]; 6] = [[0, 1], [1, 2], [2, 0], [0, 3], [1, 3], [2, 3]];
+
+/// Resolution and order of a solid mesh: cells along span, chord and thickness.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SolidMeshOptions {
+    /// Cells from root to tip (>= 1).
+    pub span: usize,
+    /// Cells from LE to TE, cosine-spaced (>= 2).
+    pub chord: usize,
+    /// Cells from face to back (>= 1).
+    pub thickness: usize,
+    /// TET4 or TET10.
+    pub order: TetOrder,
+}
+
+impl SolidMeshOptions {
+    fn validate(&self) -> Result<(), GeomError> {
+        check_count("span", self.span, 1, 1000)?;
+        check_count("chord", self.chord, 2, 1000)?;
+        check_count("thickness", self.thickness, 1, 100)
+    }
+}
+
+/// A boundary face of the solid mesh: a triangle of 3 (TET4) or 6 (TET10: corners, then
+/// midside nodes of edges 0-1, 1-2, 2-0) nodes, wound counter-clockwise seen from
+/// outside.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BoundaryFace {
+    /// Node indices.
+    pub nodes: Vec<usize>,
+    /// Which boundary.
+    pub tag: BoundaryTag,
+    /// (r/R, chord fraction from the LE) of the face's parametric centroid.
+    pub params: [f64; 2],
+}
+
+/// A tetrahedral mesh of blade 0 as plain arrays, the input of a FEM solver.
+///
+/// `tets` holds 4 (TET4) or 10 (TET10, order [`TET10_EDGES`]) node indices per element,
+/// all positively oriented: (p1 - p0) . ((p2 - p0) x (p3 - p0)) > 0.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolidMesh {
+    /// Element order.
+    pub order: TetOrder,
+    /// Node positions in the propeller frame, m.
+    pub points: Vec<[f64; 3]>,
+    /// Node indices per tetrahedron (4 or 10).
+    pub tets: Vec<Vec<usize>>,
+    /// Tagged boundary faces (face, back, root, tip, leading and trailing edge).
+    pub boundary: Vec<BoundaryFace>,
+    /// TET10 edges whose midside node had to be moved from the true geometry to the
+    /// straight midpoint because an adjacent element's Jacobian was not positive
+    /// (long, strongly curved edges of thin cells; refining the span removes them).
+    pub straightened_edges: usize,
+}
+
+/// Points (barycentric L0..L3) where Jacobians are checked: the corners, the 4-point
+/// degree-2 rule and the 5-point degree-3 rule (Keast 1986).
+pub const JACOBIAN_CHECK_POINTS: [[f64; 4]; 13] = {
+    const A: f64 = 0.585_410_196_624_968_5;
+    const B: f64 = 0.138_196_601_125_010_5;
+    [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [A, B, B, B],
+        [B, A, B, B],
+        [B, B, A, B],
+        [B, B, B, A],
+        [0.25, 0.25, 0.25, 0.25],
+        [0.5, 1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0],
+        [1.0 / 6.0, 0.5, 1.0 / 6.0, 1.0 / 6.0],
+        [1.0 / 6.0, 1.0 / 6.0, 0.5, 1.0 / 6.0],
+        [1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0, 0.5],
+    ]
+};
+
+/// Keast 5-point rule on the unit tetrahedron (degree 3): (barycentric point, weight
+/// relative to the volume 1/6).
+const KEAST5: [([f64; 4], f64); 5] = [
+    ([0.25, 0.25, 0.25, 0.25], -0.8),
+    ([0.5, 1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0], 0.45),
+    ([1.0 / 6.0, 0.5, 1.0 / 6.0, 1.0 / 6.0], 0.45),
+    ([1.0 / 6.0, 1.0 / 6.0, 0.5, 1.0 / 6.0], 0.45),
+    ([1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0, 0.5], 0.45),
+];
+
+/// Outward faces of a positively oriented tetrahedron (corner indices).
+const TET_FACES: [[usize; 3]; 4] = [[0, 2, 1], [0, 1, 3], [1, 2, 3], [0, 3, 2]];
+
+impl SolidMesh {
+    /// Number of elements.
+    pub fn len(&self) -> usize {
+        self.tets.len()
+    }
+
+    /// Whether the mesh has no elements.
+    pub fn is_empty(&self) -> bool {
+        self.tets.is_empty()
+    }
+
+    /// Determinant of the isoparametric Jacobian dX/d(xi, eta, zeta) of element `e` at
+    /// barycentric point `l` (six times the local volume ratio).
+    pub fn jacobian(&self, e: usize, l: [f64; 4]) -> f64 {
+        let t = &self.tets[e];
+        // dX/dL_i, then columns dX/dxi_m = dX/dL_m - dX/dL_0 (L_0 = 1 - xi - eta - zeta).
+        let mut dl = [[0.0; 3]; 4];
+        let mut add = |li: usize, w: f64, node: usize| {
+            for c in 0..3 {
+                dl[li][c] += w * self.points[node][c];
+            }
+        };
+        match self.order {
+            TetOrder::Linear => (0..4).for_each(|i| add(i, 1.0, t[i])),
+            TetOrder::Quadratic => {
+                for i in 0..4 {
+                    add(i, 4.0 * l[i] - 1.0, t[i]);
+                }
+                for (m, [i, j]) in TET10_EDGES.iter().enumerate() {
+                    add(*i, 4.0 * l[*j], t[4 + m]);
+                    add(*j, 4.0 * l[*i], t[4 + m]);
+                }
+            }
+        }
+        let col = |m: usize| sub(dl[m], dl[0]);
+        dot(col(1), cross(col(2), col(3)))
+    }
+
+    /// Smallest Jacobian determinant over all elements and [`JACOBIAN_CHECK_POINTS`].
+    pub fn min_jacobian(&self) -> f64 {
+        (0..self.tets.len())
+            .flat_map(|e| JACOBIAN_CHECK_POINTS.iter().map(move |&l| (e, l)))
+            .map(|(e, l)| self.jacobian(e, l))
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Volume of the mesh, m^3 (exact for TET4; degree-3 quadrature of det J for TET10,
+    /// which is exact since det J is cubic).
+    pub fn volume(&self) -> f64 {
+        (0..self.tets.len())
+            .map(|e| match self.order {
+                TetOrder::Linear => self.jacobian(e, [0.25; 4]) / 6.0,
+                TetOrder::Quadratic => KEAST5
+                    .iter()
+                    .map(|(l, w)| w * self.jacobian(e, *l) / 6.0)
+                    .sum(),
+            })
+            .sum()
+    }
+
+    /// Area of boundary face `f` (flat triangle through its corners), m^2.
+    pub fn face_area(&self, f: usize) -> f64 {
+        let n = &self.boundary[f].nodes;
+        let [a, b, c] = [n[0], n[1], n[2]].map(|k| self.points[k]);
+        let v = cross(sub(b, a), sub(c, a));
+        0.5 * dot(v, v).sqrt()
+    }
+
+    /// Total area of the boundary faces with `tag`, m^2.
+    pub fn tagged_area(&self, tag: BoundaryTag) -> f64 {
+        (0..self.boundary.len())
+            .filter(|&f| self.boundary[f].tag == tag)
+            .map(|f| self.face_area(f))
+            .sum()
+    }
+
+    /// Indices of the boundary faces inside `patch`.
+    pub fn select_boundary(&self, patch: &Patch) -> Vec<usize> {
+        (0..self.boundary.len())
+            .filter(|&f| {
+                let b = &self.boundary[f];
+                patch.contains(b.tag, b.params[0], b.params[1])
+            })
+            .collect()
+    }
+}
+
+/// Moves the midside nodes of elements with a non-positive Jacobian at any check point to
+/// the straight midpoints of their edges, interior edges first, then boundary edges,
+/// until every element is valid (a straight-sided TET10 is its positive TET4). Returns
+/// the number of edges moved.
+fn straighten_inverted(mesh: &mut SolidMesh) -> usize {
+    let on_boundary: std::collections::HashSet<usize> = mesh
+        .boundary
+        .iter()
+        .flat_map(|f| f.nodes[3..].iter().copied())
+        .collect();
+    let mut moved = std::collections::HashSet::new();
+    for boundary_too in [false, true] {
+        loop {
+            let bad: Vec<usize> = (0..mesh.tets.len())
+                .filter(|&e| JACOBIAN_CHECK_POINTS.iter().any(|&l| mesh.jacobian(e, l) <= 0.0))
+                .collect();
+            let mut changed = false;
+            for e in bad {
+                let t = mesh.tets[e].clone();
+                for (m, [a, b]) in TET10_EDGES.iter().enumerate() {
+                    let mid = t[4 + m];
+                    if moved.contains(&mid) || (!boundary_too && on_boundary.contains(&mid)) {
+                        continue;
+                    }
+                    let (pa, pb) = (mesh.points[t[*a]], mesh.points[t[*b]]);
+                    mesh.points[mid] = [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]));
+                    moved.insert(mid);
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+    }
+    moved.len()
+}
+
+/// r/R at doubled span index `i2` of a grid with `n` span cells (as
+/// [`span_stations`], which it matches at even indices).
+fn grid_fraction(p: &Propeller, i2: usize, n: usize) -> f64 {
+    if i2 == 2 * n {
+        return span_stations(p, n)[n];
+    }
+    let (hub, tip) = (p.hub_ratio(), crate::mesh::mesh_tip(p));
+    hub + (tip - hub) * (0.5 * std::f64::consts::PI * i2 as f64 / (2 * n) as f64).sin()
+}
+
+/// Grid coordinates (i, j, k) of the hexahedron corners by offset bits.
+fn corner(i: usize, j: usize, k: usize, bits: usize) -> (usize, usize, usize) {
+    (i + (bits & 1), j + ((bits >> 1) & 1), k + ((bits >> 2) & 1))
+}
+
+/// The six Kuhn tetrahedra of a hexahedron as corner bit patterns, each a path
+/// 000 -> e_a -> e_a + e_b -> 111, and whether the axis permutation is odd.
+const KUHN: [([usize; 4], bool); 6] = [
+    ([0, 1, 3, 7], false),
+    ([0, 1, 5, 7], true),
+    ([0, 2, 3, 7], true),
+    ([0, 2, 6, 7], false),
+    ([0, 4, 5, 7], false),
+    ([0, 4, 6, 7], true),
+];
+
+impl Propeller {
+    /// Solid tetrahedral mesh of blade 0 from the structured grid (r/R, chord fraction,
+    /// thickness fraction): span stations clustered to the tip, cosine chord spacing,
+    /// uniform through the thickness. Edges keep the description's minimum edge
+    /// thickness ([`crate::MIN_EDGE_THICKNESS_RATIO`]), so no element degenerates.
+    ///
+    /// Errors if the counts are out of range or any Jacobian at
+    /// [`JACOBIAN_CHECK_POINTS`] is not positive.
+    pub fn blade_solid_mesh(&self, o: &SolidMeshOptions) -> Result<SolidMesh, GeomError> {
+        o.validate()?;
+        let xs = span_stations(self, o.span);
+        let us = chord_stations(o.chord);
+        let (nj, nk) = (o.chord + 1, o.thickness + 1);
+        let node = |i: usize, j: usize, k: usize| (i * nj + j) * nk + k;
+        let through = |k: usize| k as f64 / o.thickness as f64;
+        // The grid in doubled index coordinates, so that midside nodes sit at the
+        // midpoints of the computational grid and follow its clustering.
+        let grid_point = |g2: [usize; 3]| {
+            let x = grid_fraction(self, g2[0], o.span);
+            let u = 0.5 * (1.0 - (std::f64::consts::PI * g2[1] as f64 / (2 * o.chord) as f64).cos());
+            let xi = g2[2] as f64 / (2 * o.thickness) as f64;
+            let st = self.station(x);
+            let (yf, yb) = st.offsets(u);
+            st.point(u, yf + xi * (yb - yf))
+        };
+        let mut points = Vec::with_capacity(xs.len() * nj * nk);
+        for &x in &xs {
+            let st = self.station(x);
+            for &u in &us {
+                let (yf, yb) = st.offsets(u);
+                for k in 0..nk {
+                    points.push(st.point(u, yf + through(k) * (yb - yf)));
+                }
+            }
+        }
+        let param = |(i, j, k): (usize, usize, usize)| [xs[i], us[j], through(k)];
+        // Orientation of the map (r, u, xi) -> X: mirror images and frames may flip it.
+        let flip = {
+            let (a, b, c, d) = (node(0, 0, 0), node(1, 0, 0), node(0, 1, 0), node(0, 0, 1));
+            let [pa, pb, pc, pd] = [a, b, c, d].map(|n| points[n]);
+            dot(sub(pb, pa), cross(sub(pc, pa), sub(pd, pa))) < 0.0
+        };
+        let mut tets: Vec<Vec<usize>> = Vec::with_capacity(6 * o.span * o.chord * o.thickness);
+        let mut grid_of: Vec<[(usize, usize, usize); 4]> = Vec::with_capacity(tets.capacity());
+        for i in 0..o.span {
+            for j in 0..o.chord {
+                for k in 0..o.thickness {
+                    for (bits, odd) in KUHN {
+                        let mut g = bits.map(|b| corner(i, j, k, b));
+                        if odd != flip {
+                            g.swap(1, 2);
+                        }
+                        tets.push(g.iter().map(|&(a, b, c)| node(a, b, c)).collect());
+                        grid_of.push(g);
+                    }
+                }
+            }
+        }
+        let mut mids: HashMap<(usize, usize), usize> = HashMap::new();
+        if o.order == TetOrder::Quadratic {
+            for (t, g) in tets.iter_mut().zip(&grid_of) {
+                for [a, b] in TET10_EDGES {
+                    let key = (t[a].min(t[b]), t[a].max(t[b]));
+                    let id = *mids.entry(key).or_insert_with(|| {
+                        let (ga, gb) = (g[a], g[b]);
+                        points.push(grid_point([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2]));
+                        points.len() - 1
+                    });
+                    t.push(id);
+                }
+            }
+        }
+        let last = (o.span, o.chord, o.thickness);
+        let mut boundary = Vec::new();
+        for (t, g) in tets.iter().zip(&grid_of) {
+            for f in TET_FACES {
+                let c = f.map(|n| g[n]);
+                let Some(tag) = boundary_tag(c, last) else { continue };
+                let mut nodes: Vec<usize> = f.iter().map(|&n| t[n]).collect();
+                if o.order == TetOrder::Quadratic {
+                    for e in 0..3 {
+                        let (a, b) = (t[f[e]], t[f[(e + 1) % 3]]);
+                        nodes.push(mids[&(a.min(b), a.max(b))]);
+                    }
+                }
+                let ps = c.map(param);
+                let params = [
+                    (ps[0][0] + ps[1][0] + ps[2][0]) / 3.0,
+                    (ps[0][1] + ps[1][1] + ps[2][1]) / 3.0,
+                ];
+                boundary.push(BoundaryFace { nodes, tag, params });
+            }
+        }
+        let mesh = SolidMesh {
+            order: o.order,
+            points,
+            tets,
+            boundary,
+            straightened_edges: 0,
+        };
+        let mut mesh = mesh;
+        if o.order == TetOrder::Quadratic {
+            mesh.straightened_edges = straighten_inverted(&mut mesh);
+        }
+        let jmin = mesh.min_jacobian();
+        if !(jmin > 0.0) {
+            return Err(GeomError::Mesh(format!(
+                "an element is inverted or degenerate (min Jacobian {jmin:e}): refine the \
+                 span/chord counts or raise edge_thickness_ratio"
+            )));
+        }
+        Ok(mesh)
+    }
+}
+
+/// The tag of a tetrahedron face whose three corners share a boundary plane of the grid.
+fn boundary_tag(
+    c: [(usize, usize, usize); 3],
+    (ni, nj, nk): (usize, usize, usize),
+) -> Option<BoundaryTag> {
+    let all = |f: &dyn Fn((usize, usize, usize)) -> bool| c.iter().all(|&g| f(g));
+    if all(&|g| g.0 == 0) {
+        Some(BoundaryTag::Root)
+    } else if all(&|g| g.0 == ni) {
+        Some(BoundaryTag::Tip)
+    } else if all(&|g| g.1 == 0) {
+        Some(BoundaryTag::LeadingEdge)
+    } else if all(&|g| g.1 == nj) {
+        Some(BoundaryTag::TrailingEdge)
+    } else if all(&|g| g.2 == 0) {
+        Some(BoundaryTag::Face)
+    } else if all(&|g| g.2 == nk) {
+        Some(BoundaryTag::Back)
+    } else {
+        None
+    }
+}
