@@ -1,1 +1,32 @@
-fn main() {}
+//! Surface and solid mesh generation of the B4-60 surrogate at three sizes.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use propeller_geom::{Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder};
+use std::hint::black_box;
+
+fn surface(c: &mut Criterion) {
+    let p = Propeller::wageningen_b(4, 0.60, 0.80, 0.22).unwrap();
+    let mut g = c.benchmark_group("propeller_surface_mesh");
+    for n in [8, 24, 64] {
+        let o = SurfaceMeshOptions { span: n, chord: n, edge: 1 };
+        g.bench_function(format!("{n}x{n}"), |b| {
+            b.iter(|| black_box(p.propeller_surface_mesh(black_box(&o)).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+fn solid(c: &mut Criterion) {
+    let p = Propeller::wageningen_b(4, 0.60, 0.80, 0.22).unwrap();
+    let mut g = c.benchmark_group("blade_solid_mesh_tet10");
+    for (s, ch, t) in [(4, 8, 1), (8, 16, 2), (16, 32, 4)] {
+        let o = SolidMeshOptions { span: s, chord: ch, thickness: t, order: TetOrder::Quadratic };
+        g.bench_function(format!("{s}x{ch}x{t}"), |b| {
+            b.iter(|| black_box(p.blade_solid_mesh(black_box(&o)).unwrap()))
+        });
+    }
+    g.finish();
+}
+
+criterion_group!(benches, surface, solid);
+criterion_main!(benches);
