@@ -1,0 +1,2 @@
+//! Assembly and factorisation benchmark (filled in below).
+fn main() {}

@@ -1,0 +1,418 @@
+//! Linear static analysis: assemble and factor the stiffness once, solve any number of
+//! load cases, recover stresses, reactions and strain energy.
+
+use std::time::Instant;
+
+use faer::{Mat, Side};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::assembly::{Assembled, Dirichlet, DofMap, NOT_FREE, Pattern, Tabulated, assemble, element_stiffness, rules};
+use crate::element::{TET_NODE_COORDS, physical_gradients, tet_shape_gradients};
+use crate::error::{FemError, Result};
+use crate::loads::{Load, load_vector};
+use crate::material::{Material, principal_stresses, strain_from_gradient, von_mises};
+use crate::mesh::TetMesh;
+use crate::solver::{Cholesky, Symbolic};
+
+/// Relative residual ‖K u − f‖ / ‖f‖ above which a solve is rejected.
+const RESIDUAL_LIMIT: f64 = 1e-6;
+
+/// Wall times and sizes of the set-up of an analysis.
+#[derive(Clone, Copy, Debug, Default, Serialize, Deserialize)]
+pub struct SetupStats {
+    /// Total degrees of freedom (3 per node).
+    pub dofs: usize,
+    /// Free (solved-for) degrees of freedom.
+    pub free_dofs: usize,
+    /// Stored entries of the lower triangle of K.
+    pub matrix_nnz: usize,
+    /// Stored values of the Cholesky factor.
+    pub factor_nnz: usize,
+    /// Bytes of the factor values.
+    pub factor_bytes: usize,
+    /// Pattern construction [s].
+    pub pattern_s: f64,
+    /// Numeric assembly of K [s].
+    pub assembly_s: f64,
+    /// Symbolic analysis (ordering) [s].
+    pub symbolic_s: f64,
+    /// Numeric factorisation [s].
+    pub factor_s: f64,
+}
+
+/// A mesh, a material and Dirichlet conditions with the stiffness assembled and factored:
+/// each [`StaticAnalysis::solve`] is then a pair of triangular solves plus recovery.
+pub struct StaticAnalysis<'m> {
+    pub(crate) mesh: &'m TetMesh,
+    pub(crate) material: Material,
+    pub(crate) dofs: DofMap,
+    pub(crate) pattern: Pattern,
+    pub(crate) stiffness: Assembled,
+    pub(crate) symbolic: Symbolic,
+    factor: Cholesky,
+    stats: SetupStats,
+}
+
+impl<'m> StaticAnalysis<'m> {
+    /// Assembles and factors K. Errors: constraints that leave a rigid-body mode free in any
+    /// connected part ([`FemError::Unconstrained`]), a non-positive pivot, unknown group names.
+    pub fn new(mesh: &'m TetMesh, material: Material, constraints: &[Dirichlet]) -> Result<Self> {
+        let t0 = Instant::now();
+        let dofs = DofMap::new(mesh, constraints)?;
+        check_rigid_modes(mesh, &dofs)?;
+        let pattern = Pattern::new(mesh, &dofs)?;
+        let t1 = Instant::now();
+        let tab = Tabulated::new(&rules(mesh.order()).0, mesh.order().nodes_per_cell());
+        let stiffness = assemble(mesh, &dofs, &pattern, |x, ke| element_stiffness(x, &tab, &material, ke));
+        let t2 = Instant::now();
+        let symbolic = Symbolic::new(&pattern)?;
+        let t3 = Instant::now();
+        let factor = Cholesky::new(&symbolic, &pattern, &stiffness.values, &dofs)?;
+        let t4 = Instant::now();
+        let stats = SetupStats {
+            dofs: 3 * mesh.num_nodes(),
+            free_dofs: dofs.num_free(),
+            matrix_nnz: pattern.nnz(),
+            factor_nnz: symbolic.factor_len(),
+            factor_bytes: factor.factor_bytes(),
+            pattern_s: (t1 - t0).as_secs_f64(),
+            assembly_s: (t2 - t1).as_secs_f64(),
+            symbolic_s: (t3 - t2).as_secs_f64(),
+            factor_s: (t4 - t3).as_secs_f64(),
+        };
+        Ok(Self { mesh, material, dofs, pattern, stiffness, symbolic, factor, stats })
+    }
+
+    /// Re-assembles and re-factors K for another material on the same mesh and
+    /// constraints, reusing the sparsity pattern and the symbolic analysis.
+    pub fn update_material(&mut self, material: Material) -> Result<()> {
+        let t0 = Instant::now();
+        let tab = Tabulated::new(&rules(self.mesh.order()).0, self.mesh.order().nodes_per_cell());
+        self.stiffness = assemble(self.mesh, &self.dofs, &self.pattern, |x, ke| element_stiffness(x, &tab, &material, ke));
+        let t1 = Instant::now();
+        self.factor = Cholesky::new(&self.symbolic, &self.pattern, &self.stiffness.values, &self.dofs)?;
+        self.material = material;
+        self.stats.assembly_s = (t1 - t0).as_secs_f64();
+        self.stats.factor_s = t1.elapsed().as_secs_f64();
+        self.stats.symbolic_s = 0.0;
+        Ok(())
+    }
+
+    /// Sizes and timings of the set-up.
+    pub fn stats(&self) -> SetupStats {
+        self.stats
+    }
+
+    /// The mesh.
+    pub fn mesh(&self) -> &TetMesh {
+        self.mesh
+    }
+
+    /// Solves the load case `loads` (plus the prescribed displacements).
+    pub fn solve(&self, loads: &[Load]) -> Result<StaticSolution> {
+        let f_ext = load_vector(self.mesh, &self.material, loads)?;
+        let mut rhs: Vec<f64> = self.dofs.free_to_global.iter().map(|&g| f_ext[g]).collect();
+        for (r, p) in rhs.iter_mut().zip(&self.stiffness.prescribed_rhs) {
+            *r += p;
+        }
+        let mut u_free = rhs.clone();
+        self.factor.solve_vec(&mut u_free);
+        self.check_residual(&u_free, &rhs)?;
+        let mut u = self.dofs.prescribed.clone();
+        for (k, &g) in self.dofs.free_to_global.iter().enumerate() {
+            u[g] = u_free[k];
+        }
+        Ok(recover(self.mesh, &self.material, &self.dofs, &u, &f_ext))
+    }
+
+    fn check_residual(&self, u: &[f64], rhs: &[f64]) -> Result<()> {
+        if u.iter().any(|v| !v.is_finite()) {
+            return Err(FemError::SolveFailed("displacement has non-finite values".into()));
+        }
+        let mut ku = vec![0.0; u.len()];
+        self.pattern.sym_mul(&self.stiffness.values, u, &mut ku);
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let r: Vec<f64> = ku.iter().zip(rhs).map(|(a, b)| a - b).collect();
+        let scale = norm(rhs);
+        let rel = if scale > 0.0 { norm(&r) / scale } else { norm(&r) };
+        if rel > RESIDUAL_LIMIT {
+            return Err(FemError::SolveFailed(format!(
+                "relative residual {rel:.3e} exceeds {RESIDUAL_LIMIT:.0e}: the stiffness is near-singular (mechanism)"
+            )));
+        }
+        Ok(())
+    }
+}
+
+/// Results of a static solve. Nodal stresses are recovered by averaging, over the
+/// elements sharing a node, each element's stress evaluated at that node (for TET10 this
+/// is the element's linear stress field at the node, as CalculiX extrapolates it).
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct StaticSolution {
+    /// Displacement per node [m].
+    pub displacement: Vec<[f64; 3]>,
+    /// Recovered (averaged) stress per node [Pa], Voigt order xx, yy, zz, xy, yz, zx.
+    pub nodal_stress: Vec<[f64; 6]>,
+    /// Recovered strain per node (tensor components, same order).
+    pub nodal_strain: Vec<[f64; 6]>,
+    /// Stress at each element centroid [Pa].
+    pub element_stress: Vec<[f64; 6]>,
+    /// Reaction force per node [N] (zero where no Dirichlet condition acts).
+    pub reactions: Vec<[f64; 3]>,
+    /// Sum of the applied forces [N].
+    pub applied_force: [f64; 3],
+    /// Sum of the reactions [N].
+    pub reaction_force: [f64; 3],
+    /// |applied + reactions| / max(|applied|, |reactions|): 0 in exact equilibrium.
+    pub equilibrium_error: f64,
+    /// Strain energy ½ ∫ σ:ε dV [J].
+    pub strain_energy: f64,
+}
+
+impl StaticSolution {
+    /// Von Mises stress per node [Pa].
+    pub fn von_mises(&self) -> Vec<f64> {
+        self.nodal_stress.iter().map(von_mises).collect()
+    }
+
+    /// Principal stresses per node, descending [Pa].
+    pub fn principal_stresses(&self) -> Vec<[f64; 3]> {
+        self.nodal_stress.iter().map(principal_stresses).collect()
+    }
+
+    /// Largest nodal von Mises stress [Pa] and its node.
+    pub fn max_von_mises(&self) -> (f64, usize) {
+        argmax(self.nodal_stress.iter().map(von_mises))
+    }
+
+    /// Largest nodal maximum principal stress [Pa] and its node.
+    pub fn max_principal(&self) -> (f64, usize) {
+        argmax(self.nodal_stress.iter().map(|s| principal_stresses(s)[0]))
+    }
+
+    /// Largest displacement magnitude [m] and its node.
+    pub fn max_displacement(&self) -> (f64, usize) {
+        argmax(self.displacement.iter().map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()))
+    }
+}
+
+fn argmax(values: impl Iterator<Item = f64>) -> (f64, usize) {
+    values.enumerate().fold((f64::NEG_INFINITY, 0), |best, (i, v)| if v > best.0 { (v, i) } else { best })
+}
+
+/// Per-element post-processing output.
+struct ElementResult {
+    node_stress: [[f64; 6]; 10],
+    node_strain: [[f64; 6]; 10],
+    centroid_stress: [f64; 6],
+    internal_force: [f64; 30],
+    energy: f64,
+}
+
+/// Displacement gradient Σ_a u_a ⊗ g_a.
+fn gradient(ue: &[[f64; 3]], g: &[[f64; 3]]) -> [[f64; 3]; 3] {
+    let mut h = [[0.0; 3]; 3];
+    for (ua, ga) in ue.iter().zip(g) {
+        for i in 0..3 {
+            for j in 0..3 {
+                h[i][j] += ua[i] * ga[j];
+            }
+        }
+    }
+    h
+}
+
+fn element_result(mesh: &TetMesh, material: &Material, tab: &Tabulated, u: &[f64], e: usize) -> ElementResult {
+    let npc = tab.npc;
+    let mut x = [[0.0; 3]; 10];
+    let mut ue = [[0.0; 3]; 10];
+    mesh.cell_coords(e, &mut x[..npc]);
+    for (a, &n) in mesh.cell(e).iter().enumerate() {
+        ue[a] = [u[3 * n], u[3 * n + 1], u[3 * n + 2]];
+    }
+    let mut d = [[0.0; 3]; 10];
+    let mut g = [[0.0; 3]; 10];
+    let mut out = ElementResult {
+        node_stress: [[0.0; 6]; 10],
+        node_strain: [[0.0; 6]; 10],
+        centroid_stress: [0.0; 6],
+        internal_force: [0.0; 30],
+        energy: 0.0,
+    };
+    for (q, w) in tab.weights.iter().enumerate() {
+        let det = physical_gradients(&x[..npc], &tab.grad[q][..npc], &mut g[..npc]);
+        let h = gradient(&ue[..npc], &g[..npc]);
+        let s = material.stress_from_gradient(&h);
+        let eps = strain_from_gradient(&h);
+        let wd = w * det;
+        out.energy += 0.5 * wd * (s[0] * eps[0] + s[1] * eps[1] + s[2] * eps[2] + 2.0 * (s[3] * eps[3] + s[4] * eps[4] + s[5] * eps[5]));
+        for a in 0..npc {
+            let ga = g[a];
+            out.internal_force[3 * a] += wd * (s[0] * ga[0] + s[3] * ga[1] + s[5] * ga[2]);
+            out.internal_force[3 * a + 1] += wd * (s[3] * ga[0] + s[1] * ga[1] + s[4] * ga[2]);
+            out.internal_force[3 * a + 2] += wd * (s[5] * ga[0] + s[4] * ga[1] + s[2] * ga[2]);
+        }
+    }
+    let mut eval = |xi: [f64; 3]| {
+        tet_shape_gradients(xi, &mut d[..npc]);
+        physical_gradients(&x[..npc], &d[..npc], &mut g[..npc]);
+        let h = gradient(&ue[..npc], &g[..npc]);
+        (material.stress_from_gradient(&h), strain_from_gradient(&h))
+    };
+    for a in 0..npc {
+        let (s, eps) = eval(TET_NODE_COORDS[a]);
+        out.node_stress[a] = s;
+        out.node_strain[a] = eps;
+    }
+    out.centroid_stress = eval([0.25; 3]).0;
+    out
+}
+
+/// Stress recovery, internal forces, reactions and energy from a full displacement vector.
+pub(crate) fn recover(mesh: &TetMesh, material: &Material, dofs: &DofMap, u: &[f64], f_ext: &[f64]) -> StaticSolution {
+    let npc = mesh.order().nodes_per_cell();
+    let n = mesh.num_nodes();
+    let tab = Tabulated::new(&rules(mesh.order()).0, npc);
+    let results: Vec<ElementResult> =
+        (0..mesh.num_cells()).into_par_iter().map(|e| element_result(mesh, material, &tab, u, e)).collect();
+    let mut stress_sum = vec![[0.0; 6]; n];
+    let mut strain_sum = vec![[0.0; 6]; n];
+    let mut count = vec![0u32; n];
+    let mut f_int = vec![0.0; 3 * n];
+    let mut strain_energy = 0.0;
+    for (e, r) in results.iter().enumerate() {
+        strain_energy += r.energy;
+        for (a, &node) in mesh.cell(e).iter().enumerate() {
+            count[node] += 1;
+            for k in 0..6 {
+                stress_sum[node][k] += r.node_stress[a][k];
+                strain_sum[node][k] += r.node_strain[a][k];
+            }
+            for i in 0..3 {
+                f_int[3 * node + i] += r.internal_force[3 * a + i];
+            }
+        }
+    }
+    for node in 0..n {
+        let c = count[node].max(1) as f64;
+        for k in 0..6 {
+            stress_sum[node][k] /= c;
+            strain_sum[node][k] /= c;
+        }
+    }
+    let mut reactions = vec![[0.0; 3]; n];
+    let (mut applied, mut reaction) = ([0.0; 3], [0.0; 3]);
+    for g in 0..3 * n {
+        applied[g % 3] += f_ext[g];
+        if dofs.constrained[g] {
+            reactions[g / 3][g % 3] = f_int[g] - f_ext[g];
+            reaction[g % 3] += f_int[g] - f_ext[g];
+        }
+    }
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let scale = norm(applied).max(norm(reaction));
+    let imbalance = norm([applied[0] + reaction[0], applied[1] + reaction[1], applied[2] + reaction[2]]);
+    StaticSolution {
+        displacement: u.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
+        nodal_stress: stress_sum,
+        nodal_strain: strain_sum,
+        element_stress: results.iter().map(|r| r.centroid_stress).collect(),
+        reactions,
+        applied_force: applied,
+        reaction_force: reaction,
+        equilibrium_error: if scale > 0.0 { imbalance / scale } else { 0.0 },
+        strain_energy,
+    }
+}
+
+/// Checks that, in every connected part of the mesh, the constrained dofs remove all six
+/// rigid-body modes (rank of the 6×6 Gram matrix of the modes restricted to them).
+pub(crate) fn check_rigid_modes(mesh: &TetMesh, dofs: &DofMap) -> Result<()> {
+    let parts = connected_parts(mesh);
+    let n_parts = parts.iter().filter(|&&p| p != usize::MAX).max().map_or(0, |m| m + 1);
+    let (lo, hi) = mesh.bounding_box();
+    let size = (0..3).map(|i| hi[i] - lo[i]).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let centre = [0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i]));
+    let mut gram = vec![[[0.0; 6]; 6]; n_parts];
+    let mut any_node = vec![usize::MAX; n_parts];
+    for (node, &part) in parts.iter().enumerate() {
+        if part == usize::MAX {
+            continue;
+        }
+        if any_node[part] == usize::MAX {
+            any_node[part] = node;
+        }
+        let p = [0, 1, 2].map(|i| (mesh.points()[node][i] - centre[i]) / size);
+        let rows = [
+            [1.0, 0.0, 0.0, 0.0, p[2], -p[1]],
+            [0.0, 1.0, 0.0, -p[2], 0.0, p[0]],
+            [0.0, 0.0, 1.0, p[1], -p[0], 0.0],
+        ];
+        for (c, r) in rows.iter().enumerate() {
+            if dofs.free_index[3 * node + c] != NOT_FREE || !dofs.constrained[3 * node + c] {
+                continue;
+            }
+            for i in 0..6 {
+                for j in 0..6 {
+                    gram[part][i][j] += r[i] * r[j];
+                }
+            }
+        }
+    }
+    const NAMES: [&str; 6] = ["translation x", "translation y", "translation z", "rotation x", "rotation y", "rotation z"];
+    for (part, g) in gram.iter().enumerate() {
+        let m = Mat::from_fn(6, 6, |i, j| g[i][j]);
+        let eig = m.self_adjoint_eigen(Side::Lower).map_err(|e| FemError::SolveFailed(format!("{e:?}")))?;
+        let s = eig.S();
+        let max = (0..6).map(|i| s[i]).fold(0.0, f64::max);
+        let free: Vec<usize> = (0..6).filter(|&i| s[i] <= 1e-10 * max.max(1.0)).collect();
+        if !free.is_empty() {
+            let u = eig.U();
+            let detail: Vec<&str> = free
+                .iter()
+                .map(|&k| {
+                    let dominant = (0..6).max_by(|&a, &b| u[(a, k)].abs().total_cmp(&u[(b, k)].abs())).unwrap_or(0);
+                    NAMES[dominant]
+                })
+                .collect();
+            return Err(FemError::Unconstrained { free_modes: free.len(), node: any_node[part], detail: detail.join(", ") });
+        }
+    }
+    Ok(())
+}
+
+/// Connected part of every node (usize::MAX for nodes in no element), by union-find over
+/// element connectivity.
+fn connected_parts(mesh: &TetMesh) -> Vec<usize> {
+    let n = mesh.num_nodes();
+    let mut parent: Vec<usize> = (0..n).collect();
+    fn find(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    for e in 0..mesh.num_cells() {
+        let c = mesh.cell(e);
+        let r0 = find(&mut parent, c[0]);
+        for &v in &c[1..] {
+            let r = find(&mut parent, v);
+            if r != r0 {
+                parent[r] = r0;
+            }
+        }
+    }
+    let used = mesh.used_nodes();
+    let mut label = vec![usize::MAX; n];
+    let mut root_label = std::collections::HashMap::new();
+    for i in 0..n {
+        if used[i] {
+            let r = find(&mut parent, i);
+            let next = root_label.len();
+            label[i] = *root_label.entry(r).or_insert(next);
+        }
+    }
+    label
+}
