@@ -1,0 +1,78 @@
+//! Lid-driven cavity to steady state, compared with Ghia et al. (1982).
+//!
+//! `cargo run --release -p cfd-core --example cavity -- --re 100 --n 64 [--json]`
+
+use cfd_core::fv::cavity::{CavitySettings, ghia, run_cavity};
+use cfd_core::{ConvectionScheme, Limiter, TimeScheme};
+use clap::Parser;
+
+/// Command-line arguments.
+#[derive(Parser)]
+struct Args {
+    /// Reynolds number (Ghia data exist for 100 and 1000).
+    #[arg(long, default_value_t = 100.0)]
+    re: f64,
+    /// Cells per side.
+    #[arg(long, default_value_t = 64)]
+    n: usize,
+    /// Convection scheme: central, minmod, vanleer or quick.
+    #[arg(long, default_value = "central")]
+    scheme: String,
+    /// Time scheme: rk2 or rk3.
+    #[arg(long, default_value = "rk3")]
+    time: String,
+    /// Steady-state tolerance on max |dq/dt|.
+    #[arg(long, default_value_t = 1e-5)]
+    steady_tol: f64,
+    /// Courant number.
+    #[arg(long, default_value_t = 1.0)]
+    cfl: f64,
+    /// Print JSON.
+    #[arg(long)]
+    json: bool,
+}
+
+fn main() -> Result<(), Box<dyn std::error::Error>> {
+    let args = Args::parse();
+    let mut s = CavitySettings::new(args.re, args.n);
+    s.convection = match args.scheme.as_str() {
+        "central" => ConvectionScheme::Central,
+        "minmod" => ConvectionScheme::Tvd(Limiter::Minmod),
+        "vanleer" => ConvectionScheme::Tvd(Limiter::VanLeer),
+        "quick" => ConvectionScheme::Tvd(Limiter::Quick),
+        other => return Err(format!("unknown scheme `{other}` (central, minmod, vanleer, quick)").into()),
+    };
+    s.time_scheme = match args.time.as_str() {
+        "rk2" => TimeScheme::Rk2,
+        "rk3" => TimeScheme::Rk3,
+        other => return Err(format!("unknown time scheme `{other}` (rk2, rk3)").into()),
+    };
+    s.steady_tolerance = args.steady_tol;
+    s.cfl = args.cfl;
+    let r = run_cavity(&s)?;
+    let err = ghia(args.re.round() as u32).ok().map(|g| r.max_error(&g));
+    if args.json {
+        let value = serde_json::json!({
+            "re": r.re, "n": r.n, "y": r.y, "u": r.u, "x": r.x, "v": r.v,
+            "steps": r.steps, "wall_time_s": r.wall_time_s, "time": r.time,
+            "steady": r.steady, "poisson_iterations": r.poisson_iterations,
+            "max_error_vs_ghia": err,
+        });
+        println!("{}", serde_json::to_string_pretty(&value)?);
+    } else {
+        println!(
+            "Re {} on {}^2: {} steps to t = {:.2} s ({}), {:.3} s wall, {} Poisson iterations",
+            r.re,
+            r.n,
+            r.steps,
+            r.time,
+            if r.steady { "steady" } else { "NOT steady" },
+            r.wall_time_s,
+            r.poisson_iterations
+        );
+        if let Some(e) = err {
+            println!("max |error| vs Ghia et al. (1982) over the 34 centreline points: {e:.4}");
+        }
+    }
+    Ok(())
+}

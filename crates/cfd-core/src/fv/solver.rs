@@ -1,0 +1,1100 @@
+//! The fractional-step solver of the volume-averaged equations (seed eqs. 1-2).
+//!
+//! Unknowns: the face mass fluxes `q_a = eps_f u_a` (per unit density). One stage of the
+//! Shu-Osher Runge-Kutta scheme is
+//!
+//! ```text
+//! q* = a_s q^n + (1 - a_s) (q_{s-1} + dt R(u_{s-1}))
+//! R  = -div(eps u u) + div(eps nu_eff (grad u + grad u^T)) + F / rho + eps g     (eq. 2)
+//! L phi = -(div q* + d eps/dt)         q_s = q* - eps grad phi                  (eq. 1)
+//! ```
+//!
+//! with `phi = (1 - a_s) dt p / rho`, so `div q_s + d eps/dt = 0` to the Poisson tolerance
+//! after every stage. `eps` at faces is the mean of the two cells; `d eps/dt` is
+//! `(eps^{n+1} - eps^n) / dt` over the step. With `eps = 1` every factor is exactly 1.0 and
+//! the scheme is the ordinary incompressible Navier-Stokes projection method.
+
+use rayon::prelude::*;
+
+use super::bc::{BoundaryCondition, Boundaries, OutletKind};
+use super::config::{ConvectionScheme, FlowConfig, StepReport, Turbulence};
+use super::error::{FlowError, positive};
+use super::grid::Grid;
+use super::layout::{Layout, Range3, cell_range, for_rows, max_rows, sum_rows};
+use super::poisson::{Multigrid, PoissonBoundary, PoissonStats, fill_scalar_ghosts};
+
+/// Ghost layers of the flow fields (the limited schemes reach two cells upwind).
+const GHOSTS: usize = 2;
+
+/// Volume-averaged incompressible flow on a staggered grid.
+pub struct FlowSolver {
+    grid: Grid,
+    bcs: Boundaries,
+    cfg: FlowConfig,
+    l: Layout,
+    /// Axes that carry derivatives (an axis of one periodic cell does not).
+    active: [bool; 3],
+    pkinds: [[PoissonBoundary; 2]; 3],
+    /// Velocity per component on its faces.
+    u: [Vec<f64>; 3],
+    /// Mass flux at the start of the step.
+    qn: [Vec<f64>; 3],
+    /// Mass flux being built by the current stage.
+    qs: [Vec<f64>; 3],
+    /// Mass flux of the previous stage (unused while eps = 1: then it equals `u`).
+    mflux: [Vec<f64>; 3],
+    p: Vec<f64>,
+    eps_old: Vec<f64>,
+    eps_new: Vec<f64>,
+    eps_face_old: [Vec<f64>; 3],
+    eps_face_new: [Vec<f64>; 3],
+    eps_one: bool,
+    eps_dirty: bool,
+    /// eps (nu + nu_t) at cell centres.
+    enu: Vec<f64>,
+    nu_t: Vec<f64>,
+    source: [Vec<f64>; 3],
+    mg: Multigrid,
+    time: f64,
+    steps: u64,
+    /// `prepare_step` already ran for the coming step.
+    prepared: bool,
+}
+
+impl FlowSolver {
+    /// A fluid at rest with `eps_f = 1`, no sources.
+    pub fn new(grid: Grid, bcs: Boundaries, cfg: FlowConfig) -> Result<Self, FlowError> {
+        cfg.validate()?;
+        bcs.validate()?;
+        let n = grid.cells();
+        let l = Layout::new(n, GHOSTS, 1);
+        let active: [bool; 3] =
+            std::array::from_fn(|a| !(n[a] == 1 && matches!(bcs.faces[a][0], BoundaryCondition::Periodic)));
+        let pkinds = bcs.poisson_kinds();
+        let ones = vec![1.0; l.len()];
+        let mut s = Self {
+            mg: Multigrid::new(&grid, pkinds, active),
+            grid,
+            bcs,
+            cfg,
+            active,
+            pkinds,
+            u: std::array::from_fn(|_| l.zeros()),
+            qn: std::array::from_fn(|_| l.zeros()),
+            qs: std::array::from_fn(|_| l.zeros()),
+            mflux: std::array::from_fn(|_| l.zeros()),
+            p: l.zeros(),
+            eps_old: ones.clone(),
+            eps_new: ones.clone(),
+            eps_face_old: std::array::from_fn(|_| ones.clone()),
+            eps_face_new: std::array::from_fn(|_| ones.clone()),
+            eps_one: true,
+            eps_dirty: false,
+            enu: l.zeros(),
+            nu_t: l.zeros(),
+            source: std::array::from_fn(|_| l.zeros()),
+            time: 0.0,
+            steps: 0,
+            prepared: false,
+            l,
+        };
+        s.apply_velocity_bcs(0.0);
+        Ok(s)
+    }
+
+    /// The grid.
+    pub fn grid(&self) -> &Grid {
+        &self.grid
+    }
+
+    /// The settings.
+    pub fn config(&self) -> &FlowConfig {
+        &self.cfg
+    }
+
+    /// The boundary conditions.
+    pub fn boundaries(&self) -> &Boundaries {
+        &self.bcs
+    }
+
+    /// Simulated time, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Steps taken.
+    pub fn steps(&self) -> u64 {
+        self.steps
+    }
+
+    /// Number of pressure multigrid levels.
+    pub fn multigrid_levels(&self) -> usize {
+        self.mg.num_levels()
+    }
+
+    // ----- state access -------------------------------------------------------------
+
+    /// Sets the velocity from `f(x)` sampled at the face centres of each component, then
+    /// imposes the boundary conditions. The field is not projected: call
+    /// [`FlowSolver::project`] if `f` is not discretely divergence-free.
+    pub fn set_velocity_with<F>(&mut self, f: F) -> Result<(), FlowError>
+    where
+        F: Fn([f64; 3]) -> [f64; 3] + Sync,
+    {
+        let (l, grid) = (self.l, self.grid);
+        for a in 0..3 {
+            let range = face_range(&l, a);
+            for_rows(&l, &mut self.u[a], &range, |start, row| {
+                let (j, k) = l.row_jk(start / l.dims[0]);
+                for i in 0..range[0].1 {
+                    let x = grid.face_centre(a, [i as usize, j as usize, k as usize]);
+                    row[i as usize + l.g] = f(x)[a];
+                }
+            });
+            if let Some(bad) = self.u[a].iter().find(|v| !v.is_finite()) {
+                return Err(FlowError::InvalidParameter {
+                    name: "initial velocity",
+                    value: *bad,
+                    requirement: "must be finite",
+                });
+            }
+        }
+        self.apply_velocity_bcs(self.time);
+        Ok(())
+    }
+
+    /// Velocity component `axis` on face `f` (the low face of cell `f`, `f[axis] <= n`), m/s.
+    pub fn face_velocity(&self, axis: usize, f: [usize; 3]) -> f64 {
+        self.u[axis][self.l.cell(f)]
+    }
+
+    /// Fluid fraction at face `f` normal to `axis` (mean of the two adjacent cells).
+    pub fn face_fluid_fraction(&self, axis: usize, f: [usize; 3]) -> f64 {
+        self.eps_face_new[axis][self.l.cell(f)]
+    }
+
+    /// Pressure in cell `c`, Pa (zero-mean when no face fixes its level).
+    pub fn pressure(&self, c: [usize; 3]) -> f64 {
+        self.p[self.l.cell(c)]
+    }
+
+    /// Velocity at the centre of cell `c` (mean of the two faces per component), m/s.
+    pub fn cell_velocity(&self, c: [usize; 3]) -> [f64; 3] {
+        let p = self.l.cell(c);
+        std::array::from_fn(|a| 0.5 * (self.u[a][p] + self.u[a][p + self.l.s[a]]))
+    }
+
+    /// Fluid fraction of cell `c` (the value the next step ends at).
+    pub fn fluid_fraction(&self, c: [usize; 3]) -> f64 {
+        self.eps_new[self.l.cell(c)]
+    }
+
+    /// Sub-grid viscosity in cell `c` (zero when laminar), m^2/s.
+    pub fn eddy_viscosity(&self, c: [usize; 3]) -> f64 {
+        self.nu_t[self.l.cell(c)]
+    }
+
+    /// Net volume outflow of `eps u` from cell `c` per unit volume, 1/s.
+    pub fn mass_flux_divergence(&self, c: [usize; 3]) -> f64 {
+        let p = self.l.cell(c);
+        let h = self.grid.spacing();
+        (0..3)
+            .filter(|&a| self.active[a])
+            .map(|a| {
+                let (ef, u, s) = (&self.eps_face_new[a], &self.u[a], self.l.s[a]);
+                (ef[p + s] * u[p + s] - ef[p] * u[p]) / h[a]
+            })
+            .sum()
+    }
+
+    /// Velocity at any point of the box by trilinear interpolation of each staggered
+    /// component (ghost values carry the boundary conditions), m/s.
+    pub fn velocity_at(&self, x: [f64; 3]) -> Result<[f64; 3], FlowError> {
+        self.check_inside(x)?;
+        Ok(std::array::from_fn(|a| {
+            let off = std::array::from_fn(|b| if a == b { 0.0 } else { 0.5 });
+            self.interpolate(x, off, |p| self.u[a][p])
+        }))
+    }
+
+    /// Pressure at any point (trilinear between cell centres), Pa.
+    pub fn pressure_at(&self, x: [f64; 3]) -> Result<f64, FlowError> {
+        self.check_inside(x)?;
+        Ok(self.interpolate(x, [0.5; 3], |p| self.p[p]))
+    }
+
+    /// Pressure gradient at any point: face-normal differences interpolated like the
+    /// velocity, Pa/m. Zero along an inactive (single periodic cell) axis.
+    pub fn pressure_gradient_at(&self, x: [f64; 3]) -> Result<[f64; 3], FlowError> {
+        self.check_inside(x)?;
+        let h = self.grid.spacing();
+        Ok(std::array::from_fn(|a| {
+            if !self.active[a] {
+                return 0.0;
+            }
+            let off = std::array::from_fn(|b| if a == b { 0.0 } else { 0.5 });
+            let s = self.l.s[a];
+            self.interpolate(x, off, |p| (self.p[p] - self.p[p - s]) / h[a])
+        }))
+    }
+
+    /// Kinetic energy `1/2 rho sum eps u^2 V` over the faces (boundary faces count half), J.
+    pub fn kinetic_energy(&self) -> f64 {
+        let l = self.l;
+        let mut partials = vec![0.0; l.rows()];
+        let mut total = 0.0;
+        for a in 0..3 {
+            let periodic = self.pkinds[a][0] == PoissonBoundary::Periodic;
+            let range: Range3 =
+                std::array::from_fn(|b| (0, l.n[b] as isize + (a == b && !periodic) as isize));
+            let (u, ef) = (&self.u[a], &self.eps_face_new[a]);
+            total += sum_rows(&l, &range, &mut partials, |start| {
+                (0..range[0].1)
+                    .map(|i| {
+                        let p = start + l.g + i as usize;
+                        let boundary = a == 0 && !periodic && (i == 0 || i == range[0].1 - 1);
+                        let (j, k) = l.row_jk(start / l.dims[0]);
+                        let side = match a {
+                            1 => !periodic && (j == 0 || j == l.n[1] as isize),
+                            2 => !periodic && (k == 0 || k == l.n[2] as isize),
+                            _ => boundary,
+                        };
+                        let w = if side { 0.5 } else { 1.0 };
+                        w * ef[p] * u[p] * u[p]
+                    })
+                    .sum()
+            });
+        }
+        0.5 * self.cfg.density * total * self.grid.cell_volume()
+    }
+
+    // ----- coupling inputs ----------------------------------------------------------
+
+    /// Sets the fluid fraction per cell (linear cell index) that the next step ends at.
+    pub fn set_fluid_fraction(&mut self, eps: &[f64]) -> Result<(), FlowError> {
+        let n = self.grid.num_cells();
+        if eps.len() != n {
+            return Err(FlowError::LengthMismatch {
+                name: "fluid fraction",
+                expected: n,
+                got: eps.len(),
+            });
+        }
+        let min = self.cfg.min_fluid_fraction;
+        for (idx, &e) in eps.iter().enumerate() {
+            if !(e >= min && e <= 1.0) {
+                return Err(FlowError::FluidFraction {
+                    cell: self.grid.cell_of_index(idx),
+                    value: e,
+                    min,
+                });
+            }
+        }
+        let l = self.l;
+        let grid = self.grid;
+        for_rows(&l, &mut self.eps_new, &cell_range(&l), |start, row| {
+            let (j, k) = l.row_jk(start / l.dims[0]);
+            let base = grid.cell_index([0, j as usize, k as usize]);
+            row[l.g..l.g + l.n[0]].copy_from_slice(&eps[base..base + l.n[0]]);
+        });
+        self.eps_dirty = true;
+        Ok(())
+    }
+
+    /// Sets the fluid fraction from `f(cell centre)`.
+    pub fn set_fluid_fraction_with<F: Fn([f64; 3]) -> f64>(&mut self, f: F) -> Result<(), FlowError> {
+        let eps: Vec<f64> = (0..self.grid.num_cells())
+            .map(|idx| f(self.grid.cell_centre(self.grid.cell_of_index(idx))))
+            .collect();
+        self.set_fluid_fraction(&eps)
+    }
+
+    /// Zeroes the momentum-source field (call once per step before the models add to it).
+    pub fn clear_sources(&mut self) {
+        for f in &mut self.source {
+            f.par_iter_mut().for_each(|v| *v = 0.0);
+        }
+    }
+
+    /// Adds a force per unit volume `f` (N/m^3, acting on the fluid) to cell `c`. The seed's
+    /// particle term `-F` of eq. 2 enters as `f = -F`.
+    pub fn add_source(&mut self, c: [usize; 3], f: [f64; 3]) -> Result<(), FlowError> {
+        let n = self.grid.cells();
+        if (0..3).any(|a| c[a] >= n[a]) {
+            return Err(FlowError::InvalidGrid(format!("cell {c:?} outside {n:?}")));
+        }
+        if f.iter().any(|v| !v.is_finite()) {
+            return Err(FlowError::NonFiniteSource { cell: c });
+        }
+        let p = self.l.cell(c);
+        for a in 0..3 {
+            self.source[a][p] += f[a];
+        }
+        Ok(())
+    }
+
+    /// Spreads a point force `force` (N, on the fluid) at `x` over the 8 nearest cell
+    /// centres with trilinear weights, conserving the total force.
+    pub fn add_point_force(&mut self, x: [f64; 3], force: [f64; 3]) -> Result<(), FlowError> {
+        self.check_inside(x)?;
+        if force.iter().any(|v| !v.is_finite()) {
+            return Err(FlowError::NonFiniteSource {
+                cell: self.grid.locate(x).unwrap_or([0; 3]),
+            });
+        }
+        let (o, h, n) = (self.grid.origin(), self.grid.spacing(), self.grid.cells());
+        let inv_v = 1.0 / self.grid.cell_volume();
+        let mut base = [0usize; 3];
+        let mut w = [[1.0, 0.0]; 3];
+        for a in 0..3 {
+            let s = ((x[a] - o[a]) / h[a] - 0.5).clamp(0.0, (n[a] - 1) as f64);
+            let i0 = (s.floor() as usize).min(n[a].saturating_sub(2));
+            let t = (s - i0 as f64).clamp(0.0, 1.0);
+            base[a] = i0;
+            w[a] = if n[a] == 1 { [1.0, 0.0] } else { [1.0 - t, t] };
+        }
+        for (dk, wk) in w[2].iter().enumerate() {
+            for (dj, wj) in w[1].iter().enumerate() {
+                for (di, wi) in w[0].iter().enumerate() {
+                    let weight = wi * wj * wk;
+                    if weight == 0.0 {
+                        continue;
+                    }
+                    let p = self.l.cell([base[0] + di, base[1] + dj, base[2] + dk]);
+                    for a in 0..3 {
+                        self.source[a][p] += weight * force[a] * inv_v;
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Momentum source in cell `c`, N/m^3.
+    pub fn source(&self, c: [usize; 3]) -> [f64; 3] {
+        let p = self.l.cell(c);
+        std::array::from_fn(|a| self.source[a][p])
+    }
+
+    // ----- time stepping ------------------------------------------------------------
+
+    /// The step the adaptive control would take now, s.
+    pub fn stable_dt(&mut self) -> f64 {
+        self.prepare_step();
+        let (conv, visc) = self.stability_rates();
+        let ts = self.cfg.time_step;
+        let mut dt = ts.dt_max;
+        if conv > 0.0 {
+            dt = dt.min(ts.cfl / conv);
+        }
+        if visc > 0.0 {
+            dt = dt.min(ts.viscous_number / visc);
+        }
+        dt
+    }
+
+    /// One step with the adaptive dt (CFL and viscous limits, capped by `dt_max`).
+    pub fn step_adaptive(&mut self) -> Result<StepReport, FlowError> {
+        let dt = self.stable_dt();
+        self.prepared = true;
+        if !dt.is_finite() {
+            return Err(FlowError::InvalidParameter {
+                name: "time_step.dt_max",
+                value: dt,
+                requirement: "must be finite when the flow is at rest and inviscid",
+            });
+        }
+        self.step(dt)
+    }
+
+    /// One step of size `dt`. A dt beyond the scheme's Courant or viscous limit is refused
+    /// before anything changes; a non-finite result is reported as divergence.
+    pub fn step(&mut self, dt: f64) -> Result<StepReport, FlowError> {
+        positive("dt", dt)?;
+        if !std::mem::take(&mut self.prepared) {
+            self.prepare_step();
+        }
+        let (conv, visc) = self.stability_rates();
+        let scheme = self.cfg.time_scheme;
+        let (courant, viscous_number) = (dt * conv, dt * visc);
+        if courant > scheme.courant_limit() {
+            return Err(FlowError::UnstableTimeStep {
+                dt,
+                number: "Courant number",
+                value: courant,
+                limit: scheme.courant_limit(),
+            });
+        }
+        if viscous_number > scheme.viscous_limit() {
+            return Err(FlowError::UnstableTimeStep {
+                dt,
+                number: "viscous number",
+                value: viscous_number,
+                limit: scheme.viscous_limit(),
+            });
+        }
+        self.store_start_flux();
+        let mut iterations = 0;
+        let mut max_divergence = 0.0;
+        let (weights, times) = (scheme.weights(), scheme.stage_times());
+        for s in 0..weights.len() {
+            let theta_prev = if s == 0 { 0.0 } else { times[s - 1] };
+            self.stage_predict(dt, weights[s], theta_prev, times[s]);
+            let stats = self.stage_project(dt, weights[s], times[s])?;
+            iterations += stats.iterations;
+            max_divergence = stats.residual;
+        }
+        self.time += dt;
+        self.steps += 1;
+        let max_change_rate = self.max_change_rate(dt);
+        if !max_change_rate.is_finite() {
+            return Err(FlowError::Diverged {
+                time: self.time,
+                reason: "velocity became non-finite".into(),
+            });
+        }
+        self.finish_eps_step();
+        Ok(StepReport {
+            time: self.time,
+            dt,
+            courant,
+            viscous_number,
+            poisson_iterations: iterations,
+            max_divergence,
+            max_change_rate,
+        })
+    }
+
+    /// Projects the current velocity onto `div(eps u) = 0` (e.g. an initial field).
+    pub fn project(&mut self) -> Result<PoissonStats, FlowError> {
+        self.prepare_step();
+        let l = self.l;
+        for a in 0..3 {
+            let (u, ef) = (&self.u[a], &self.eps_face_new[a]);
+            self.qs[a].par_iter_mut().enumerate().for_each(|(p, q)| *q = ef[p] * u[p]);
+            let _ = l;
+        }
+        self.sync_periodic_faces();
+        self.build_rhs(None);
+        self.mg.phi.par_iter_mut().for_each(|v| *v = 0.0);
+        let cfg = self.cfg.poisson;
+        let stats = self.mg.solve(&cfg)?;
+        self.correct_and_update(1.0);
+        self.apply_velocity_bcs(self.time);
+        Ok(stats)
+    }
+
+    // ----- internals ----------------------------------------------------------------
+
+    /// Face eps, Poisson coefficients, eddy viscosity and `eps nu_eff` for this step.
+    fn prepare_step(&mut self) {
+        let l = self.l;
+        if self.eps_dirty {
+            let mut eps = std::mem::take(&mut self.eps_new);
+            fill_scalar_ghosts(&l, &self.neumann_or_periodic(), &[true; 3], &mut eps);
+            for a in 0..3 {
+                let s = l.s[a];
+                self.eps_face_new[a]
+                    .par_iter_mut()
+                    .enumerate()
+                    .skip(s)
+                    .for_each(|(p, e)| *e = 0.5 * (eps[p] + eps[p - s]));
+            }
+            self.eps_new = eps;
+            let ef = &self.eps_face_new;
+            self.mg.set_coefficients(|a, f| ef[a][l.cell(f)]);
+            let old_one = self.eps_face_old.iter().all(|f| f.iter().all(|&v| v == 1.0));
+            let new_one = self.eps_new.iter().all(|&v| v == 1.0);
+            self.eps_one = old_one && new_one;
+        }
+        self.update_viscosity();
+        for a in 0..3 {
+            let mut f = std::mem::take(&mut self.source[a]);
+            fill_scalar_ghosts(&l, &self.neumann_or_periodic(), &[true; 3], &mut f);
+            self.source[a] = f;
+        }
+    }
+
+    fn neumann_or_periodic(&self) -> [[PoissonBoundary; 2]; 3] {
+        self.pkinds.map(|k| {
+            k.map(|f| if f == PoissonBoundary::Periodic { f } else { PoissonBoundary::Neumann })
+        })
+    }
+
+    fn finish_eps_step(&mut self) {
+        if self.eps_dirty {
+            self.eps_old.copy_from_slice(&self.eps_new);
+            for a in 0..3 {
+                self.eps_face_old[a].copy_from_slice(&self.eps_face_new[a]);
+            }
+            self.eps_dirty = false;
+        }
+    }
+
+    /// `nu_t` (Smagorinsky) and `eps (nu + nu_t)` at cell centres with ghosts.
+    fn update_viscosity(&mut self) {
+        let l = self.l;
+        let nu = self.cfg.viscosity;
+        if let Turbulence::Smagorinsky { cs } = self.cfg.turbulence {
+            let h = self.grid.spacing();
+            let delta = h.iter().product::<f64>().cbrt();
+            let (u, active) = (&self.u, self.active);
+            let c2 = (cs * delta).powi(2);
+            for_rows(&l, &mut self.nu_t, &cell_range(&l), |start, row| {
+                for i in 0..l.n[0] {
+                    let p = start + l.g + i;
+                    row[l.g + i] = c2 * strain_rate_norm(&l, u, &h, &active, p);
+                }
+            });
+        }
+        let (eps, nu_t) = (&self.eps_new, &self.nu_t);
+        for_rows(&l, &mut self.enu, &cell_range(&l), |start, row| {
+            for i in l.g..l.g + l.n[0] {
+                row[i] = eps[start + i] * (nu + nu_t[start + i]);
+            }
+        });
+        let mut enu = std::mem::take(&mut self.enu);
+        fill_scalar_ghosts(&l, &self.neumann_or_periodic(), &[true; 3], &mut enu);
+        self.enu = enu;
+    }
+
+    /// Max over cells of `sum_a |u_a| / h_a` and `nu_eff sum_a 1 / h_a^2`.
+    fn stability_rates(&self) -> (f64, f64) {
+        let l = self.l;
+        let h = self.grid.spacing();
+        let inv_h: [f64; 3] = std::array::from_fn(|a| if self.active[a] { 1.0 / h[a] } else { 0.0 });
+        let u = &self.u;
+        let conv = max_rows(&l, &cell_range(&l), |start| {
+            let mut m: f64 = 0.0;
+            for i in 0..l.n[0] {
+                let p = start + l.g + i;
+                let r: f64 = (0..3)
+                    .map(|a| 0.5 * (u[a][p] + u[a][p + l.s[a]]).abs() * inv_h[a])
+                    .sum();
+                m = m.max(r);
+            }
+            m
+        });
+        let (enu, eps) = (&self.enu, &self.eps_new);
+        let nu_max = max_rows(&l, &cell_range(&l), |start| {
+            (0..l.n[0]).fold(0.0, |m: f64, i| {
+                let p = start + l.g + i;
+                m.max(enu[p] / eps[p])
+            })
+        });
+        let sum_inv_h2: f64 = inv_h.iter().map(|v| v * v).sum();
+        (conv, nu_max * sum_inv_h2)
+    }
+
+    fn store_start_flux(&mut self) {
+        for a in 0..3 {
+            let (u, ef) = (&self.u[a], &self.eps_face_old[a]);
+            if self.eps_one {
+                self.qn[a].copy_from_slice(u);
+            } else {
+                self.qn[a].par_iter_mut().enumerate().for_each(|(p, q)| *q = ef[p] * u[p]);
+            }
+        }
+    }
+
+    /// `qs = a q^n + (1 - a)(q_prev + dt R(u))` on the updated faces, then the boundary
+    /// faces.
+    fn stage_predict(&mut self, dt: f64, a_s: f64, theta_prev: f64, theta: f64) {
+        let l = self.l;
+        if !self.eps_one {
+            for a in 0..3 {
+                let (u, eo, en) = (&self.u[a], &self.eps_face_old[a], &self.eps_face_new[a]);
+                self.mflux[a].par_iter_mut().enumerate().for_each(|(p, q)| {
+                    *q = (eo[p] + theta_prev * (en[p] - eo[p])) * u[p];
+                });
+            }
+        }
+        let h = self.grid.spacing();
+        let ctx = RhsContext {
+            l,
+            u: &self.u,
+            mflux: if self.eps_one { &self.u } else { &self.mflux },
+            enu: &self.enu,
+            inv_h: std::array::from_fn(|a| 1.0 / h[a]),
+            active: self.active,
+            scheme: self.cfg.convection,
+        };
+        let inv_rho = 1.0 / self.cfg.density;
+        let g = self.cfg.gravity;
+        for a in 0..3 {
+            let range = updated_range(&l, &self.pkinds, a);
+            let (qn, mf, src) = (&self.qn[a], &ctx.mflux[a], &self.source[a]);
+            let (eo, en) = (&self.eps_face_old[a], &self.eps_face_new[a]);
+            let sa = l.s[a];
+            let ctx = &ctx;
+            for_rows(&l, &mut self.qs[a], &range, |start, row| {
+                for i in range[0].0..range[0].1 {
+                    let p = start + l.g + i as usize;
+                    let eps_f = eo[p] + theta_prev * (en[p] - eo[p]);
+                    let body = 0.5 * (src[p] + src[p - sa]) * inv_rho + eps_f * g[a];
+                    let r = ctx.transport(a, p) + body;
+                    row[l.g + i as usize] = a_s * qn[p] + (1.0 - a_s) * (mf[p] + dt * r);
+                }
+            });
+        }
+        self.predict_boundary_faces(dt, a_s, theta);
+        self.sync_periodic_faces();
+    }
+
+    /// Boundary faces of `qs`: prescribed normal velocity, or the outlet treatment.
+    fn predict_boundary_faces(&mut self, dt: f64, a_s: f64, theta: f64) {
+        let (l, grid) = (self.l, self.grid);
+        let t = self.time + theta * dt;
+        let h = grid.spacing();
+        for a in 0..3 {
+            for side in 0..2 {
+                let bc = &self.bcs.faces[a][side];
+                if matches!(bc, BoundaryCondition::Periodic) {
+                    continue;
+                }
+                let fa = if side == 0 { 0 } else { l.n[a] as isize };
+                let inner = if side == 0 { 1 } else { -1 };
+                let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+                let (eo, en) = (&self.eps_face_old[a], &self.eps_face_new[a]);
+                let (qn, u) = (&self.qn[a], &self.u[a]);
+                let mf = if self.eps_one { &self.u[a] } else { &self.mflux[a] };
+                let q = &mut self.qs[a];
+                for kc in 0..l.n[c] {
+                    for jb in 0..l.n[b] {
+                        let mut f = [0isize; 3];
+                        f[a] = fa;
+                        f[b] = jb as isize;
+                        f[c] = kc as isize;
+                        let p = l.at(f[0], f[1], f[2]);
+                        let pi = (p as isize + inner * l.s[a] as isize) as usize;
+                        let eps_f = eo[p] + theta * (en[p] - eo[p]);
+                        q[p] = match bc {
+                            BoundaryCondition::Outlet(OutletKind::ZeroGradient) => q[pi],
+                            BoundaryCondition::Outlet(OutletKind::Convective { speed }) => {
+                                let r = -speed * (u[p] - u[pi]) / h[a];
+                                a_s * qn[p] + (1.0 - a_s) * (mf[p] + dt * r)
+                            }
+                            _ => {
+                                let x = grid.face_centre(a, f.map(|v| v as usize));
+                                eps_f * bc.wall_velocity(x, t).map_or(0.0, |w| w[a])
+                            }
+                        };
+                    }
+                }
+            }
+        }
+    }
+
+    /// Copies face 0 to face n along periodic axes.
+    fn sync_periodic_faces(&mut self) {
+        let l = self.l;
+        for a in 0..3 {
+            if self.pkinds[a][0] != PoissonBoundary::Periodic {
+                continue;
+            }
+            let q = &mut self.qs[a];
+            let shift = l.n[a] * l.s[a];
+            let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+            for kc in 0..l.n[c] as isize {
+                for jb in 0..l.n[b] as isize {
+                    let mut f = [0isize; 3];
+                    f[b] = jb;
+                    f[c] = kc;
+                    let p = l.at(f[0], f[1], f[2]);
+                    q[p + shift] = q[p];
+                }
+            }
+        }
+    }
+
+    /// Poisson right-hand side `-(div qs + V d eps/dt)` per cell (integrated).
+    fn build_rhs(&mut self, dt: Option<f64>) {
+        let (l, lm) = (self.l, self.mg.layout());
+        let h = self.grid.spacing();
+        let v = self.grid.cell_volume();
+        let area: [f64; 3] = std::array::from_fn(|a| if self.active[a] { v / h[a] } else { 0.0 });
+        let (q, eo, en) = (&self.qs, &self.eps_old, &self.eps_new);
+        let rate = match dt {
+            Some(dt) if !self.eps_one => v / dt,
+            _ => 0.0,
+        };
+        for_rows(&lm, &mut self.mg.rhs, &cell_range(&lm), |start, row| {
+            let (j, k) = lm.row_jk(start / lm.dims[0]);
+            let base = l.at(0, j, k);
+            for i in 0..l.n[0] {
+                let p = base + i;
+                let mut div = 0.0;
+                for a in 0..3 {
+                    div += area[a] * (q[a][p + l.s[a]] - q[a][p]);
+                }
+                row[i + lm.g] = -(div + rate * (en[p] - eo[p]));
+            }
+        });
+    }
+
+    /// Projection of one stage; leaves `u`, `p` and the ghosts updated.
+    fn stage_project(&mut self, dt: f64, a_s: f64, theta: f64) -> Result<PoissonStats, FlowError> {
+        let (l, lm) = (self.l, self.mg.layout());
+        self.build_rhs(Some(dt));
+        let scale = (1.0 - a_s) * dt / self.cfg.density;
+        let p = &self.p;
+        for_rows(&lm, &mut self.mg.phi, &cell_range(&lm), |start, row| {
+            let (j, k) = lm.row_jk(start / lm.dims[0]);
+            let base = l.at(0, j, k);
+            for i in 0..l.n[0] {
+                row[i + lm.g] = scale * p[base + i];
+            }
+        });
+        let cfg = self.cfg.poisson;
+        let stats = self.mg.solve(&cfg)?;
+        self.correct_and_update(theta);
+        let phi = &self.mg.phi;
+        let inv = 1.0 / scale;
+        for_rows(&l, &mut self.p, &cell_range(&l), |start, row| {
+            let (j, k) = l.row_jk(start / l.dims[0]);
+            let base = lm.at(0, j, k);
+            for i in 0..l.n[0] {
+                row[l.g + i] = inv * phi[base + i];
+            }
+        });
+        let mut pr = std::mem::take(&mut self.p);
+        fill_scalar_ghosts(&l, &self.pkinds, &[true; 3], &mut pr);
+        self.p = pr;
+        self.apply_velocity_bcs(self.time + theta * dt);
+        Ok(stats)
+    }
+
+    /// `qs -= eps grad phi` on the projected faces, then `u = qs / eps(theta)`.
+    fn correct_and_update(&mut self, theta: f64) {
+        let (l, lm) = (self.l, self.mg.layout());
+        let h = self.grid.spacing();
+        let mut phi = std::mem::take(&mut self.mg.phi);
+        fill_scalar_ghosts(&lm, &self.pkinds, &self.active, &mut phi);
+        for a in 0..3 {
+            if !self.active[a] {
+                let (q, eo, en) = (&self.qs[a], &self.eps_face_old[a], &self.eps_face_new[a]);
+                self.u[a].par_iter_mut().enumerate().for_each(|(p, u)| {
+                    *u = q[p] / (eo[p] + theta * (en[p] - eo[p]));
+                });
+                continue;
+            }
+            let rows = self.projected_range(a);
+            let (en, eo, q) = (&self.eps_face_new[a], &self.eps_face_old[a], &mut self.qs[a]);
+            let (sm, ih) = (lm.s[a], 1.0 / h[a]);
+            let phi = &phi;
+            for_rows(&l, q, &rows, |start, row| {
+                let (j, k) = l.row_jk(start / l.dims[0]);
+                let base = lm.at(0, j, k);
+                for i in rows[0].0..rows[0].1 {
+                    let pm = (base as isize + i) as usize;
+                    row[l.g + i as usize] -= en[start + l.g + i as usize] * (phi[pm] - phi[pm - sm]) * ih;
+                }
+            });
+            let q = &self.qs[a];
+            self.u[a].par_iter_mut().enumerate().for_each(|(p, u)| {
+                *u = q[p] / (eo[p] + theta * (en[p] - eo[p]));
+            });
+        }
+        self.mg.phi = phi;
+    }
+
+    /// Faces of component `a` that the projection corrects: the updated ones and outlets.
+    fn projected_range(&self, a: usize) -> Range3 {
+        let mut range = updated_range(&self.l, &self.pkinds, a);
+        if matches!(self.bcs.faces[a][0], BoundaryCondition::Outlet(_)) {
+            range[a].0 = 0;
+        }
+        if matches!(self.bcs.faces[a][1], BoundaryCondition::Outlet(_)) {
+            range[a].1 = self.l.n[a] as isize + 1;
+        }
+        range
+    }
+
+    /// Boundary normal velocities and all ghost layers of `u` at time `t`.
+    fn apply_velocity_bcs(&mut self, t: f64) {
+        let (l, grid) = (self.l, self.grid);
+        for a in 0..3 {
+            for side in 0..2 {
+                let bc = &self.bcs.faces[a][side];
+                if matches!(bc, BoundaryCondition::Periodic | BoundaryCondition::Outlet(_)) {
+                    continue;
+                }
+                let fa = if side == 0 { 0 } else { l.n[a] as isize };
+                let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+                for kc in 0..l.n[c] {
+                    for jb in 0..l.n[b] {
+                        let mut f = [0usize; 3];
+                        f[a] = fa as usize;
+                        f[b] = jb;
+                        f[c] = kc;
+                        let x = grid.face_centre(a, f);
+                        self.u[a][l.cell(f)] = bc.wall_velocity(x, t).map_or(0.0, |w| w[a]);
+                    }
+                }
+            }
+        }
+        for a in 0..3 {
+            fill_velocity_ghosts(&grid, &l, &self.bcs, a, &mut self.u[a], t);
+        }
+    }
+
+    fn max_change_rate(&self, dt: f64) -> f64 {
+        let l = self.l;
+        let mut m: f64 = 0.0;
+        for a in 0..3 {
+            let (q, qn) = (&self.qs[a], &self.qn[a]);
+            let range = face_range(&l, a);
+            let r = max_rows(&l, &range, |start| {
+                (0..range[0].1 as usize).fold(0.0, |m: f64, i| {
+                    let p = start + l.g + i;
+                    let d = (q[p] - qn[p]).abs();
+                    if d.is_nan() { f64::INFINITY } else { m.max(d) }
+                })
+            });
+            m = m.max(r);
+        }
+        m / dt
+    }
+
+    fn check_inside(&self, x: [f64; 3]) -> Result<(), FlowError> {
+        let (o, len) = (self.grid.origin(), self.grid.lengths());
+        if (0..3).all(|a| x[a] >= o[a] && x[a] <= o[a] + len[a]) {
+            Ok(())
+        } else {
+            Err(FlowError::OutsideDomain { point: x })
+        }
+    }
+
+    /// Trilinear interpolation of samples at `origin + (i + off) h`.
+    fn interpolate(&self, x: [f64; 3], off: [f64; 3], value: impl Fn(usize) -> f64) -> f64 {
+        let (o, h, l) = (self.grid.origin(), self.grid.spacing(), self.l);
+        let mut i0 = [0isize; 3];
+        let mut w = [0.0; 3];
+        for a in 0..3 {
+            if !self.active[a] {
+                continue;
+            }
+            let s = (x[a] - o[a]) / h[a] - off[a];
+            let f = s.floor().clamp(-1.0, l.n[a] as f64);
+            i0[a] = f as isize;
+            w[a] = (s - f).clamp(0.0, 1.0);
+        }
+        let mut sum = 0.0;
+        for dk in 0..2 {
+            for dj in 0..2 {
+                for di in 0..2 {
+                    let d = [di, dj, dk];
+                    let weight: f64 = (0..3).map(|a| if d[a] == 1 { w[a] } else { 1.0 - w[a] }).product();
+                    if weight == 0.0 {
+                        continue;
+                    }
+                    let p = l.at(i0[0] + di, i0[1] + dj, i0[2] + dk);
+                    sum += weight * value(p);
+                }
+            }
+        }
+        sum
+    }
+}
+
+/// Immutable inputs of the momentum right-hand side.
+struct RhsContext<'a> {
+    l: Layout,
+    u: &'a [Vec<f64>; 3],
+    mflux: &'a [Vec<f64>; 3],
+    enu: &'a [f64],
+    inv_h: [f64; 3],
+    active: [bool; 3],
+    scheme: ConvectionScheme,
+}
+
+impl RhsContext<'_> {
+    /// `-div(eps u u_a) + div(eps nu_eff (grad u + grad u^T))_a` at face `p` of component `a`.
+    #[inline(always)]
+    fn transport(&self, a: usize, p: usize) -> f64 {
+        let mut acc = 0.0;
+        for b in 0..3 {
+            if !self.active[b] {
+                continue;
+            }
+            let sb = self.l.s[b];
+            let conv = self.convective_flux(a, b, p) - self.convective_flux(a, b, p - sb);
+            let visc = self.viscous_flux(a, b, p) - self.viscous_flux(a, b, p - sb);
+            acc += (visc - conv) * self.inv_h[b];
+        }
+        acc
+    }
+
+    /// Flux of `u_a` through the control-volume face on the high `b` side of face `p`.
+    #[inline(always)]
+    fn convective_flux(&self, a: usize, b: usize, p: usize) -> f64 {
+        let (sa, sb) = (self.l.s[a], self.l.s[b]);
+        let m = if a == b {
+            0.5 * (self.mflux[a][p] + self.mflux[a][p + sa])
+        } else {
+            0.5 * (self.mflux[b][p + sb] + self.mflux[b][p + sb - sa])
+        };
+        let u = &self.u[a];
+        let face = match self.scheme {
+            ConvectionScheme::Central => 0.5 * (u[p] + u[p + sb]),
+            ConvectionScheme::Tvd(lim) => {
+                if m >= 0.0 {
+                    limited(lim, u[p - sb], u[p], u[p + sb])
+                } else {
+                    limited(lim, u[p + 2 * sb], u[p + sb], u[p])
+                }
+            }
+        };
+        m * face
+    }
+
+    /// Viscous stress `eps nu_eff (du_a/dx_b + du_b/dx_a)` on the same face.
+    #[inline(always)]
+    fn viscous_flux(&self, a: usize, b: usize, p: usize) -> f64 {
+        let (sa, sb) = (self.l.s[a], self.l.s[b]);
+        let ua = &self.u[a];
+        if a == b {
+            return 2.0 * self.enu[p] * (ua[p + sa] - ua[p]) * self.inv_h[a];
+        }
+        let e = &self.enu;
+        let enu = 0.25 * (e[p] + e[p - sa] + e[p + sb] + e[p + sb - sa]);
+        let mut grad = (ua[p + sb] - ua[p]) * self.inv_h[b];
+        if self.active[a] {
+            let ub = &self.u[b];
+            grad += (ub[p + sb] - ub[p + sb - sa]) * self.inv_h[a];
+        }
+        enu * grad
+    }
+}
+
+/// Upwind-biased limited face value from the far-upwind, upwind and downwind values.
+#[inline(always)]
+fn limited(lim: super::config::Limiter, far: f64, up: f64, down: f64) -> f64 {
+    let d = down - up;
+    if d == 0.0 {
+        return up;
+    }
+    up + 0.5 * lim.psi((up - far) / d) * d
+}
+
+/// `sqrt(2 S_ij S_ij)` at cell `p`, off-diagonal rates averaged from the four edges.
+fn strain_rate_norm(l: &Layout, u: &[Vec<f64>; 3], h: &[f64; 3], active: &[bool; 3], p: usize) -> f64 {
+    let mut sum = 0.0;
+    for a in 0..3 {
+        if active[a] {
+            let d = (u[a][p + l.s[a]] - u[a][p]) / h[a];
+            sum += 2.0 * d * d;
+        }
+    }
+    for a in 0..3 {
+        for b in a + 1..3 {
+            let (sa, sb) = (l.s[a], l.s[b]);
+            let edge = |q: usize| {
+                let mut g = 0.0;
+                if active[b] {
+                    g += (u[a][q] - u[a][q - sb]) / h[b];
+                }
+                if active[a] {
+                    g += (u[b][q] - u[b][q - sa]) / h[a];
+                }
+                g
+            };
+            let s_ab = 0.125 * (edge(p) + edge(p + sa) + edge(p + sb) + edge(p + sa + sb));
+            sum += 4.0 * s_ab * s_ab;
+        }
+    }
+    sum.sqrt()
+}
+
+/// All faces of component `a` inside the box (`0..=n` along `a`), as row ranges.
+fn face_range(l: &Layout, a: usize) -> Range3 {
+    std::array::from_fn(|b| (0, l.n[b] as isize + (a == b) as isize))
+}
+
+/// Faces of component `a` advanced by the momentum equation.
+fn updated_range(l: &Layout, pkinds: &[[PoissonBoundary; 2]; 3], a: usize) -> Range3 {
+    let periodic = pkinds[a][0] == PoissonBoundary::Periodic;
+    std::array::from_fn(|b| {
+        if b == a {
+            if periodic { (0, l.n[a] as isize) } else { (1, l.n[a] as isize) }
+        } else {
+            (0, l.n[b] as isize)
+        }
+    })
+}
+
+/// Ghost layers of velocity component `a` at time `t`, axis by axis over the whole padded
+/// extent so that edges and corners are filled too.
+fn fill_velocity_ghosts(grid: &Grid, l: &Layout, bcs: &Boundaries, a: usize, u: &mut [f64], t: f64) {
+    let g = l.g as isize;
+    let (o, h) = (grid.origin(), grid.spacing());
+    for b in 0..3 {
+        let n = l.n[b] as isize;
+        let (pa, qa) = ((b + 1) % 3, (b + 2) % 3);
+        let [low, high] = &bcs.faces[b];
+        let periodic = matches!(low, BoundaryCondition::Periodic);
+        for iq in -g..=l.n[qa] as isize + g {
+            for ip in -g..=l.n[pa] as isize + g {
+                let at = |ib: isize| {
+                    let mut v = [0isize; 3];
+                    v[b] = ib;
+                    v[pa] = ip;
+                    v[qa] = iq;
+                    l.at(v[0], v[1], v[2])
+                };
+                let wall = |bc: &BoundaryCondition, side: usize| -> f64 {
+                    let mut x = [0.0; 3];
+                    for (ax, idx) in [(pa, ip), (qa, iq)] {
+                        let off = if ax == a { 0.0 } else { 0.5 };
+                        x[ax] = o[ax] + (idx as f64 + off) * h[ax];
+                    }
+                    x[b] = o[b] + side as f64 * n as f64 * h[b];
+                    bc.wall_velocity(x, t).map_or(0.0, |w| w[a])
+                };
+                if a == b {
+                    if periodic {
+                        for m in 0..=g {
+                            u[at(n + m)] = u[at(m)];
+                        }
+                        for m in 1..=g {
+                            u[at(-m)] = u[at(n - m)];
+                        }
+                        continue;
+                    }
+                    let reflect_low = !matches!(low, BoundaryCondition::Outlet(_));
+                    let reflect_high = !matches!(high, BoundaryCondition::Outlet(_));
+                    let (u0, un) = (u[at(0)], u[at(n)]);
+                    for m in 1..=g {
+                        u[at(-m)] = if reflect_low { 2.0 * u0 - u[at(m)] } else { u0 };
+                        u[at(n + m)] = if reflect_high { 2.0 * un - u[at(n - m)] } else { un };
+                    }
+                } else {
+                    if periodic {
+                        for m in 1..=g {
+                            u[at(-m)] = u[at(n - m)];
+                        }
+                        for m in 1..=g + 1 {
+                            u[at(n - 1 + m)] = u[at(m - 1)];
+                        }
+                        continue;
+                    }
+                    for (side, bc) in [(0usize, low), (1, high)] {
+                        let mirror = |m: isize| if side == 0 { at(m - 1) } else { at(n - m) };
+                        let ghost = |m: isize| if side == 0 { at(-m) } else { at(n - 1 + m) };
+                        if bc.zero_tangential_gradient() {
+                            for m in 1..=g {
+                                u[ghost(m)] = u[mirror(m)];
+                            }
+                        } else {
+                            let w = wall(bc, side);
+                            for m in 1..=g {
+                                u[ghost(m)] = 2.0 * w - u[mirror(m)];
+                            }
+                        }
+                    }
+                    u[at(n + g)] = u[at(n + g - 1)];
+                }
+            }
+        }
+    }
+}
