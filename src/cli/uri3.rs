@@ -15,18 +15,39 @@ pub struct Args {
     /// Polar class, PC1 to PC7.
     #[arg(long)]
     pub class: String,
-    /// Propeller diameter D [m].
+    /// Propeller diameter D [m]. Required unless --propeller is given.
+    #[arg(
+        long,
+        required_unless_present = "propeller",
+        conflicts_with = "propeller"
+    )]
+    pub diameter: Option<f64>,
+    /// Hub diameter ratio d/D. Required unless --propeller is given.
+    #[arg(
+        long,
+        required_unless_present = "propeller",
+        conflicts_with = "propeller"
+    )]
+    pub hub_ratio: Option<f64>,
+    /// Expanded blade area ratio EAR. Required unless --propeller is given.
+    #[arg(
+        long,
+        required_unless_present = "propeller",
+        conflicts_with = "propeller"
+    )]
+    pub ear: Option<f64>,
+    /// Number of blades Z. Required unless --propeller is given.
+    #[arg(
+        long,
+        required_unless_present = "propeller",
+        conflicts_with = "propeller"
+    )]
+    pub blades: Option<u32>,
+    /// Propeller geometry: an offset file (TOML/JSON) or `b-series:Z:EAR:PD:D`. Fills in D,
+    /// d/D, EAR, Z, P0.7/D, t0.7/D, c0.7 and the root section, and adds the uniform pressure
+    /// of each load case on its patch (expanded area).
     #[arg(long)]
-    pub diameter: f64,
-    /// Hub diameter ratio d/D.
-    #[arg(long)]
-    pub hub_ratio: f64,
-    /// Expanded blade area ratio EAR.
-    #[arg(long)]
-    pub ear: f64,
-    /// Number of blades Z.
-    #[arg(long)]
-    pub blades: u32,
+    pub propeller: Option<String>,
     /// Nominal rotational speed at MCR in free running [rps].
     #[arg(long)]
     pub rps: f64,
@@ -43,23 +64,24 @@ pub struct Args {
     #[arg(long)]
     pub fp: bool,
     /// Pitch ratio at 0.7R, P0.7/D (CP: nominal pitch); with --thickness-ratio-07 gives Qmax.
-    #[arg(long, requires = "thickness_ratio_07")]
+    #[arg(long, requires = "thickness_ratio_07", conflicts_with = "propeller")]
     pub pitch_ratio_07: Option<f64>,
     /// Maximum thickness ratio at 0.7R, t0.7/D.
-    #[arg(long, requires = "pitch_ratio_07")]
+    #[arg(long, requires = "pitch_ratio_07", conflicts_with = "propeller")]
     pub thickness_ratio_07: Option<f64>,
     /// Chord at 0.7R [m]; gives the default spindle torque 0.25 F c0.7.
-    #[arg(long)]
+    #[arg(long, conflicts_with = "propeller")]
     pub chord_07: Option<f64>,
     /// Root section r/R (outside the fillet, < 0.5); with --root-chord and --root-thickness
-    /// gives the simplified root stress and the blade failure load Fex.
-    #[arg(long, requires_all = ["root_chord", "root_thickness"])]
+    /// (or --propeller, default 0.3) gives the simplified root stress and the blade failure
+    /// load Fex.
+    #[arg(long)]
     pub root_r_over_r: Option<f64>,
     /// Root section chord [m].
-    #[arg(long, requires = "root_r_over_r")]
+    #[arg(long, requires = "root_r_over_r", conflicts_with = "propeller")]
     pub root_chord: Option<f64>,
     /// Root section maximum thickness [m].
-    #[arg(long, requires = "root_r_over_r")]
+    #[arg(long, requires = "root_r_over_r", conflicts_with = "propeller")]
     pub root_thickness: Option<f64>,
     /// Blade material key (nab, mn-bronze, ni-mn-bronze, ni-al-bronze, mn-al-bronze,
     /// ss-12cr1ni, ss-13cr4ni, ss-16cr5ni, ss-19cr11ni, cast-steel).
@@ -77,6 +99,23 @@ pub struct Args {
     pub json: bool,
 }
 
+/// The uniform pressure of one load case on its patch (UR I3 2007, I3.4.4.3).
+#[derive(Serialize, Debug, Clone, Copy)]
+struct CasePressure {
+    id: u8,
+    /// Patch area on the expanded blade [m^2].
+    patch_area_m2: f64,
+    pressure_mpa: f64,
+}
+
+/// What `brash uri3` computes: the rule assessment, plus the patch pressures when a
+/// geometry was given.
+struct Report {
+    assessment: Assessment,
+    pressures: Option<Vec<CasePressure>>,
+    geometry: Option<String>,
+}
+
 /// The JSON document: the loads at the top level (`fb_kn`, `ff_kn`, `tb_kn`, `tf_kn`,
 /// `qmax_knm`, `load_cases`, ...) next to the material and checks.
 #[derive(Serialize)]
@@ -89,15 +128,15 @@ struct Output<'a> {
     root: Option<&'a uri3_rules::RootCheck>,
     n_ice: f64,
     fatigue_exemption: &'a uri3_rules::FatigueExemption,
+    load_case_pressures: Option<&'a [CasePressure]>,
+    geometry: Option<&'a str>,
     propeller: &'a PropellerData,
 }
 
-/// Runs `brash uri3`.
-pub fn run(args: Args) -> CliResult {
-    let assessment = assessment(&args)?;
-    if args.json {
-        let a = &assessment;
-        super::print_json(&Output {
+impl<'a> From<&'a Report> for Output<'a> {
+    fn from(r: &'a Report) -> Self {
+        let a = &r.assessment;
+        Self {
             loads: &a.loads,
             sigma_ref_mpa: a.sigma_ref_mpa,
             required_sf: a.required_sf,
@@ -105,24 +144,93 @@ pub fn run(args: Args) -> CliResult {
             root: a.root.as_ref(),
             n_ice: a.n_ice,
             fatigue_exemption: &a.fatigue_exemption,
+            load_case_pressures: r.pressures.as_deref(),
+            geometry: r.geometry.as_deref(),
             propeller: &a.propeller,
-        })
+        }
+    }
+}
+
+/// Runs `brash uri3`.
+pub fn run(args: Args) -> CliResult {
+    let report = report(&args)?;
+    if args.json {
+        super::print_json(&Output::from(&report))
     } else {
-        print!("{}", table(&assessment));
+        print!("{}", table(&report.assessment, report.pressures.as_deref()));
         Ok(())
     }
 }
 
-fn assessment(args: &Args) -> Result<Assessment, Box<dyn std::error::Error>> {
+/// Root section radius used with --propeller when --root-r-over-r is not given.
+const DEFAULT_ROOT_R_OVER_R: f64 = 0.3;
+/// Radial intervals of the patch-area quadrature (trapezoid on the expanded chord).
+const PATCH_INTERVALS: usize = 400;
+
+/// The propeller's plain numbers from the command line, or from its geometry.
+struct Geometry {
+    diameter_m: f64,
+    hub_ratio: f64,
+    ear: f64,
+    blades: u32,
+    section_07: Option<(f64, f64)>,
+    chord_07_m: Option<f64>,
+    root: Option<RootSection>,
+    blade: Option<propeller_geom::Propeller>,
+}
+
+fn geometry(args: &Args) -> Result<Geometry, Box<dyn std::error::Error>> {
+    let Some(spec) = &args.propeller else {
+        let missing = |name: &str| format!("--{name} is required without --propeller");
+        let root = match (args.root_r_over_r, args.root_chord, args.root_thickness) {
+            (Some(r), Some(c), Some(t)) => Some(RootSection::new(r, c, t)?),
+            (Some(_), _, _) => {
+                return Err("--root-r-over-r needs --root-chord and --root-thickness".into());
+            }
+            _ => None,
+        };
+        return Ok(Geometry {
+            diameter_m: args.diameter.ok_or_else(|| missing("diameter"))?,
+            hub_ratio: args.hub_ratio.ok_or_else(|| missing("hub-ratio"))?,
+            ear: args.ear.ok_or_else(|| missing("ear"))?,
+            blades: args.blades.ok_or_else(|| missing("blades"))?,
+            section_07: args.pitch_ratio_07.zip(args.thickness_ratio_07),
+            chord_07_m: args.chord_07,
+            root,
+            blade: None,
+        });
+    };
+    let blade = propeller_geom::Propeller::from_spec(spec)?;
+    let d = blade.diameter();
+    let root_r = args.root_r_over_r.unwrap_or(DEFAULT_ROOT_R_OVER_R);
+    let root = RootSection::new(root_r, blade.chord(root_r), blade.thickness_max(root_r))?;
+    Ok(Geometry {
+        diameter_m: d,
+        hub_ratio: blade.hub_ratio(),
+        ear: blade.expanded_area_ratio(),
+        blades: u32::try_from(blade.blades())?,
+        section_07: Some((blade.pitch(0.7) / d, blade.thickness_max(0.7) / d)),
+        chord_07_m: Some(blade.chord(0.7)),
+        root: Some(root),
+        blade: Some(blade),
+    })
+}
+
+/// Expanded area of a load-case patch: the chord fraction of the chord, integrated from
+/// the patch's inner radius to the tip (trapezoid rule).
+fn patch_area_m2(blade: &propeller_geom::Propeller, case: &uri3_rules::LoadCase) -> f64 {
+    let radius = blade.radius();
+    let [r0, r1] = case.r_over_r;
+    let h = (r1 - r0) / PATCH_INTERVALS as f64;
+    let chord = |i: usize| blade.chord(r0 + i as f64 * h);
+    let inner: f64 = (1..PATCH_INTERVALS).map(chord).sum();
+    case.chord_fraction * radius * h * (inner + 0.5 * (chord(0) + chord(PATCH_INTERVALS)))
+}
+
+fn report(args: &Args) -> Result<Report, Box<dyn std::error::Error>> {
     let class: IceClass = args.class.parse()?;
-    let mut p = PropellerData::new(
-        class,
-        args.diameter,
-        args.hub_ratio,
-        args.ear,
-        args.blades,
-        args.rps,
-    )?;
+    let g = geometry(args)?;
+    let mut p = PropellerData::new(class, g.diameter_m, g.hub_ratio, g.ear, g.blades, args.rps)?;
     if args.ducted {
         p = p.with_arrangement(Arrangement::Ducted);
     }
@@ -130,14 +238,10 @@ fn assessment(args: &Args) -> Result<Assessment, Box<dyn std::error::Error>> {
         p = p.with_pitch_type(PitchType::Controllable);
     }
     p.bollard_rps = args.bollard_rps;
-    p.pitch_ratio_07 = args.pitch_ratio_07;
-    p.thickness_ratio_07 = args.thickness_ratio_07;
-    p.chord_07_m = args.chord_07;
+    p.pitch_ratio_07 = g.section_07.map(|s| s.0);
+    p.thickness_ratio_07 = g.section_07.map(|s| s.1);
+    p.chord_07_m = g.chord_07_m;
     let material = Material::from_library(&args.material)?;
-    let root = match (args.root_r_over_r, args.root_chord, args.root_thickness) {
-        (Some(r), Some(c), Some(t)) => Some(RootSection::new(r, c, t)?),
-        _ => None,
-    };
     let location = match args.location.to_ascii_lowercase().as_str() {
         "centre" | "center" => PropellerLocation::CentreBowFirst,
         "wing" => PropellerLocation::WingBowFirst,
@@ -146,17 +250,40 @@ fn assessment(args: &Args) -> Result<Assessment, Box<dyn std::error::Error>> {
             return Err(format!("--location {other:?}: expected centre, wing or pulling").into());
         }
     };
-    Ok(assess(
+    let assessment = assess(
         &p,
         &material,
         Edition::Ur2007Corr1,
-        root,
+        g.root,
         location,
         args.sigma_exp,
-    )?)
+    )?;
+    let pressures = match &g.blade {
+        Some(blade) => Some(
+            assessment
+                .loads
+                .load_cases
+                .iter()
+                .map(|c| {
+                    let area = patch_area_m2(blade, c);
+                    Ok(CasePressure {
+                        id: c.id,
+                        patch_area_m2: area,
+                        pressure_mpa: c.uniform_pressure_mpa(area)?,
+                    })
+                })
+                .collect::<Result<Vec<_>, uri3_rules::Uri3Error>>()?,
+        ),
+        None => None,
+    };
+    Ok(Report {
+        assessment,
+        pressures,
+        geometry: args.propeller.clone(),
+    })
 }
 
-fn table(a: &Assessment) -> String {
+fn table(a: &Assessment, pressures: Option<&[CasePressure]>) -> String {
     use std::fmt::Write;
     let l = &a.loads;
     let p = &a.propeller;
@@ -302,8 +429,8 @@ fn table(a: &Assessment) -> String {
     );
     let _ = writeln!(
         s,
-        "\n{:<5} {:>10} {:<5} {:<12} {:<22}",
-        "case", "force kN", "side", "r/R", "chord"
+        "\n{:<5} {:>10} {:<5} {:<12} {:<16} {:>12} {:>12}",
+        "case", "force kN", "side", "r/R", "chord", "area m^2", "p MPa"
     );
     for c in &l.load_cases {
         let edge = match c.from_edge {
@@ -316,9 +443,15 @@ fn table(a: &Assessment) -> String {
         };
         let radial = format!("{:.1}-{:.1}", c.r_over_r[0], c.r_over_r[1]);
         let chord = format!("{:.0} % from {edge}", 100.0 * c.chord_fraction);
+        let patch = pressures
+            .and_then(|ps| ps.iter().find(|p| p.id == c.id))
+            .map_or_else(
+                || format!("{:>12} {:>12}", "-", "-"),
+                |p| format!("{:>12.4} {:>12.3}", p.patch_area_m2, p.pressure_mpa),
+            );
         let _ = writeln!(
             s,
-            "{:<5} {:>10.2} {:<5} {:<12} {}",
+            "{:<5} {:>10.2} {:<5} {:<12} {:<16} {patch}",
             c.id, c.force_kn, side, radial, chord
         );
     }
@@ -356,20 +489,42 @@ mod tests {
     }
 
     #[test]
+    fn propeller_geometry_fills_the_inputs_and_gives_patch_pressures() {
+        let args = Cli::parse_from([
+            "uri3",
+            "--class",
+            "PC5",
+            "--rps",
+            "2.63",
+            "--propeller",
+            "b-series:4:0.60:0.90:3.19",
+        ])
+        .args;
+        let r = report(&args).unwrap();
+        let p = &r.assessment.propeller;
+        assert_eq!((p.diameter_m, p.blades), (3.19, 4));
+        // The geometry closes the tip so that the expanded area ratio is the nominal one.
+        assert!((p.ear - 0.6).abs() < 0.01, "EAR {}", p.ear);
+        assert!(p.pitch_ratio_07.is_some() && r.assessment.loads.qmax_knm.is_some());
+        assert!(r.assessment.root.is_some());
+        let pressures = r.pressures.as_deref().unwrap();
+        assert_eq!(pressures.len(), 5);
+        let area = |id: u8| pressures.iter().find(|c| c.id == id).unwrap().patch_area_m2;
+        // Case 1 loads 20 % of the chord over the same radii as a whole-chord strip 0.6R-tip;
+        // case 2 the whole chord from 0.9R, which is less than half the 0.6R-tip strip.
+        let blade_area = 0.6 * std::f64::consts::PI * 1.595_f64.powi(2) / 4.0;
+        assert!(area(1) < 0.2 * blade_area && area(2) < area(1) / 0.2 * 0.5);
+        for (c, pr) in r.assessment.loads.load_cases.iter().zip(pressures) {
+            assert!((pr.pressure_mpa * pr.patch_area_m2 * 1e3 - c.force_kn).abs() < 1e-9);
+        }
+        assert!(table(&r.assessment, r.pressures.as_deref()).contains("p MPa"));
+    }
+
+    #[test]
     fn json_has_the_documented_fields() {
         let args = parse(&["--pitch-ratio-07", "0.9", "--thickness-ratio-07", "0.02"]);
-        let a = assessment(&args).unwrap();
-        let value = serde_json::to_value(Output {
-            loads: &a.loads,
-            sigma_ref_mpa: a.sigma_ref_mpa,
-            required_sf: a.required_sf,
-            material: &a.material,
-            root: a.root.as_ref(),
-            n_ice: a.n_ice,
-            fatigue_exemption: &a.fatigue_exemption,
-            propeller: &a.propeller,
-        })
-        .unwrap();
+        let r = report(&args).unwrap();
+        let value = serde_json::to_value(Output::from(&r)).unwrap();
         for key in [
             "fb_kn",
             "ff_kn",
@@ -396,12 +551,12 @@ mod tests {
 
     #[test]
     fn ducted_cp_and_bad_input() {
-        let a = assessment(&parse(&["--ducted", "--cp"])).unwrap();
+        let a = report(&parse(&["--ducted", "--cp"])).unwrap().assessment;
         assert_eq!(a.loads.load_cases.len(), 3);
         assert_eq!(a.loads.design_rps, 2.5);
-        let e = assessment(&parse(&["--material", "gold"])).unwrap_err();
+        let e = report(&parse(&["--material", "gold"])).err().expect("unknown material");
         assert!(e.to_string().contains("unknown material"));
-        let table = table(&a);
+        let table = table(&a, None);
         assert!(table.contains("Fb  backward blade force") && table.contains("20 % from TE"));
     }
 }
