@@ -14,8 +14,10 @@ pub(crate) struct ContactInput {
     pub r_eff: f64,
     /// Effective mass m*.
     pub m_eff: f64,
-    /// Velocity of i's contact point minus the other body's, at the contact point.
+    /// Velocity of i's contact point minus the other body's (drives the damping).
     pub v_rel: Vec3,
+    /// The same relative velocity at the half step (drives the tangential spring).
+    pub v_rel_half: Vec3,
     /// Angular velocity of i minus the other body's (rolling resistance).
     pub w_rel: Vec3,
     /// Sum of inverse moments of inertia (limits the rolling torque).
@@ -40,8 +42,9 @@ pub(crate) struct ContactForce {
 /// - Normal (eqs. 6-9): `F_n = K_n delta + N_n delta_dot`, `K_n = 4/3 E* sqrt(R* delta)`,
 ///   `N_n = sqrt(5 K_n m*) N_ndamp`; clipped to `F_n >= 0` if the law says so.
 /// - Tangential (eqs. 10-13): Mindlin spring `K_t = 8 G* sqrt(R* delta)` on the accumulated
-///   tangential displacement (the history, kept in the tangent plane), damping
-///   `N_t = sqrt(5 K_t m*) N_tdamp`, capped at `C_fs |K_n delta|`.
+///   tangential displacement (the history, kept in the tangent plane; LIGGGHTS
+///   `tangential history`), damping `N_t = sqrt(5 K_t m*) N_tdamp`, capped at
+///   `C_fs |K_n delta|`.
 /// - Rolling resistance: constant directional torque `-mu_r R* |K_n delta| w_rel/|w_rel|`,
 ///   limited so that it cannot reverse `w_rel` within one step.
 #[inline]
@@ -56,19 +59,21 @@ pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3)
         f_n = 0.0;
     }
     let v_t = c.v_rel - n * v_n;
+    let v_t_half = c.v_rel_half - n * c.v_rel_half.dot(n);
     let k_t = 8.0 * law.g_star * sqrt_rd;
     let n_t = law.damp_t * (k_t * c.m_eff).sqrt();
-    let f_t = tangential_force(history, n, v_t, k_t, n_t, law.friction * f_elastic, c.dt);
+    let f_t = tangential_force(history, n, [v_t, v_t_half], k_t, n_t, law.friction * f_elastic, c.dt);
     let rolling_torque = rolling_torque(law.rolling * c.r_eff * f_elastic, c);
     ContactForce { force: n * f_n + f_t, tangential: f_t, rolling_torque }
 }
 
 /// Mindlin spring with history, damping and the Coulomb cap (seed eq. 10).
+/// `history` is the tangential displacement; `v_t = [force time, half step]`.
 #[inline]
 fn tangential_force(
     history: &mut Vec3,
     n: Vec3,
-    v_t: Vec3,
+    v_t: [Vec3; 2],
     k_t: f64,
     n_t: f64,
     f_cap: f64,
@@ -81,13 +86,14 @@ fn tangential_force(
         let new = projected.length_squared();
         *history = if new > 0.0 { projected * (old / new).sqrt() } else { Vec3::ZERO };
     }
-    *history += v_t * dt;
-    let trial = -(*history * k_t) - v_t * n_t;
+    *history += v_t[1] * dt;
+    let damping = v_t[0] * n_t;
+    let trial = -(*history * k_t) - damping;
     let magnitude = trial.length();
-    if magnitude > f_cap && magnitude > 0.0 {
+    if magnitude > f_cap {
         let capped = trial * (f_cap / magnitude);
         // Sliding: shorten the spring so that spring + damper equal the cap.
-        *history = if k_t > 0.0 { -(capped + v_t * n_t) / k_t } else { Vec3::ZERO };
+        *history = if k_t > 0.0 { -(capped + damping) / k_t } else { Vec3::ZERO };
         capped
     } else {
         trial

@@ -84,6 +84,7 @@ mod math;
 mod neighbor;
 mod output;
 mod particles;
+pub mod scenes;
 mod sim;
 mod wall;
 

@@ -783,8 +783,11 @@ impl Simulation {
                 let overlap = sum - dist;
                 let (ai, aj) = (ri - 0.5 * overlap, rj - 0.5 * overlap);
                 let (wi, wj) = (v3(p.angular_velocity[i]), v3(p.angular_velocity[j]));
-                let v_rel = v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai
+                let v_rel_half = v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai
                     - wj.cross(n) * aj;
+                // Half-step velocities (as LIGGGHTS nve/sphere): measured to give smaller
+                // restitution errors than velocities predicted to the force time.
+                let v_rel = v_rel_half;
                 let law = &laws[p.material[i] as usize * n_mat + p.material[j] as usize];
                 let input = ContactInput {
                     normal: n,
@@ -792,6 +795,7 @@ impl Simulation {
                     r_eff: ri * rj / sum,
                     m_eff: 1.0 / (p.inv_mass[i] + p.inv_mass[j]),
                     v_rel,
+                    v_rel_half,
                     w_rel: wi - wj,
                     inv_inertia_sum: p.inv_inertia[i] + p.inv_inertia[j],
                     dt,
@@ -829,14 +833,18 @@ impl Simulation {
                 let overlap = r - c.distance;
                 let lever = r - 0.5 * overlap;
                 let point = x - n * lever;
-                let w = v3(p.angular_velocity[i]);
-                let v_rel = v3(p.velocity[i]) - w.cross(n) * lever - wall.point_velocity(point);
+                let surface = wall.point_velocity(point);
+                let w_half = v3(p.angular_velocity[i]);
+                let v_rel_half = v3(p.velocity[i]) - w_half.cross(n) * lever - surface;
+                let w = w_half;
+                let v_rel = v_rel_half;
                 let input = ContactInput {
                     normal: n,
                     overlap,
                     r_eff: r,
                     m_eff: p.mass[i],
                     v_rel,
+                    v_rel_half,
                     w_rel: w - v3(wall.motion.angular_velocity),
                     inv_inertia_sum: p.inv_inertia[i],
                     dt,

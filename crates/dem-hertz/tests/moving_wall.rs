@@ -1,0 +1,76 @@
+//! A sphere struck by a rotating blade-like plate: moving-plane analytic solution.
+
+use dem_hertz::{
+    ContactParams, Domain, Material, MaterialTable, SimConfig, Simulation, SphereSpec, Wall,
+    WallMotion,
+};
+
+/// A flat plate in the x-z plane (normal y), x in [-w, w], z in [z0, z1], as an nx x nz grid
+/// of quads split into triangles.
+fn plate(w: f64, z0: f64, z1: f64, nx: usize, nz: usize, material: usize) -> Wall {
+    let mut v = Vec::new();
+    for j in 0..=nz {
+        for i in 0..=nx {
+            let x = -w + 2.0 * w * i as f64 / nx as f64;
+            let z = z0 + (z1 - z0) * j as f64 / nz as f64;
+            v.push([x, 0.0, z]);
+        }
+    }
+    let mut t = Vec::new();
+    let id = |i: usize, j: usize| (j * (nx + 1) + i) as u32;
+    for j in 0..nz {
+        for i in 0..nx {
+            t.push([id(i, j), id(i + 1, j), id(i + 1, j + 1)]);
+            t.push([id(i, j), id(i + 1, j + 1), id(i, j + 1)]);
+        }
+    }
+    Wall::from_mesh(v, t, material).unwrap()
+}
+
+/// The plate spins about +x at omega, so its point at height z moves with -omega z e_y. A
+/// sphere at rest at height z_c in front of it is struck normally at U = omega z_c. In the
+/// plate frame this is a normal impact at U, so the sphere leaves at -(1 + e) U e_y, the
+/// impulse on the plate is +m (1 + e) U e_y and its moment about the axis is z_c x impulse.
+/// The plate turns by omega t_c ~ 1e-3 rad during the contact and the sphere's contact point
+/// moves by a fraction of its radius, so 0.5 % covers the difference from the ideal plane.
+/// z_c lies on a grid line, so the contact sits on shared triangle edges (one contact, not two).
+#[test]
+fn rotating_plate_strikes_sphere_like_a_moving_plane() {
+    let mut materials = MaterialTable::new();
+    let ice = materials.add_particle_material(Material::seed_ice()).unwrap();
+    let steel = materials.add_wall_material(Material::new(7850.0, 2.0e11, 0.3).unwrap()).unwrap();
+    let e = 0.6;
+    materials.set_contact(ice, steel, ContactParams::new(0.05, e, e, 0.0).unwrap()).unwrap();
+    let domain = Domain::new([-0.2; 3], [0.2; 3], [false; 3]).unwrap();
+    let mut config = SimConfig::new(2e-7, domain);
+    config.gravity = [0.0; 3];
+    let mut sim = Simulation::new(config, materials).unwrap();
+    let omega = 50.0;
+    let wall = plate(0.01, 0.02, 0.12, 8, 20, steel)
+        .with_motion(WallMotion { angular_velocity: [omega, 0.0, 0.0], ..Default::default() })
+        .unwrap();
+    let blade = sim.add_wall(wall).unwrap();
+    let (r, zc) = (2.5e-3, 0.08);
+    // Sphere just in front (-y side) of the plate, where the plate arrives first.
+    let start_gap = 1e-4;
+    let spec = SphereSpec { radius: r, material: ice, position: [0.0, -(r + start_gap), zc], velocity: [0.0; 3], angular_velocity: [0.0; 3] };
+    sim.add_sphere(spec).unwrap();
+    sim.run(1500).unwrap();
+    let u = omega * zc;
+    let p = sim.particles();
+    let (v, m) = (p.velocities()[0], p.masses()[0]);
+    assert!((v[1] / (-(1.0 + e) * u) - 1.0).abs() < 5e-3, "rebound {v:?}, plane {}", -(1.0 + e) * u);
+    assert!(v[0].abs() < 1e-3 * u && v[2].abs() < 1e-2 * u, "tangential {v:?}");
+    let loads = sim.walls()[blade].loads();
+    assert_eq!(loads.impact_count, 1, "{:?}", loads.impacts);
+    let j = loads.impulse;
+    assert!((j[1] / (m * (1.0 + e) * u) - 1.0).abs() < 5e-3, "impulse {j:?}");
+    // Impulse = momentum given to the sphere (Newton's third law), to round-off.
+    assert!((j[1] + m * v[1]).abs() < 1e-9 * j[1].abs());
+    // Per-triangle impulses (body frame) sum to the total; the plate turned only slightly.
+    let sum_y: f64 = loads.triangle_impulse.iter().map(|t| t[1]).sum();
+    assert!((sum_y / j[1] - 1.0).abs() < 5e-3, "triangles {sum_y} vs {}", j[1]);
+    let impact = loads.impacts[0];
+    assert!((impact.position_body[2] - zc).abs() < 0.01 * zc, "{impact:?}");
+    assert!((impact.normal_speed / u - 1.0).abs() < 0.02, "{impact:?}");
+}
