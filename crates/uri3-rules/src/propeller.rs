@@ -4,7 +4,7 @@ use serde::{Deserialize, Serialize};
 
 use crate::class::IceClass;
 use crate::edition::Edition;
-use crate::error::{Result, Uri3Error, finite, positive, within};
+use crate::error::{Result, Uri3Error, positive, within};
 
 /// Open or ducted (nozzle) propeller; the rule has separate loads for each (UR I3 2007,
 /// I3.4.4.1 open, I3.4.4.2 ducted).
@@ -173,7 +173,6 @@ impl PropellerData {
         )?;
         if let Some(c) = self.chord_07_m {
             positive("chord_07_m", c)?;
-            finite("chord_07_m", c)?;
         }
         Ok(())
     }

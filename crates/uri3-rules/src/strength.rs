@@ -86,6 +86,8 @@ impl RootSection {
     ///
     /// `force_kn` is the larger of |Fb| and Ff, `radius_m` the propeller radius R, `c1` the
     /// ratio of actual to beam stress (the rule's default 1.6 when `None`).
+    /// With M in kNm and c, t in m, M / (c t^2) is in kPa; the divisor 100 is the airfoil
+    /// section modulus 0.1 c t^2 together with kPa -> MPa.
     pub fn simplified_stress_mpa(
         &self,
         edition: Edition,
