@@ -1,0 +1,249 @@
+//! The radial description of a blade that the hydrodynamic tiers read.
+//!
+//! Plain data, so that any geometry source can fill it: `propeller-geom` through
+//! [`BladeDescription::from_propeller`], or a table. Frame: the one of DESIGN.md (x downstream
+//! along the shaft, blade 0 along +z, the blade moves toward +y, right-handed rotation
+//! omega = -2 pi n e_x). The mean surface of a section at radius r is the helicoidal surface
+//!
+//! ```text
+//! x     = x_m + s sin(phi) - f cos(phi)
+//! theta = theta_m - (s cos(phi) + f sin(phi)) / r      (y = r sin theta, z = r cos theta)
+//! ```
+//!
+//! with s the chordwise distance from mid-chord (positive toward the trailing edge), phi the
+//! nose-tail pitch angle tan(phi) = P / (2 pi r), f the camber toward the back (suction side,
+//! upstream), theta_m = -skew (skew positive against the rotation, "skew-back") and
+//! x_m = rake (positive downstream). This is Kerwin's lifting-surface geometry (Kerwin & Lee
+//! 1978, "Prediction of steady and unsteady marine propeller performance by numerical lifting
+//! surface theory", SNAME Trans. 86) written in the Brash frame.
+
+use serde::{Deserialize, Serialize};
+
+use super::HydroError;
+use super::error::check_range;
+
+/// One radial station of the blade.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BladeSection {
+    /// Radius as a fraction of the tip radius, r/R.
+    pub r_over_r: f64,
+    /// Expanded chord length over diameter, c/D.
+    pub chord_over_d: f64,
+    /// Nose-tail pitch over diameter, P/D.
+    pub pitch_over_d: f64,
+    /// Skew angle of the mid-chord point, rad, positive against the rotation (skew-back).
+    pub skew_rad: f64,
+    /// Axial position of the mid-chord point over D, positive downstream (aft rake).
+    pub rake_over_d: f64,
+    /// Mean-line ordinate over chord at [`BladeDescription::chord_fractions`], toward the back.
+    pub camber: Vec<f64>,
+    /// Total section thickness over chord at [`BladeDescription::chord_fractions`].
+    pub thickness: Vec<f64>,
+}
+
+impl BladeSection {
+    /// Maximum thickness over chord.
+    pub fn max_thickness(&self) -> f64 {
+        self.thickness.iter().copied().fold(0.0, f64::max)
+    }
+}
+
+/// A blade as radial stations, with the chordwise sampling its section shapes share.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct BladeDescription {
+    /// Number of blades Z.
+    pub blades: usize,
+    /// Propeller diameter D, m.
+    pub diameter: f64,
+    /// Hub radius over tip radius; the lifting surface starts here.
+    pub hub_ratio: f64,
+    /// Chord fractions from the leading edge (0) to the trailing edge (1), increasing.
+    pub chord_fractions: Vec<f64>,
+    /// Radial stations, r/R increasing, the last at r/R = 1.
+    pub sections: Vec<BladeSection>,
+}
+
+/// The interpolated radial quantities at one radius.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RadialValues {
+    /// c/D.
+    pub chord_over_d: f64,
+    /// P/D.
+    pub pitch_over_d: f64,
+    /// Skew, rad (skew-back positive).
+    pub skew_rad: f64,
+    /// Rake over D (downstream positive).
+    pub rake_over_d: f64,
+    /// Maximum thickness over chord.
+    pub max_thickness: f64,
+}
+
+impl BladeDescription {
+    /// Checks and builds a description.
+    pub fn new(
+        blades: usize,
+        diameter: f64,
+        hub_ratio: f64,
+        chord_fractions: Vec<f64>,
+        sections: Vec<BladeSection>,
+    ) -> Result<Self, HydroError> {
+        let d = Self { blades, diameter, hub_ratio, chord_fractions, sections };
+        d.validate()?;
+        Ok(d)
+    }
+
+    /// Checks every field; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), HydroError> {
+        if !(1..=12).contains(&self.blades) {
+            return Err(HydroError::OutOfRange {
+                field: "blades",
+                value: self.blades as f64,
+                limit: "1..=12",
+            });
+        }
+        check_range("diameter", self.diameter, 1e-3, 1e3, "1e-3..=1e3 m")?;
+        check_range("hub_ratio", self.hub_ratio, 0.0, 0.6, "0..=0.6")?;
+        let s = &self.chord_fractions;
+        if s.len() < 3 || s[0] != 0.0 || s[s.len() - 1] != 1.0 || s.windows(2).any(|w| w[1] <= w[0])
+        {
+            return Err(HydroError::BadTable {
+                field: "chord_fractions",
+                reason: "needs >= 3 strictly increasing values from 0 to 1".into(),
+            });
+        }
+        if self.sections.len() < 3 {
+            return Err(HydroError::BadTable {
+                field: "sections",
+                reason: format!("needs >= 3 radial stations, got {}", self.sections.len()),
+            });
+        }
+        for w in self.sections.windows(2) {
+            if w[1].r_over_r <= w[0].r_over_r {
+                return Err(HydroError::BadTable {
+                    field: "sections.r_over_r",
+                    reason: "must increase strictly".into(),
+                });
+            }
+        }
+        let last = self.sections[self.sections.len() - 1].r_over_r;
+        if (last - 1.0).abs() > 1e-9 || self.sections[0].r_over_r > self.hub_ratio + 1e-9 {
+            return Err(HydroError::BadTable {
+                field: "sections.r_over_r",
+                reason: format!(
+                    "must span hub_ratio {} to 1, spans {} to {last}",
+                    self.hub_ratio, self.sections[0].r_over_r
+                ),
+            });
+        }
+        for sec in &self.sections {
+            self.validate_section(sec)?;
+        }
+        Ok(())
+    }
+
+    fn validate_section(&self, sec: &BladeSection) -> Result<(), HydroError> {
+        check_range("sections.chord_over_d", sec.chord_over_d, 0.0, 2.0, "0..=2")?;
+        check_range("sections.pitch_over_d", sec.pitch_over_d, 0.05, 4.0, "0.05..=4")?;
+        check_range("sections.skew_rad", sec.skew_rad, -1.5, 1.5, "-1.5..=1.5 rad")?;
+        check_range("sections.rake_over_d", sec.rake_over_d, -1.0, 1.0, "-1..=1")?;
+        let n = self.chord_fractions.len();
+        if sec.camber.len() != n || sec.thickness.len() != n {
+            return Err(HydroError::BadTable {
+                field: "sections.camber/thickness",
+                reason: format!("need {n} values (one per chord fraction)"),
+            });
+        }
+        for &f in &sec.camber {
+            check_range("sections.camber", f, -0.2, 0.2, "-0.2..=0.2 of the chord")?;
+        }
+        for &t in &sec.thickness {
+            check_range("sections.thickness", t, 0.0, 0.5, "0..=0.5 of the chord")?;
+        }
+        Ok(())
+    }
+
+    /// Tip radius R, m.
+    pub fn radius(&self) -> f64 {
+        0.5 * self.diameter
+    }
+
+    /// Index of the station interval containing `x` and the weight of its upper end.
+    fn bracket(&self, x: f64) -> (usize, f64) {
+        let secs = &self.sections;
+        let x = x.clamp(secs[0].r_over_r, 1.0);
+        let i = secs.partition_point(|s| s.r_over_r <= x).clamp(1, secs.len() - 1) - 1;
+        let w = (x - secs[i].r_over_r) / (secs[i + 1].r_over_r - secs[i].r_over_r);
+        (i, w)
+    }
+
+    /// Radial quantities at r/R = `x`, linearly interpolated.
+    pub fn at(&self, x: f64) -> RadialValues {
+        let (i, w) = self.bracket(x);
+        let (a, b) = (&self.sections[i], &self.sections[i + 1]);
+        let lerp = |p: f64, q: f64| p + w * (q - p);
+        RadialValues {
+            chord_over_d: lerp(a.chord_over_d, b.chord_over_d),
+            pitch_over_d: lerp(a.pitch_over_d, b.pitch_over_d),
+            skew_rad: lerp(a.skew_rad, b.skew_rad),
+            rake_over_d: lerp(a.rake_over_d, b.rake_over_d),
+            max_thickness: lerp(a.max_thickness(), b.max_thickness()),
+        }
+    }
+
+    /// Camber f/c and thickness t/c at r/R = `x` and chord fraction `s`.
+    pub fn shape_at(&self, x: f64, s: f64) -> (f64, f64) {
+        let (i, w) = self.bracket(x);
+        let (a, b) = (&self.sections[i], &self.sections[i + 1]);
+        let f = interp(&self.chord_fractions, &a.camber, s);
+        let g = interp(&self.chord_fractions, &b.camber, s);
+        let t = interp(&self.chord_fractions, &a.thickness, s);
+        let u = interp(&self.chord_fractions, &b.thickness, s);
+        (f + w * (g - f), t + w * (u - t))
+    }
+
+    /// Expanded area ratio AE/A0 = Z / (pi R^2) * integral of c dr (trapezoid over stations).
+    pub fn expanded_area_ratio(&self) -> f64 {
+        let r = self.radius();
+        let area: f64 = self
+            .sections
+            .windows(2)
+            .map(|w| {
+                0.5 * (w[0].chord_over_d + w[1].chord_over_d)
+                    * self.diameter
+                    * (w[1].r_over_r - w[0].r_over_r)
+                    * r
+            })
+            .sum();
+        self.blades as f64 * area / (std::f64::consts::PI * r * r)
+    }
+
+    /// Point on the mean surface (x, y, z), m, of blade 0 at radius fraction `x_r` and chord
+    /// fraction `s` (0 = leading edge), lifted by `offset` (m) along the section normal
+    /// toward the back. Kerwin's helicoidal geometry (module doc).
+    pub fn surface_point(&self, x_r: f64, s: f64, offset: f64) -> [f64; 3] {
+        let rv = self.at(x_r);
+        let (camber, _) = self.shape_at(x_r, s);
+        let r = x_r * self.radius();
+        let c = rv.chord_over_d * self.diameter;
+        let phi = (rv.pitch_over_d * self.diameter / (2.0 * std::f64::consts::PI * r)).atan();
+        let sc = (s - 0.5) * c;
+        let f = camber * c + offset;
+        let x = rv.rake_over_d * self.diameter + sc * phi.sin() - f * phi.cos();
+        let theta = -rv.skew_rad - (sc * phi.cos() + f * phi.sin()) / r;
+        [x, r * theta.sin(), r * theta.cos()]
+    }
+}
+
+/// Piecewise-linear interpolation of `ys` over increasing `xs`, clamped at the ends.
+pub(crate) fn interp(xs: &[f64], ys: &[f64], x: f64) -> f64 {
+    let n = xs.len();
+    if x <= xs[0] {
+        return ys[0];
+    }
+    if x >= xs[n - 1] {
+        return ys[n - 1];
+    }
+    let i = xs.partition_point(|&v| v <= x) - 1;
+    let w = (x - xs[i]) / (xs[i + 1] - xs[i]);
+    ys[i] + w * (ys[i + 1] - ys[i])
+}

@@ -1,0 +1,218 @@
+//! The vortex/source lattice of the key blade and its prescribed helical wake.
+//!
+//! Spanwise: M strips of equal width from the hub, the outermost boundary inset a quarter
+//! strip from the tip (Kerwin & Lee 1978), control radii at the strip middles. Chordwise (Lan 1974, "A quasi-vortex-lattice method in thin wing theory",
+//! J. Aircraft 11(9)): N vortices at s_v = (1 - cos((2i - 1) pi / 2N)) / 2 and control points
+//! at s_c = (1 - cos(i pi / N)) / 2, i = 1..N, the last at the trailing edge. Every element is
+//! a horseshoe: a spanwise bound segment at s_v on the mean surface, two trailing legs along the
+//! strip boundaries to the trailing edge and a prescribed helical wake behind it. Thickness is
+//! a line source of strength V_s dt on every bound segment (PUF-2, Kerwin & Lee 1978).
+
+use std::f64::consts::PI;
+
+use super::blade::BladeDescription;
+use super::singularity::{V3, add, cross, dot, norm, rotate_x, scale, source_segment, sub,
+    vortex_segment};
+
+/// Squared core size (relative to the segment length) of the regularised kernels.
+const CORE2: f64 = 1e-8;
+
+/// The key blade's lattice.
+#[derive(Debug, Clone)]
+pub(crate) struct Lattice {
+    /// Spanwise strips M.
+    pub m: usize,
+    /// Chordwise elements N.
+    pub n: usize,
+    /// Strip boundary radii r/R (M + 1).
+    pub rho_b: Vec<f64>,
+    /// Strip control radii r/R (M).
+    pub rho_c: Vec<f64>,
+    /// Vortex chord fractions (N).
+    pub s_v: Vec<f64>,
+    /// Control chord fractions (N).
+    pub s_c: Vec<f64>,
+    /// Per boundary line: N vortex points, the trailing-edge point, then the wake points.
+    pub lines: Vec<Vec<V3>>,
+    /// Control points, index j N + i.
+    pub cps: Vec<V3>,
+    /// Unit normals at the control points, toward the back.
+    pub normals: Vec<V3>,
+    /// Line source strength per length on every bound segment, m^2/s (index j N + i).
+    pub sources: Vec<f64>,
+    /// cos, sin of the blade angles 2 pi b / Z.
+    pub angles: Vec<(f64, f64)>,
+}
+
+/// Wake description per boundary line: tan of the pitch angle of its helix.
+#[derive(Debug, Clone)]
+pub(crate) struct WakeShape {
+    /// tan(beta_w) at each boundary radius (M + 1).
+    pub tan_beta: Vec<f64>,
+    /// Turns of helix kept.
+    pub turns: f64,
+    /// Segments per turn.
+    pub steps_per_turn: usize,
+}
+
+impl Lattice {
+    /// Builds the lattice; `v_a` and `omega` set the source strengths.
+    pub fn new(
+        blade: &BladeDescription,
+        m: usize,
+        n: usize,
+        wake: &WakeShape,
+        v_a: f64,
+        omega: f64,
+        thickness: bool,
+    ) -> Self {
+        let rho_b = boundary_radii(blade, m);
+        let rho_c: Vec<f64> = rho_b.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
+        let s_v: Vec<f64> = (1..=n)
+            .map(|i| 0.5 * (1.0 - ((2 * i - 1) as f64 * PI / (2 * n) as f64).cos()))
+            .collect();
+        let s_c: Vec<f64> =
+            (1..=n).map(|i| 0.5 * (1.0 - (i as f64 * PI / n as f64).cos())).collect();
+        let lines = rho_b
+            .iter()
+            .zip(&wake.tan_beta)
+            .map(|(&rho, &tb)| line_points(blade, rho, &s_v, tb, wake))
+            .collect();
+        let mut cps = Vec::with_capacity(m * n);
+        let mut normals = Vec::with_capacity(m * n);
+        let mut sources = Vec::with_capacity(m * n);
+        for &rho in &rho_c {
+            let r = rho * blade.radius();
+            let vs = (v_a * v_a + omega * omega * r * r).sqrt();
+            let chord = blade.at(rho).chord_over_d * blade.diameter;
+            for (i, &s) in s_c.iter().enumerate() {
+                cps.push(blade.surface_point(rho, s, 0.0));
+                normals.push(surface_normal(blade, rho, s));
+                let s_prev = if i == 0 { 0.0 } else { s_c[i - 1] };
+                let dt = blade.shape_at(rho, s).1 - blade.shape_at(rho, s_prev).1;
+                sources.push(if thickness { vs * dt * chord } else { 0.0 });
+            }
+        }
+        let angles = (0..blade.blades)
+            .map(|b| {
+                let a = 2.0 * PI * b as f64 / blade.blades as f64;
+                (a.cos(), a.sin())
+            })
+            .collect();
+        Self { m, n, rho_b, rho_c, s_v, s_c, lines, cps, normals, sources, angles }
+    }
+
+    /// Number of unknowns M N.
+    pub fn unknowns(&self) -> usize {
+        self.m * self.n
+    }
+
+    /// The bound segment of element (i, j): end points on lines j and j + 1.
+    pub fn bound(&self, i: usize, j: usize) -> (V3, V3) {
+        (self.lines[j][i], self.lines[j + 1][i])
+    }
+
+    /// Velocity at `p` induced by every unit horseshoe (summed over the Z blades) into
+    /// `out[j N + i]`. `scratch` holds (M + 1) N line sums. If `skip_key_bound`, the bound
+    /// segments of the key blade are left out (the lifting-line induced velocity).
+    pub fn unit_velocities(&self, p: V3, skip_key_bound: bool, scratch: &mut [V3], out: &mut [V3]) {
+        out.iter_mut().for_each(|v| *v = [0.0; 3]);
+        let (m, n) = (self.m, self.n);
+        for (b, &(ca, sa)) in self.angles.iter().enumerate() {
+            let q = rotate_x(p, ca, -sa);
+            for (k, line) in self.lines.iter().enumerate() {
+                let mut acc = [0.0; 3];
+                for w in line[n..].windows(2).rev() {
+                    acc = add(acc, vortex_segment(q, w[0], w[1], CORE2));
+                }
+                for i in (0..n).rev() {
+                    acc = add(acc, vortex_segment(q, line[i], line[i + 1], CORE2));
+                    scratch[k * n + i] = acc;
+                }
+            }
+            for j in 0..m {
+                for i in 0..n {
+                    let mut v = sub(scratch[(j + 1) * n + i], scratch[j * n + i]);
+                    if !(skip_key_bound && b == 0) {
+                        let (a, c) = self.bound(i, j);
+                        v = add(v, vortex_segment(q, a, c, CORE2));
+                    }
+                    let e = &mut out[j * n + i];
+                    *e = add(*e, rotate_x(v, ca, sa));
+                }
+            }
+        }
+    }
+
+    /// Velocity at `p` of the thickness sources of all blades.
+    pub fn source_velocity(&self, p: V3) -> V3 {
+        let mut total = [0.0; 3];
+        for &(ca, sa) in &self.angles {
+            let q = rotate_x(p, ca, -sa);
+            let mut v = [0.0; 3];
+            for j in 0..self.m {
+                for i in 0..self.n {
+                    let strength = self.sources[j * self.n + i];
+                    if strength != 0.0 {
+                        let (a, c) = self.bound(i, j);
+                        v = add(v, scale(source_segment(q, a, c, CORE2), strength));
+                    }
+                }
+            }
+            total = add(total, rotate_x(v, ca, sa));
+        }
+        total
+    }
+
+    /// Trailing-leg circulation on line k after chord element m (directed downstream):
+    /// the sum over elements i <= m of gamma(i, k - 1) - gamma(i, k).
+    pub fn leg_circulation(&self, gamma: &[f64], k: usize, m_idx: usize) -> f64 {
+        let n = self.n;
+        (0..=m_idx)
+            .map(|i| {
+                let left = if k > 0 { gamma[(k - 1) * n + i] } else { 0.0 };
+                let right = if k < self.m { gamma[k * n + i] } else { 0.0 };
+                left - right
+            })
+            .sum()
+    }
+}
+
+/// Strip boundaries r/R: uniform from the hub, the last inset from the tip by a quarter
+/// strip (Kerwin & Lee 1978), which keeps a finite chord on the outermost strip.
+pub(crate) fn boundary_radii(blade: &BladeDescription, m: usize) -> Vec<f64> {
+    let x_h = blade.hub_ratio.max(blade.sections[0].r_over_r);
+    let step = (1.0 - x_h) / (m as f64 + 0.25);
+    (0..=m).map(|k| x_h + k as f64 * step).collect()
+}
+
+/// The points of boundary line at r/R = `rho`: vortex points, trailing edge, helical wake.
+fn line_points(blade: &BladeDescription, rho: f64, s_v: &[f64], tan_beta: f64, wake: &WakeShape) -> Vec<V3> {
+    let mut pts: Vec<V3> = s_v.iter().map(|&s| blade.surface_point(rho, s, 0.0)).collect();
+    let te = blade.surface_point(rho, 1.0, 0.0);
+    pts.push(te);
+    let r = (te[1] * te[1] + te[2] * te[2]).sqrt();
+    let theta_te = te[1].atan2(te[2]);
+    let steps = (wake.turns * wake.steps_per_turn as f64).ceil() as usize;
+    let dpsi = 2.0 * PI / wake.steps_per_turn as f64;
+    for k in 1..=steps {
+        let psi = k as f64 * dpsi;
+        let theta = theta_te - psi;
+        pts.push([te[0] + r * tan_beta * psi, r * theta.sin(), r * theta.cos()]);
+    }
+    pts
+}
+
+/// Unit normal of the mean surface toward the back, by central differences.
+fn surface_normal(blade: &BladeDescription, rho: f64, s: f64) -> V3 {
+    let (h_s, h_r) = (1e-4, 1e-4);
+    let (s0, s1) = ((s - h_s).max(0.0), (s + h_s).min(1.0));
+    let (r0, r1) = ((rho - h_r).max(blade.sections[0].r_over_r), (rho + h_r).min(1.0));
+    let ds = sub(blade.surface_point(rho, s1, 0.0), blade.surface_point(rho, s0, 0.0));
+    let dr = sub(blade.surface_point(r1, s, 0.0), blade.surface_point(r0, s, 0.0));
+    let n = cross(ds, dr);
+    let n = scale(n, 1.0 / norm(n));
+    // Orient toward the back: the side the camber offset points to.
+    let up = sub(blade.surface_point(rho, s, 1e-4 * blade.diameter), blade.surface_point(rho, s, 0.0));
+    if dot(n, up) < 0.0 { scale(n, -1.0) } else { n }
+}

@@ -1,0 +1,59 @@
+//! Two-dimensional section properties shared by every tier: zero-lift angle from the mean
+//! line (thin-aerofoil theory) and viscous drag from the ITTC-57 friction line.
+
+use std::f64::consts::PI;
+
+use super::blade::interp;
+
+/// ITTC-1957 model-ship correlation line, C_F = 0.075 / (log10 Rn - 2)^2
+/// (ITTC Recommended Procedure 7.5-02-02-02). Below Rn = 1e4 the line is held at its
+/// Rn = 1e4 value, where it stops being meaningful.
+pub fn ittc57_friction(rn: f64) -> f64 {
+    let l = rn.max(1.0e4).log10() - 2.0;
+    0.075 / (l * l)
+}
+
+/// Section drag coefficient from the friction line: both sides wetted (2 C_F) times the
+/// thickness form factor of Hoerner (1965, Fluid-Dynamic Drag, ch. 6),
+/// `C_D = 2 C_F (1 + 2 t/c + 60 (t/c)^4)`, the form PUF-2 and OpenProp use.
+pub fn section_drag(rn: f64, t_over_c: f64) -> f64 {
+    2.0 * ittc57_friction(rn) * (1.0 + 2.0 * t_over_c + 60.0 * t_over_c.powi(4))
+}
+
+/// Zero-lift angle of a mean line (rad, negative for camber toward the back), thin-aerofoil
+/// theory: `alpha_0 = -(1/pi) * integral_0^pi dy/dx (cos t - 1) dt`, x = (1 - cos t)/2
+/// (Abbott & von Doenhoff 1959, eq. 4.24). `s` are chord fractions, `f` ordinates over chord.
+pub fn zero_lift_angle(s: &[f64], f: &[f64]) -> f64 {
+    const N: usize = 200;
+    let dt = PI / N as f64;
+    let mut sum = 0.0;
+    for k in 0..N {
+        let t0 = k as f64 * dt;
+        let t1 = t0 + dt;
+        let (x0, x1) = (0.5 * (1.0 - t0.cos()), 0.5 * (1.0 - t1.cos()));
+        let slope = (interp(s, f, x1) - interp(s, f, x0)) / (x1 - x0);
+        let tm = t0 + 0.5 * dt;
+        sum += slope * (tm.cos() - 1.0) * dt;
+    }
+    -sum / PI
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn parabolic_mean_line_has_zero_lift_angle_minus_two_f() {
+        // Thin-aerofoil result for y = 4 f x (1 - x): alpha_0 = -2 f.
+        let s: Vec<f64> = (0..=100).map(|i| i as f64 / 100.0).collect();
+        let f: Vec<f64> = s.iter().map(|x| 4.0 * 0.03 * x * (1.0 - x)).collect();
+        let a0 = zero_lift_angle(&s, &f);
+        assert!((a0 + 0.06).abs() < 2e-4, "{a0}");
+    }
+
+    #[test]
+    fn ittc_line_at_1e6() {
+        // 0.075 / (6 - 2)^2 = 0.0046875.
+        assert!((ittc57_friction(1.0e6) - 0.0046875).abs() < 1e-12);
+    }
+}

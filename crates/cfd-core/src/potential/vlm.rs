@@ -1,0 +1,487 @@
+//! Tier 1: steady vortex-lattice lifting-surface solution with thickness sources.
+//!
+//! Method (PUF-2 / MPUF-3A family: Kerwin & Lee 1978; Greeley & Kerwin 1982, "Numerical
+//! methods for propeller design and analysis in steady flow", SNAME Trans. 90):
+//!
+//! 1. Lattice on the key blade's mean surface ([`super::lattice`]), horseshoes of unknown
+//!    circulation Gamma_ij, thickness line sources of known strength V_s dt.
+//! 2. Flow tangency at every control point, n . (V_A e_x - Omega x r + v_Gamma + v_sigma) = 0,
+//!    with the induced velocities of all Z blades (the others are rotated copies of the key
+//!    blade carrying the same circulation: steady open-water symmetry).
+//! 3. Prescribed helical wake, no contraction: the trailing vortex from radius r leaves the
+//!    trailing edge on a helix of pitch angle beta_w(r) = beta_i(r), the hydrodynamic inflow
+//!    angle tan(beta_i) = (V_A + u_a) / (omega r - u_t), where u_a, u_t are the velocities
+//!    induced at mid-chord by everything except the key blade's bound vortices (the
+//!    lifting-line induced velocity). The first wake uses beta_w = (beta + phi) / 2; the wake
+//!    is then re-aligned `wake_iterations` times.
+//! 4. Forces by Kutta-Joukowski, F = rho Gamma (V x l), on every bound segment and on the
+//!    trailing legs lying on the blade, with the full local velocity (which includes the
+//!    leading-edge suction of the lattice).
+//! 5. Viscous correction: section drag 0.5 rho W^2 c C_D along the local relative velocity,
+//!    C_D from the ITTC-57 friction line with Hoerner's form factor at the strip's Reynolds
+//!    number ([`super::section`]).
+//! 6. Face and back pressure from Bernoulli in the rotating frame,
+//!    p - p_inf = rho (V_A^2 + omega^2 r^2 - |V_mean +- gamma/2 e_c|^2) / 2,
+//!    with gamma the chordwise vortex-sheet strength (back +, face -).
+//!
+//! Limits: no hub image, full leading-edge suction, linear sections (no stall): at the
+//! bollard point J = 0 the solution is finite but over-predicts KT (documented in
+//! docs/openwater-accuracy.md); past zero thrust the answer is flagged
+//! [`Regime::Windmilling`], and past a -15 degree angle of attack at 0.7 R it is refused.
+
+use std::f64::consts::PI;
+
+use faer::Mat;
+use faer::prelude::Solve;
+use serde::{Deserialize, Serialize};
+
+use super::lattice::{Lattice, WakeShape};
+use super::section::section_drag;
+use super::singularity::{V3, add, cross, dot, norm, scale, sub};
+use super::{BladeDescription, Conditions, HydroError, PressureField, RadialLoad};
+use crate::bseries::OpenWaterPoint;
+
+/// Discretisation of the lifting surface.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct VlmSettings {
+    /// Spanwise strips M (equal width, tip inset a quarter strip).
+    pub spanwise: usize,
+    /// Chordwise elements N (Lan's spacing).
+    pub chordwise: usize,
+    /// Turns of helical wake kept behind each trailing edge.
+    pub wake_turns: f64,
+    /// Straight segments per wake turn.
+    pub wake_steps_per_turn: usize,
+    /// Wake re-alignments to the hydrodynamic inflow angle.
+    pub wake_iterations: usize,
+    /// Whether thickness sources are included.
+    pub thickness: bool,
+}
+
+impl Default for VlmSettings {
+    fn default() -> Self {
+        Self {
+            spanwise: 14,
+            chordwise: 8,
+            wake_turns: 8.0,
+            wake_steps_per_turn: 36,
+            wake_iterations: 3,
+            thickness: true,
+        }
+    }
+}
+
+impl VlmSettings {
+    /// A coarse lattice of `spanwise` x `chordwise` with the default wake.
+    pub fn with_panels(spanwise: usize, chordwise: usize) -> Self {
+        Self { spanwise, chordwise, ..Self::default() }
+    }
+
+    fn validate(&self) -> Result<(), HydroError> {
+        let bad = |field, value: usize, limit| HydroError::OutOfRange {
+            field,
+            value: value as f64,
+            limit,
+        };
+        if !(3..=80).contains(&self.spanwise) {
+            return Err(bad("spanwise", self.spanwise, "3..=80"));
+        }
+        if !(2..=40).contains(&self.chordwise) {
+            return Err(bad("chordwise", self.chordwise, "2..=40"));
+        }
+        if !(6..=360).contains(&self.wake_steps_per_turn) {
+            return Err(bad("wake_steps_per_turn", self.wake_steps_per_turn, "6..=360"));
+        }
+        if self.wake_iterations > 20 {
+            return Err(bad("wake_iterations", self.wake_iterations, "0..=20"));
+        }
+        super::error::check_range("wake_turns", self.wake_turns, 0.5, 50.0, "0.5..=50")?;
+        Ok(())
+    }
+}
+
+/// Operating regime of a solved point.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+pub enum Regime {
+    /// J = 0: the bollard condition (known KT over-prediction, see module docs).
+    Bollard,
+    /// Positive thrust at J > 0.
+    Propelling,
+    /// KT <= 0: past zero thrust; eta is reported as 0.
+    Windmilling,
+}
+
+/// Tier-1 result at one advance coefficient.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct VlmResult {
+    /// KT, KQ, eta (inviscid plus ITTC-57 section drag).
+    pub point: OpenWaterPoint,
+    /// KT and KQ of the inviscid solution alone.
+    pub inviscid: OpenWaterPoint,
+    /// Regime of the point.
+    pub regime: Regime,
+    /// Per-strip circulation and loads, hub to tip.
+    pub radial: Vec<RadialLoad>,
+    /// Face and back pressure on the blade.
+    pub pressure: PressureField,
+}
+
+/// Solves one open-water point with the vortex-lattice lifting surface.
+pub fn solve(
+    blade: &BladeDescription,
+    cond: &Conditions,
+    settings: &VlmSettings,
+) -> Result<VlmResult, HydroError> {
+    blade.validate()?;
+    cond.validate()?;
+    settings.validate()?;
+    check_operating_point(blade, cond)?;
+    let omega = 2.0 * PI * cond.rps;
+    let v_a = cond.j * cond.rps * blade.diameter;
+    let mut wake = initial_wake(blade, settings, v_a, omega);
+    let mut lattice = build(blade, settings, &wake, v_a, omega)?;
+    let mut gamma = solve_circulation(&lattice, v_a, omega)?;
+    for _ in 0..settings.wake_iterations {
+        let tan_beta_i = inflow_angles(&lattice, &gamma, v_a, omega, blade.radius());
+        wake.tan_beta = at_boundaries(&lattice, &tan_beta_i);
+        lattice = build(blade, settings, &wake, v_a, omega)?;
+        gamma = solve_circulation(&lattice, v_a, omega)?;
+    }
+    let tan_beta_i = inflow_angles(&lattice, &gamma, v_a, omega, blade.radius());
+    let loads = Loads::compute(&lattice, blade, cond, &gamma, &tan_beta_i)?;
+    let pressure = pressure_field(&lattice, blade, &gamma, v_a, omega, cond.density);
+    Ok(loads.into_result(cond, blade, pressure))
+}
+
+/// Refuses points where a linear section model is meaningless (deep windmilling).
+fn check_operating_point(blade: &BladeDescription, cond: &Conditions) -> Result<(), HydroError> {
+    let rv = blade.at(0.7);
+    let phi = (rv.pitch_over_d / (0.7 * PI)).atan();
+    let beta = (cond.j / (0.7 * PI)).atan();
+    let alpha = phi - beta;
+    if alpha < (-15.0_f64).to_radians() {
+        return Err(HydroError::OutsideModel {
+            reason: format!(
+                "J = {} gives a geometric angle of attack of {:.1} deg at 0.7 R, below the \
+                 -15 deg limit of the linear lifting surface (deep windmilling, face-side \
+                 separation)",
+                cond.j,
+                alpha.to_degrees()
+            ),
+        });
+    }
+    Ok(())
+}
+
+fn initial_wake(blade: &BladeDescription, s: &VlmSettings, v_a: f64, omega: f64) -> WakeShape {
+    let tan_beta = super::lattice::boundary_radii(blade, s.spanwise)
+        .into_iter()
+        .map(|rho| {
+            let r = rho.max(0.05) * blade.radius();
+            let phi = (blade.at(rho).pitch_over_d * blade.diameter / (2.0 * PI * r)).atan();
+            let beta = v_a.atan2(omega * r);
+            (0.5 * (beta + phi)).tan()
+        })
+        .collect();
+    WakeShape { tan_beta, turns: s.wake_turns, steps_per_turn: s.wake_steps_per_turn }
+}
+
+/// Builds the lattice and checks its panels (tip panels included).
+fn build(
+    blade: &BladeDescription,
+    s: &VlmSettings,
+    wake: &WakeShape,
+    v_a: f64,
+    omega: f64,
+) -> Result<Lattice, HydroError> {
+    let lattice = Lattice::new(blade, s.spanwise, s.chordwise, wake, v_a, omega, s.thickness);
+    check_panels(&lattice, blade)?;
+    Ok(lattice)
+}
+
+/// Every control strip needs a real chord and finite geometry: a collapsed tip panel
+/// (zero chord at a control radius) makes the tangency equations singular.
+fn check_panels(lattice: &Lattice, blade: &BladeDescription) -> Result<(), HydroError> {
+    let min_chord = 1e-3 * blade.diameter;
+    for (j, &rho) in lattice.rho_c.iter().enumerate() {
+        let chord = blade.at(rho).chord_over_d * blade.diameter;
+        if chord < min_chord {
+            return Err(HydroError::OutsideModel {
+                reason: format!(
+                    "panel strip {j} at r/R = {rho:.4} has chord {chord:.3e} m, below the \
+                     limit 1e-3 D = {min_chord:.3e} m (collapsed tip panel): use fewer \
+                     spanwise strips or a blade outline with chord at the tip strip"
+                ),
+            });
+        }
+    }
+    let finite = |v: &V3| v.iter().all(|x| x.is_finite());
+    if !lattice.cps.iter().all(finite) || !lattice.normals.iter().all(finite) {
+        return Err(HydroError::Breakdown {
+            stage: "lattice",
+            reason: "non-finite control point or normal (degenerate panel)".into(),
+        });
+    }
+    Ok(())
+}
+
+/// Undisturbed relative inflow in the blade frame, V_A e_x - Omega x p (Omega = -omega e_x).
+fn inflow(p: V3, v_a: f64, omega: f64) -> V3 {
+    [v_a, -omega * p[2], omega * p[1]]
+}
+
+fn solve_circulation(lattice: &Lattice, v_a: f64, omega: f64) -> Result<Vec<f64>, HydroError> {
+    let nu = lattice.unknowns();
+    let mut scratch = vec![[0.0; 3]; (lattice.m + 1) * lattice.n];
+    let mut row = vec![[0.0; 3]; nu];
+    let mut a = Mat::<f64>::zeros(nu, nu);
+    let mut rhs = Mat::<f64>::zeros(nu, 1);
+    for (r, (&p, &n)) in lattice.cps.iter().zip(&lattice.normals).enumerate() {
+        lattice.unit_velocities(p, false, &mut scratch, &mut row);
+        for (c, v) in row.iter().enumerate() {
+            a[(r, c)] = dot(*v, n);
+        }
+        let v0 = add(inflow(p, v_a, omega), lattice.source_velocity(p));
+        rhs[(r, 0)] = -dot(v0, n);
+    }
+    let x = a.partial_piv_lu().solve(&rhs);
+    let gamma: Vec<f64> = (0..nu).map(|i| x[(i, 0)]).collect();
+    if gamma.iter().any(|g| !g.is_finite()) {
+        return Err(HydroError::Breakdown {
+            stage: "circulation solve",
+            reason: "singular influence matrix (non-finite circulation)".into(),
+        });
+    }
+    Ok(gamma)
+}
+
+/// Total velocity at `p`: inflow, thickness sources and all vortices.
+fn velocity_at(
+    lattice: &Lattice,
+    gamma: &[f64],
+    p: V3,
+    v_a: f64,
+    omega: f64,
+    skip_key_bound: bool,
+    scratch: &mut [V3],
+    row: &mut [V3],
+) -> V3 {
+    lattice.unit_velocities(p, skip_key_bound, scratch, row);
+    let induced = row.iter().zip(gamma).fold([0.0; 3], |acc, (v, &g)| add(acc, scale(*v, g)));
+    add(add(inflow(p, v_a, omega), induced), lattice.source_velocity(p))
+}
+
+/// tan(beta_i) per strip from the lifting-line induced velocity at mid-chord.
+fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius: f64) -> Vec<f64> {
+    let mut scratch = vec![[0.0; 3]; (lattice.m + 1) * lattice.n];
+    let mut row = vec![[0.0; 3]; lattice.unknowns()];
+    (0..lattice.m)
+        .map(|j| {
+            let p = mid_chord_point(lattice, j);
+            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut scratch, &mut row);
+            let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
+            let e_theta = [0.0, p[2] / r, -p[1] / r];
+            // Relative tangential speed toward the blade is -v . e_theta.
+            (v[0] / (-dot(v, e_theta)).max(1e-9 * omega * r)).max(1e-6)
+        })
+        .collect()
+}
+
+/// Mid-chord point of strip j, on the mean surface (between the two middle control points).
+fn mid_chord_point(lattice: &Lattice, j: usize) -> V3 {
+    let n = lattice.n;
+    let k = lattice.s_c.partition_point(|&s| s < 0.5).min(n - 1);
+    lattice.cps[j * n + k]
+}
+
+/// Linear interpolation of strip values to the strip boundaries (held at the ends).
+fn at_boundaries(lattice: &Lattice, strip_values: &[f64]) -> Vec<f64> {
+    lattice
+        .rho_b
+        .iter()
+        .map(|&rho| super::blade::interp(&lattice.rho_c, strip_values, rho))
+        .collect()
+}
+
+/// Integrated and per-strip forces.
+struct Loads {
+    inviscid: [f64; 2],
+    total: [f64; 2],
+    radial: Vec<RadialLoad>,
+}
+
+impl Loads {
+    fn compute(
+        lattice: &Lattice,
+        blade: &BladeDescription,
+        cond: &Conditions,
+        gamma: &[f64],
+        tan_beta_i: &[f64],
+    ) -> Result<Self, HydroError> {
+        let omega = 2.0 * PI * cond.rps;
+        let v_a = cond.j * cond.rps * blade.diameter;
+        let (m, n) = (lattice.m, lattice.n);
+        let mut scratch = vec![[0.0; 3]; (m + 1) * n];
+        let mut row = vec![[0.0; 3]; m * n];
+        let mut strip_inv = vec![[0.0_f64; 2]; m];
+        let mut add_force = |strip: usize, p: V3, f: V3| {
+            // Thrust is -F_x; torque about +x opposing the rotation is (p x F)_x.
+            strip_inv[strip][0] += -f[0];
+            strip_inv[strip][1] += p[1] * f[2] - p[2] * f[1];
+        };
+        for j in 0..m {
+            for i in 0..n {
+                let (a, b) = lattice.bound(i, j);
+                let mid = scale(add(a, b), 0.5);
+                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut scratch, &mut row);
+                let f = scale(cross(v, sub(b, a)), cond.density * gamma[j * n + i]);
+                add_force(j, mid, f);
+            }
+        }
+        // Trailing legs on the blade: half of each leg's force to each neighbouring strip.
+        for k in 0..=m {
+            for mi in 0..n {
+                let g = lattice.leg_circulation(gamma, k, mi);
+                if g == 0.0 {
+                    continue;
+                }
+                let (a, b) = (lattice.lines[k][mi], lattice.lines[k][mi + 1]);
+                let mid = scale(add(a, b), 0.5);
+                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut scratch, &mut row);
+                let f = scale(cross(v, sub(b, a)), cond.density * g);
+                let half = scale(f, if k == 0 || k == m { 1.0 } else { 0.5 });
+                if k > 0 {
+                    add_force(k - 1, mid, half);
+                }
+                if k < m {
+                    add_force(k, mid, half);
+                }
+            }
+        }
+        let radius = blade.radius();
+        let mut radial = Vec::with_capacity(m);
+        let (mut inv, mut tot) = ([0.0; 2], [0.0; 2]);
+        for j in 0..m {
+            let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * radius;
+            let drag = strip_drag(lattice, blade, cond, gamma, j, &mut scratch, &mut row);
+            let strip_total = [strip_inv[j][0] + drag[0], strip_inv[j][1] + drag[1]];
+            for c in 0..2 {
+                inv[c] += strip_inv[j][c];
+                tot[c] += strip_total[c];
+            }
+            let circulation: f64 = gamma[j * n..(j + 1) * n].iter().sum();
+            radial.push(RadialLoad {
+                r_over_r: lattice.rho_c[j],
+                circulation,
+                thrust_per_length: blade.blades as f64 * strip_total[0] / dr,
+                torque_per_length: blade.blades as f64 * strip_total[1] / dr,
+                beta_i: tan_beta_i[j].atan(),
+            });
+        }
+        let z = blade.blades as f64;
+        if !(tot.iter().chain(&inv)).all(|x| x.is_finite()) {
+            return Err(HydroError::Breakdown { stage: "forces", reason: "non-finite force".into() });
+        }
+        Ok(Self { inviscid: [z * inv[0], z * inv[1]], total: [z * tot[0], z * tot[1]], radial })
+    }
+
+    fn into_result(self, cond: &Conditions, blade: &BladeDescription, pressure: PressureField) -> VlmResult {
+        let (n, d) = (cond.rps, blade.diameter);
+        let kt_of = |t: f64| t / (cond.density * n * n * d.powi(4));
+        let kq_of = |q: f64| q / (cond.density * n * n * d.powi(5));
+        let mut point = OpenWaterPoint::new(cond.j, kt_of(self.total[0]), kq_of(self.total[1]));
+        let inviscid = OpenWaterPoint::new(cond.j, kt_of(self.inviscid[0]), kq_of(self.inviscid[1]));
+        let regime = if point.kt <= 0.0 {
+            point.eta = 0.0;
+            Regime::Windmilling
+        } else if cond.j == 0.0 {
+            Regime::Bollard
+        } else {
+            Regime::Propelling
+        };
+        VlmResult { point, inviscid, regime, radial: self.radial, pressure }
+    }
+}
+
+/// Section drag force of strip j (thrust, torque contributions of the key blade).
+fn strip_drag(
+    lattice: &Lattice,
+    blade: &BladeDescription,
+    cond: &Conditions,
+    gamma: &[f64],
+    j: usize,
+    scratch: &mut [V3],
+    row: &mut [V3],
+) -> [f64; 2] {
+    let omega = 2.0 * PI * cond.rps;
+    let v_a = cond.j * cond.rps * blade.diameter;
+    let p = mid_chord_point(lattice, j);
+    let v = velocity_at(lattice, gamma, p, v_a, omega, true, scratch, row);
+    let rv = blade.at(lattice.rho_c[j]);
+    let chord = rv.chord_over_d * blade.diameter;
+    let w = norm(v);
+    let cd = section_drag(w * chord / cond.viscosity, rv.max_thickness);
+    let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * blade.radius();
+    let f = scale(v, 0.5 * cond.density * w * chord * cd * dr);
+    [-f[0], p[1] * f[2] - p[2] * f[1]]
+}
+
+/// Face and back pressure at the control points from the vortex-sheet strength.
+fn pressure_field(
+    lattice: &Lattice,
+    blade: &BladeDescription,
+    gamma: &[f64],
+    v_a: f64,
+    omega: f64,
+    density: f64,
+) -> PressureField {
+    let (m, n) = (lattice.m, lattice.n);
+    let mut scratch = vec![[0.0; 3]; (m + 1) * n];
+    let mut row = vec![[0.0; 3]; m * n];
+    let mut face = Vec::with_capacity(m * n);
+    let mut back = Vec::with_capacity(m * n);
+    for j in 0..m {
+        let chord = blade.at(lattice.rho_c[j]).chord_over_d * blade.diameter;
+        // Sheet strength at the vortex points, gamma_i = Gamma_i / (c ds_i).
+        // The Kutta condition closes it with gamma = 0 at the trailing edge.
+        let mut sheet: Vec<f64> = (0..n)
+            .map(|i| {
+                let s0 = if i == 0 { 0.0 } else { lattice.s_c[i - 1] };
+                gamma[j * n + i] / (chord * (lattice.s_c[i] - s0))
+            })
+            .collect();
+        sheet.push(0.0);
+        let mut s_sheet = lattice.s_v.clone();
+        s_sheet.push(1.0);
+        for i in 0..n {
+            let p = lattice.cps[j * n + i];
+            let v = velocity_at(lattice, gamma, p, v_a, omega, false, &mut scratch, &mut row);
+            let g = super::blade::interp(&s_sheet, &sheet, lattice.s_c[i]);
+            let e_c = chord_direction(lattice, j, i);
+            let r2 = p[1] * p[1] + p[2] * p[2];
+            let p_ref = v_a * v_a + omega * omega * r2;
+            let vb = add(v, scale(e_c, 0.5 * g));
+            let vf = add(v, scale(e_c, -0.5 * g));
+            back.push(0.5 * density * (p_ref - dot(vb, vb)));
+            face.push(0.5 * density * (p_ref - dot(vf, vf)));
+        }
+    }
+    PressureField {
+        r_over_r: lattice.rho_c.clone(),
+        chord_fractions: lattice.s_c.clone(),
+        face,
+        back,
+    }
+}
+
+/// Unit chordwise direction (leading to trailing edge) at control point (i, j).
+fn chord_direction(lattice: &Lattice, j: usize, i: usize) -> V3 {
+    let n = lattice.n;
+    let (a, b) = if i == 0 {
+        (lattice.cps[j * n], lattice.cps[j * n + 1])
+    } else {
+        (lattice.cps[j * n + i - 1], lattice.cps[j * n + i])
+    };
+    let d = sub(b, a);
+    scale(d, 1.0 / norm(d))
+}

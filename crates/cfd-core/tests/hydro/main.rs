@@ -1,0 +1,6 @@
+//! Propeller hydrodynamics tests: the B-series reference, tier 0 (blade-element momentum),
+//! tier 1 (vortex-lattice lifting surface) and their failure modes.
+
+mod bseries;
+mod common;
+mod tier1;
