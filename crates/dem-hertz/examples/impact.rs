@@ -134,9 +134,18 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         });
         println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
-        println!("contact time   {:.6e} s   (Hertz {:.6e})", out.contact_time_s, hertz.contact_time);
-        println!("max force      {:.6e} N   (Hertz {:.6e})", out.max_force_n, hertz.max_force);
-        println!("max overlap    {:.6e} m   (Hertz {:.6e})", out.max_overlap_m, hertz.max_overlap);
+        println!(
+            "contact time   {:.6e} s   (Hertz {:.6e})",
+            out.contact_time_s, hertz.contact_time
+        );
+        println!(
+            "max force      {:.6e} N   (Hertz {:.6e})",
+            out.max_force_n, hertz.max_force
+        );
+        println!(
+            "max overlap    {:.6e} m   (Hertz {:.6e})",
+            out.max_overlap_m, hertz.max_overlap
+        );
         println!("restitution    {:.6}", out.restitution_normal);
         println!("tangential e_t {:.6}", out.tangential_restitution);
         println!("rebound angle  {:.4} deg", out.rebound_angle_deg);

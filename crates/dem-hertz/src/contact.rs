@@ -62,9 +62,21 @@ pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3)
     let v_t_half = c.v_rel_half - n * c.v_rel_half.dot(n);
     let k_t = 8.0 * law.g_star * sqrt_rd;
     let n_t = law.damp_t * (k_t * c.m_eff).sqrt();
-    let f_t = tangential_force(history, n, [v_t, v_t_half], k_t, n_t, law.friction * f_elastic, c.dt);
+    let f_t = tangential_force(
+        history,
+        n,
+        [v_t, v_t_half],
+        k_t,
+        n_t,
+        law.friction * f_elastic,
+        c.dt,
+    );
     let rolling_torque = rolling_torque(law.rolling * c.r_eff * f_elastic, c);
-    ContactForce { force: n * f_n + f_t, tangential: f_t, rolling_torque }
+    ContactForce {
+        force: n * f_n + f_t,
+        tangential: f_t,
+        rolling_torque,
+    }
 }
 
 /// Mindlin spring with history, damping and the Coulomb cap (seed eq. 10).
@@ -84,7 +96,11 @@ fn tangential_force(
     if old > 0.0 {
         let projected = *history - n * history.dot(n);
         let new = projected.length_squared();
-        *history = if new > 0.0 { projected * (old / new).sqrt() } else { Vec3::ZERO };
+        *history = if new > 0.0 {
+            projected * (old / new).sqrt()
+        } else {
+            Vec3::ZERO
+        };
     }
     *history += v_t[1] * dt;
     let damping = v_t[0] * n_t;
@@ -93,7 +109,11 @@ fn tangential_force(
     if magnitude > f_cap {
         let capped = trial * (f_cap / magnitude);
         // Sliding: shorten the spring so that spring + damper equal the cap.
-        *history = if k_t > 0.0 { -(capped + damping) / k_t } else { Vec3::ZERO };
+        *history = if k_t > 0.0 {
+            -(capped + damping) / k_t
+        } else {
+            Vec3::ZERO
+        };
         capped
     } else {
         trial
@@ -129,12 +149,15 @@ impl HertzImpact {
     /// The elastic impact of effective mass `m_eff` and radius `r_eff`, modulus `e_star`, at
     /// relative normal speed `speed`.
     pub fn new(m_eff: f64, r_eff: f64, e_star: f64, speed: f64) -> Self {
-        let max_overlap =
-            (15.0 * m_eff * speed * speed / (16.0 * e_star * r_eff.sqrt())).powf(0.4);
+        let max_overlap = (15.0 * m_eff * speed * speed / (16.0 * e_star * r_eff.sqrt())).powf(0.4);
         let max_force = 4.0 / 3.0 * e_star * r_eff.sqrt() * max_overlap.powf(1.5);
         // 2 * int_0^1 dx / sqrt(1 - x^(5/2)) = 2.943195 (LIGGGHTS' 2.87 is the rounded
         // prefactor of the same formula written with m*, R*, E*).
         let contact_time = 2.943195 * max_overlap / speed;
-        Self { max_overlap, max_force, contact_time }
+        Self {
+            max_overlap,
+            max_force,
+            contact_time,
+        }
     }
 }

@@ -76,7 +76,11 @@ pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(DemError::InvalidInput { field, value, limit: "finite and > 0" })
+        Err(DemError::InvalidInput {
+            field,
+            value,
+            limit: "finite and > 0",
+        })
     }
 }
 
@@ -85,7 +89,11 @@ pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(DemError::InvalidInput { field, value, limit: "finite and >= 0" })
+        Err(DemError::InvalidInput {
+            field,
+            value,
+            limit: "finite and >= 0",
+        })
     }
 }
 
@@ -94,7 +102,11 @@ pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(DemError::InvalidInput { field, value, limit: "finite" })
+        Err(DemError::InvalidInput {
+            field,
+            value,
+            limit: "finite",
+        })
     }
 }
 
@@ -117,6 +129,10 @@ pub(crate) fn in_range(
     if value.is_finite() && value >= lo && value <= hi {
         Ok(value)
     } else {
-        Err(DemError::InvalidInput { field, value, limit })
+        Err(DemError::InvalidInput {
+            field,
+            value,
+            limit,
+        })
     }
 }

@@ -75,7 +75,12 @@ impl ImpactCase {
         let vn1 = self.speed * self.angle_deg.to_radians().cos();
         match self.target {
             Target::Wall => HertzImpact::new(m1, self.radius, 1.0 / c1, vn1),
-            Target::Sphere { radius, material, velocity, .. } => {
+            Target::Sphere {
+                radius,
+                material,
+                velocity,
+                ..
+            } => {
                 let m2 = material.density * 4.0 / 3.0 * std::f64::consts::PI * radius.powi(3);
                 let c2 = (1.0 - material.poisson.powi(2)) / material.young;
                 HertzImpact::new(
@@ -128,7 +133,13 @@ pub struct ImpactOutcome {
 pub fn run_impact(case: &ImpactCase) -> Result<ImpactOutcome> {
     positive("impact.radius", case.radius)?;
     positive("impact.speed", case.speed)?;
-    in_range("impact.angle_deg", case.angle_deg, 0.0, 89.9, "in [0, 89.9]")?;
+    in_range(
+        "impact.angle_deg",
+        case.angle_deg,
+        0.0,
+        89.9,
+        "in [0, 89.9]",
+    )?;
     finite("impact.spin", case.spin)?;
     positive("impact.steps_per_contact", case.steps_per_contact)?;
     non_negative("impact.contact.friction", case.contact.friction)?;
@@ -147,7 +158,10 @@ pub fn run_impact(case: &ImpactCase) -> Result<ImpactOutcome> {
         }
     };
     let ke0 = sim.particles().kinetic_energy();
-    let (v_in, w_in) = (sim.particles().velocities().to_vec(), sim.particles().angular_velocities().to_vec());
+    let (v_in, w_in) = (
+        sim.particles().velocities().to_vec(),
+        sim.particles().angular_velocities().to_vec(),
+    );
     let mut prev = overlap(&sim);
     let (mut t_in, mut t_out) = (f64::NAN, f64::NAN);
     let (mut max_f, mut max_d) = (0.0f64, 0.0f64);
@@ -180,16 +194,27 @@ pub fn run_impact(case: &ImpactCase) -> Result<ImpactOutcome> {
     }
     // One more step so the final half kick has no contact force in it.
     sim.step()?;
-    Ok(outcome(case, &sim, &v_in, &w_in, [ke0, 0.0], [t_in, t_out], max_f, max_d, dt))
+    Ok(outcome(
+        case,
+        &sim,
+        &v_in,
+        &w_in,
+        [ke0, 0.0],
+        [t_in, t_out],
+        max_f,
+        max_d,
+        dt,
+    ))
 }
 
 fn build(case: &ImpactCase, dt: f64) -> Result<Simulation> {
     let mut materials = MaterialTable::new();
     let m1 = materials.add_particle_material(case.material)?;
-    let reach = 20.0 * case.radius.max(match case.target {
-        Target::Sphere { radius, .. } => radius,
-        Target::Wall => 0.0,
-    });
+    let reach = 20.0
+        * case.radius.max(match case.target {
+            Target::Sphere { radius, .. } => radius,
+            Target::Wall => 0.0,
+        });
     let domain = Domain::new([-reach; 3], [reach; 3], [false; 3])?;
     let mut config = SimConfig::new(dt, domain);
     config.gravity = [0.0; 3];
@@ -208,7 +233,12 @@ fn build(case: &ImpactCase, dt: f64) -> Result<Simulation> {
             z1 = case.radius + gap;
             target_spec = Some(Err(w));
         }
-        Target::Sphere { radius, material, velocity, angular_velocity } => {
+        Target::Sphere {
+            radius,
+            material,
+            velocity,
+            angular_velocity,
+        } => {
             let m2 = materials.add_particle_material(material)?;
             materials.set_contact(m1, m2, case.contact)?;
             materials.set_contact(m1, m1, case.contact)?;
@@ -283,7 +313,11 @@ fn outcome(
     };
     let contact_t = |v: &[[f64; 3]], w: &[[f64; 3]]| {
         let own = v[0][0] - r * w[0][1];
-        if two { own - (v[1][0] + r2 * w[1][1]) } else { own }
+        if two {
+            own - (v[1][0] + r2 * w[1][1])
+        } else {
+            own
+        }
     };
     let vt_in = contact_t(v_in, w_in);
     let vt_out = contact_t(v, w);
@@ -293,7 +327,11 @@ fn outcome(
         max_force_n: max_force,
         max_overlap_m: max_overlap,
         restitution_normal: -rel(v, 2) / rel(v_in, 2),
-        tangential_restitution: if v_in[0][0] != 0.0 { v[0][0] / v_in[0][0] } else { f64::NAN },
+        tangential_restitution: if v_in[0][0] != 0.0 {
+            v[0][0] / v_in[0][0]
+        } else {
+            f64::NAN
+        },
         rebound_angle_deg: (vt_out / rel(v, 2)).atan().to_degrees(),
         angular_velocity_rad_s: w[0][1],
         contact_point_tangential_in: vt_in,

@@ -26,12 +26,20 @@ impl Material {
                 limit: "in (-1, 0.5)",
             });
         }
-        Ok(Self { density, young, poisson })
+        Ok(Self {
+            density,
+            young,
+            poisson,
+        })
     }
 
     /// The seed's ice (Table 4): rho = 920 kg/m^3, E = 2.7 GPa, nu = 0.35.
     pub fn seed_ice() -> Self {
-        Self { density: 920.0, young: 2.7e9, poisson: 0.35 }
+        Self {
+            density: 920.0,
+            young: 2.7e9,
+            poisson: 0.35,
+        }
     }
 
     /// Shear modulus G = E / (2 (1 + nu)).
@@ -94,7 +102,12 @@ impl ContactParams {
         restitution_tangential: f64,
         rolling_friction: f64,
     ) -> Result<Self> {
-        let p = Self { friction, restitution_normal, restitution_tangential, rolling_friction };
+        let p = Self {
+            friction,
+            restitution_normal,
+            restitution_tangential,
+            rolling_friction,
+        };
         p.validate()?;
         Ok(p)
     }
@@ -256,7 +269,11 @@ impl MaterialTable {
         if i < self.materials.len() {
             Ok(())
         } else {
-            Err(DemError::IndexOutOfRange { field, index: i, len: self.materials.len() })
+            Err(DemError::IndexOutOfRange {
+                field,
+                index: i,
+                len: self.materials.len(),
+            })
         }
     }
 }
@@ -282,20 +299,24 @@ pub(crate) struct PairLaw {
 impl PairLaw {
     /// The law between two materials; `b = None` is a rigid wall (E = infinity).
     pub fn new(a: &Material, b: Option<&Material>, p: &ContactParams, model: DampingModel) -> Self {
-        let (cn_b, cs_b) = b.map_or((0.0, 0.0), |m| (m.normal_compliance(), m.shear_compliance()));
+        let (cn_b, cs_b) = b.map_or((0.0, 0.0), |m| {
+            (m.normal_compliance(), m.shear_compliance())
+        });
         let e_star = 1.0 / (a.normal_compliance() + cn_b);
         let g_star = 1.0 / (a.shear_compliance() + cs_b);
         // The damping coefficient is written as damp_n * sqrt(K_n m*) with the secant stiffness
         // K_n = 4/3 E* sqrt(R* delta) (seed eq. 7). Seed eq. 8: damp_n = sqrt(5) N_ndamp.
         // Thornton: c = 2 gamma sqrt(m* S_n), S_n = 3/2 K_n, so damp_n = 2 gamma sqrt(3/2).
         let (damp_n, clip) = match model {
-            DampingModel::TensileAllowed => {
-                (5f64.sqrt() * seed_damping_ratio(p.restitution_normal), false)
-            }
+            DampingModel::TensileAllowed => (
+                5f64.sqrt() * seed_damping_ratio(p.restitution_normal),
+                false,
+            ),
             DampingModel::Clipped => (5f64.sqrt() * seed_damping_ratio(p.restitution_normal), true),
-            DampingModel::ThorntonClipped => {
-                (2.0 * 1.5f64.sqrt() * thornton_damping_ratio(p.restitution_normal), true)
-            }
+            DampingModel::ThorntonClipped => (
+                2.0 * 1.5f64.sqrt() * thornton_damping_ratio(p.restitution_normal),
+                true,
+            ),
         };
         Self {
             e_star,

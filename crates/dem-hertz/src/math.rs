@@ -25,9 +25,21 @@ impl Rot {
         let (s, c) = angle.sin_cos();
         let t = 1.0 - c;
         Self([
-            [c + k.x * k.x * t, k.x * k.y * t - k.z * s, k.x * k.z * t + k.y * s],
-            [k.y * k.x * t + k.z * s, c + k.y * k.y * t, k.y * k.z * t - k.x * s],
-            [k.z * k.x * t - k.y * s, k.z * k.y * t + k.x * s, c + k.z * k.z * t],
+            [
+                c + k.x * k.x * t,
+                k.x * k.y * t - k.z * s,
+                k.x * k.z * t + k.y * s,
+            ],
+            [
+                k.y * k.x * t + k.z * s,
+                c + k.y * k.y * t,
+                k.y * k.z * t - k.x * s,
+            ],
+            [
+                k.z * k.x * t - k.y * s,
+                k.z * k.y * t + k.x * s,
+                c + k.z * k.z * t,
+            ],
         ])
     }
 

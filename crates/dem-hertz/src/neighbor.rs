@@ -7,18 +7,22 @@ use crate::sim::Domain;
 use rayon::prelude::*;
 
 /// Displacement `d` reduced to its minimum image on the periodic axes (`period[k] = 0` if the
-/// axis is not periodic).
+/// axis is not periodic). Positions are kept wrapped in the box, so one shift suffices.
 #[inline]
 pub(crate) fn min_image(mut d: Vec3, period: &[f64; 3]) -> Vec3 {
-    if period[0] > 0.0 {
-        d.x -= period[0] * (d.x / period[0]).round();
+    #[inline]
+    fn wrap(x: &mut f64, l: f64) {
+        if l > 0.0 {
+            if *x > 0.5 * l {
+                *x -= l;
+            } else if *x < -0.5 * l {
+                *x += l;
+            }
+        }
     }
-    if period[1] > 0.0 {
-        d.y -= period[1] * (d.y / period[1]).round();
-    }
-    if period[2] > 0.0 {
-        d.z -= period[2] * (d.z / period[2]).round();
-    }
+    wrap(&mut d.x, period[0]);
+    wrap(&mut d.y, period[1]);
+    wrap(&mut d.z, period[2]);
     d
 }
 
@@ -82,7 +86,10 @@ impl CellGrid {
 
     /// Counting sort of the particle indices by cell.
     fn sort(&mut self, positions: &[[f64; 3]]) {
-        let cells: Vec<u32> = positions.iter().map(|&p| self.index(self.coords(p)) as u32).collect();
+        let cells: Vec<u32> = positions
+            .iter()
+            .map(|&p| self.index(self.coords(p)) as u32)
+            .collect();
         for &c in &cells {
             self.cell_start[c as usize + 1] += 1;
         }

@@ -7,7 +7,8 @@ use serde::{Deserialize, Serialize};
 use std::io::Write;
 use std::path::Path;
 use vtkio::model::{
-    Attribute, Attributes, ByteOrder, DataArray, DataSet, PolyDataPiece, Version, VertexNumbers, Vtk,
+    Attribute, Attributes, ByteOrder, DataArray, DataSet, PolyDataPiece, Version, VertexNumbers,
+    Vtk,
 };
 
 /// Writes the particles as a VTK XML PolyData file (one vertex per sphere) with the point
@@ -27,14 +28,25 @@ pub fn write_particles_vtp(particles: &Particles, path: impl AsRef<Path>) -> Res
         strips: None,
         data: Attributes {
             point: vec![
-                Attribute::DataArray(DataArray::scalars("radius", 1).with_data(particles.radii().to_vec())),
-                Attribute::DataArray(DataArray::vectors("velocity").with_data(flat(particles.velocities()))),
                 Attribute::DataArray(
-                    DataArray::vectors("angular_velocity").with_data(flat(particles.angular_velocities())),
+                    DataArray::scalars("radius", 1).with_data(particles.radii().to_vec()),
                 ),
-                Attribute::DataArray(DataArray::vectors("force").with_data(flat(particles.forces()))),
-                Attribute::DataArray(DataArray::scalars("material", 1).with_data(particles.materials().to_vec())),
-                Attribute::DataArray(DataArray::scalars("id", 1).with_data(particles.ids().to_vec())),
+                Attribute::DataArray(
+                    DataArray::vectors("velocity").with_data(flat(particles.velocities())),
+                ),
+                Attribute::DataArray(
+                    DataArray::vectors("angular_velocity")
+                        .with_data(flat(particles.angular_velocities())),
+                ),
+                Attribute::DataArray(
+                    DataArray::vectors("force").with_data(flat(particles.forces())),
+                ),
+                Attribute::DataArray(
+                    DataArray::scalars("material", 1).with_data(particles.materials().to_vec()),
+                ),
+                Attribute::DataArray(
+                    DataArray::scalars("id", 1).with_data(particles.ids().to_vec()),
+                ),
             ],
             cell: Vec::new(),
         },
@@ -107,8 +119,15 @@ impl WallLoadLog {
             writeln!(
                 f,
                 "{:e},{},{:e},{:e},{:e},{:e},{:e},{:e},{}",
-                s.time, s.wall, s.force[0], s.force[1], s.force[2], s.torque[0], s.torque[1],
-                s.torque[2], s.impact_count
+                s.time,
+                s.wall,
+                s.force[0],
+                s.force[1],
+                s.force[2],
+                s.torque[0],
+                s.torque[1],
+                s.torque[2],
+                s.impact_count
             )
             .map_err(err)?;
         }

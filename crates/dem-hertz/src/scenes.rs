@@ -21,13 +21,22 @@ pub fn settling_box(nx: usize, ny: usize, nz: usize) -> Result<Simulation> {
     let (lx, ly, lz) = (nx as f64 * s, ny as f64 * s, nz as f64 * s);
     let domain = Domain::new([0.0; 3], [lx, ly, 2.0 * lz], [true, true, false])?;
     let mut sim = Simulation::new(SimConfig::new(1e-6, domain), materials)?;
-    let plane = Wall::plane([lx / 2.0, ly / 2.0, 0.0], [0.0, 0.0, 1.0], lx.max(ly), floor)?;
+    let plane = Wall::plane(
+        [lx / 2.0, ly / 2.0, 0.0],
+        [0.0, 0.0, 1.0],
+        lx.max(ly),
+        floor,
+    )?;
     sim.add_wall(plane.elastic())?;
     let mut rng = SplitMix64(0x5EED);
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {
-                let position = [(i as f64 + 0.5) * s, (j as f64 + 0.5) * s, (k as f64 + 0.5) * s];
+                let position = [
+                    (i as f64 + 0.5) * s,
+                    (j as f64 + 0.5) * s,
+                    (k as f64 + 0.5) * s,
+                ];
                 let velocity = [(); 3].map(|_| 0.1 * (2.0 * rng.uniform() - 1.0));
                 sim.add_sphere(SphereSpec {
                     radius: d / 2.0,

@@ -41,7 +41,13 @@ impl Domain {
     }
 
     fn period(&self) -> [f64; 3] {
-        std::array::from_fn(|k| if self.periodic[k] { self.max[k] - self.min[k] } else { 0.0 })
+        std::array::from_fn(|k| {
+            if self.periodic[k] {
+                self.max[k] - self.min[k]
+            } else {
+                0.0
+            }
+        })
     }
 
     fn contains(&self, p: [f64; 3]) -> bool {
@@ -138,6 +144,11 @@ pub trait ExternalForces {
         force: &mut [[f64; 3]],
         torque: &mut [[f64; 3]],
     );
+
+    /// Whether the hook adds anything (lets the step skip it).
+    fn is_active(&self) -> bool {
+        true
+    }
 }
 
 impl<F> ExternalForces for F
@@ -161,6 +172,10 @@ pub struct NoExternalForces;
 
 impl ExternalForces for NoExternalForces {
     fn add_forces(&mut self, _: f64, _: &Particles, _: &mut [[f64; 3]], _: &mut [[f64; 3]]) {}
+
+    fn is_active(&self) -> bool {
+        false
+    }
 }
 
 /// Output of one particle-particle pair of the Verlet list for one step.
@@ -170,7 +185,6 @@ struct PairOut {
     torque_i: Vec3,
     torque_j: Vec3,
     overlap_ratio: f64,
-    active: bool,
 }
 
 /// One (particle, wall triangle) candidate of the wall Verlet list.
@@ -219,6 +233,8 @@ pub struct Simulation {
     pair_j: Vec<u32>,
     pair_history: Vec<Vec3>,
     pair_out: Vec<PairOut>,
+    /// Whether pair k is in contact (dense, so the fixed-order reduction scans it fast).
+    pair_active: Vec<bool>,
     groups: Vec<WallGroup>,
     reference_positions: Vec<[f64; 3]>,
     build_time: f64,
@@ -238,7 +254,11 @@ impl Simulation {
     pub fn new(config: SimConfig, materials: MaterialTable) -> Result<Self> {
         config.validate()?;
         if materials.is_empty() {
-            return Err(DemError::IndexOutOfRange { field: "materials", index: 0, len: 0 });
+            return Err(DemError::IndexOutOfRange {
+                field: "materials",
+                index: 0,
+                len: 0,
+            });
         }
         let mut sim = Self {
             config,
@@ -254,6 +274,7 @@ impl Simulation {
             pair_j: Vec::new(),
             pair_history: Vec::new(),
             pair_out: Vec::new(),
+            pair_active: Vec::new(),
             groups: Vec::new(),
             reference_positions: Vec::new(),
             build_time: 0.0,
@@ -298,7 +319,8 @@ impl Simulation {
     /// Adds one sphere and returns its identity.
     pub fn add_sphere(&mut self, spec: SphereSpec) -> Result<u64> {
         positive("sphere.radius", spec.radius)?;
-        self.materials.check_index("sphere.material", spec.material)?;
+        self.materials
+            .check_index("sphere.material", spec.material)?;
         if self.materials.role(spec.material) != Some(MaterialRole::Particle) {
             return Err(DemError::InvalidInput {
                 field: "sphere.material",
@@ -334,7 +356,8 @@ impl Simulation {
     /// Adds an injector.
     pub fn add_injector(&mut self, injector: Injector) -> Result<()> {
         injector.validate()?;
-        self.materials.check_index("injector.material", injector.material)?;
+        self.materials
+            .check_index("injector.material", injector.material)?;
         self.injectors.push((injector, 0));
         self.time_step_checked = false;
         Ok(())
@@ -388,7 +411,7 @@ impl Simulation {
 
     /// Number of particle-particle pairs in contact after the last step.
     pub fn contact_count(&self) -> usize {
-        self.pair_out.iter().filter(|o| o.active).count()
+        self.pair_active.iter().filter(|&&a| a).count()
     }
 
     /// The critical time step for the spheres, injectors and walls present.
@@ -406,10 +429,15 @@ impl Simulation {
             r_min[inj.material] = r_min[inj.material].min(inj.radius);
             speed = speed.max(2.0 * v3(inj.velocity).length());
         }
-        let wall_speed = self.walls.iter().map(Wall::max_surface_speed).fold(0.0, f64::max);
+        let wall_speed = self
+            .walls
+            .iter()
+            .map(Wall::max_surface_speed)
+            .fold(0.0, f64::max);
         speed = speed.max(speed * 0.5 + wall_speed).max(1e-3);
         let mats = self.materials.materials();
-        let sphere_mass = |m: usize| mats[m].density * 4.0 / 3.0 * std::f64::consts::PI * r_min[m].powi(3);
+        let sphere_mass =
+            |m: usize| mats[m].density * 4.0 / 3.0 * std::f64::consts::PI * r_min[m].powi(3);
         let mut rayleigh = f64::INFINITY;
         let mut hertz = f64::INFINITY;
         for a in (0..n).filter(|&a| r_min[a].is_finite()) {
@@ -422,12 +450,19 @@ impl Simulation {
                 hertz = hertz.min(t);
             }
             for row in &self.wall_laws {
-                let t = HertzImpact::new(sphere_mass(a), r_min[a], row[a].e_star, speed).contact_time;
+                let t =
+                    HertzImpact::new(sphere_mass(a), r_min[a], row[a].e_star, speed).contact_time;
                 hertz = hertz.min(t);
             }
         }
         let critical = self.config.safety * rayleigh.min(hertz);
-        TimeStepReport { rayleigh, hertz, speed, safety: self.config.safety, critical }
+        TimeStepReport {
+            rayleigh,
+            hertz,
+            speed,
+            safety: self.config.safety,
+            critical,
+        }
     }
 
     /// Checks the time step against [`Simulation::time_step_report`].
@@ -563,7 +598,11 @@ impl Simulation {
     }
 
     fn unstable(&self, reason: String) -> DemError {
-        DemError::Unstable { time: self.time, step: self.steps, reason }
+        DemError::Unstable {
+            time: self.time,
+            step: self.steps,
+            reason,
+        }
     }
 
     fn needs_rebuild(&self) -> bool {
@@ -571,7 +610,11 @@ impl Simulation {
             return true;
         }
         let skin = self.config.skin;
-        let wall_travel = self.walls.iter().map(Wall::max_surface_speed).fold(0.0, f64::max)
+        let wall_travel = self
+            .walls
+            .iter()
+            .map(Wall::max_surface_speed)
+            .fold(0.0, f64::max)
             * (self.time - self.build_time);
         2.0 * self.max_displacement > skin || self.max_displacement + wall_travel > skin
     }
@@ -637,10 +680,12 @@ impl Simulation {
             })
             .collect();
         self.pair_out = vec![PairOut::default(); pi.len()];
+        self.pair_active = vec![false; pi.len()];
         self.pair_i = pi;
         self.pair_j = pj;
         self.groups = self.build_wall_groups(&saved_walls);
-        self.reference_positions.clone_from(&self.particles.position);
+        self.reference_positions
+            .clone_from(&self.particles.position);
         self.ext_force = vec![[0.0; 3]; self.particles.len()];
         self.ext_torque = vec![[0.0; 3]; self.particles.len()];
         self.build_time = self.time;
@@ -654,7 +699,7 @@ impl Simulation {
     fn saved_pair_histories(&self) -> Vec<((u64, u64), Vec3)> {
         let id = &self.particles.id;
         let mut saved: Vec<_> = (0..self.pair_i.len())
-            .filter(|&k| self.pair_out[k].active)
+            .filter(|&k| self.pair_active[k])
             .map(|k| {
                 let (i, j) = (self.pair_i[k] as usize, self.pair_j[k] as usize);
                 ((id[i], id[j]), self.pair_history[k])
@@ -682,13 +727,19 @@ impl Simulation {
 
     fn remove_exited(&mut self) {
         let domain = self.config.domain;
-        let keep: Vec<bool> = self.particles.position.iter().map(|&x| domain.contains(x)).collect();
+        let keep: Vec<bool> = self
+            .particles
+            .position
+            .iter()
+            .map(|&x| domain.contains(x))
+            .collect();
         if keep.iter().all(|&k| k) {
             return;
         }
         self.particles.retain(&keep);
         // Contact outputs refer to old slots: they were saved by identity already.
         self.pair_out.clear();
+        self.pair_active.clear();
         self.groups.clear();
     }
 
@@ -765,26 +816,30 @@ impl Simulation {
         self.pair_history
             .par_iter_mut()
             .zip(self.pair_out.par_iter_mut())
+            .zip(self.pair_active.par_iter_mut())
             .enumerate()
             .with_min_len(2048)
-            .for_each(|(k, (history, out))| {
+            .for_each(|(k, ((history, out), active))| {
                 let (i, j) = (pi[k] as usize, pj[k] as usize);
                 let d = min_image(v3(p.position[i]) - v3(p.position[j]), &period);
                 let (ri, rj) = (p.radius[i], p.radius[j]);
                 let sum = ri + rj;
                 let dist2 = d.length_squared();
                 if dist2 >= sum * sum {
-                    *history = Vec3::ZERO;
-                    out.active = false;
+                    if *active {
+                        *history = Vec3::ZERO;
+                        *active = false;
+                    }
                     return;
                 }
+                *active = true;
                 let dist = dist2.sqrt();
                 let n = d / dist;
                 let overlap = sum - dist;
                 let (ai, aj) = (ri - 0.5 * overlap, rj - 0.5 * overlap);
                 let (wi, wj) = (v3(p.angular_velocity[i]), v3(p.angular_velocity[j]));
-                let v_rel_half = v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai
-                    - wj.cross(n) * aj;
+                let v_rel_half =
+                    v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai - wj.cross(n) * aj;
                 // Half-step velocities (as LIGGGHTS nve/sphere): measured to give smaller
                 // restitution errors than velocities predicted to the force time.
                 let v_rel = v_rel_half;
@@ -806,7 +861,6 @@ impl Simulation {
                     torque_i: (n * -ai).cross(f.tangential) + f.rolling_torque,
                     torque_j: (n * aj).cross(-f.tangential) - f.rolling_torque,
                     overlap_ratio: overlap / ri.min(rj),
-                    active: true,
                 };
             });
     }
@@ -849,7 +903,11 @@ impl Simulation {
                     inv_inertia_sum: p.inv_inertia[i],
                     dt,
                 };
-                let f = hertz_mindlin(&laws[c.wall as usize][p.material[i] as usize], &input, &mut c.history);
+                let f = hertz_mindlin(
+                    &laws[c.wall as usize][p.material[i] as usize],
+                    &input,
+                    &mut c.history,
+                );
                 c.force = f.force;
                 c.point = point;
                 c.normal_speed = -v_rel.dot(n);
@@ -873,10 +931,10 @@ impl Simulation {
         p.torque.fill([0.0; 3]);
         let mut worst: f64 = 0.0;
         for k in 0..self.pair_out.len() {
-            let o = &self.pair_out[k];
-            if !o.active {
+            if !self.pair_active[k] {
                 continue;
             }
+            let o = &self.pair_out[k];
             let (i, j) = (self.pair_i[k] as usize, self.pair_j[k] as usize);
             add(&mut p.force[i], o.force);
             add(&mut p.force[j], -o.force);
@@ -920,9 +978,15 @@ impl Simulation {
                 add(&mut wall.loads.triangle_force[t], body);
                 add(&mut wall.loads.triangle_impulse[t], body * dt);
                 add(&mut wall.loads.force, on_wall);
-                add(&mut wall.loads.torque, (c.point - wall.center_now).cross(on_wall));
+                add(
+                    &mut wall.loads.torque,
+                    (c.point - wall.center_now).cross(on_wall),
+                );
                 add(&mut wall.loads.impulse, on_wall * dt);
-                let new_contact = !g.candidates.iter().any(|o| o.wall == c.wall && o.was_active);
+                let new_contact = !g
+                    .candidates
+                    .iter()
+                    .any(|o| o.wall == c.wall && o.was_active);
                 if new_contact && first_seen != c.wall {
                     first_seen = c.wall;
                     wall.loads.impact_count += 1;
@@ -955,9 +1019,17 @@ impl Simulation {
     }
 
     fn add_external(&mut self, external: &mut dyn ExternalForces) {
+        if !external.is_active() {
+            return;
+        }
         self.ext_force.fill([0.0; 3]);
         self.ext_torque.fill([0.0; 3]);
-        external.add_forces(self.time, &self.particles, &mut self.ext_force, &mut self.ext_torque);
+        external.add_forces(
+            self.time,
+            &self.particles,
+            &mut self.ext_force,
+            &mut self.ext_torque,
+        );
         let p = &mut self.particles;
         for i in 0..p.len() {
             add(&mut p.force[i], v3(self.ext_force[i]));
@@ -993,7 +1065,11 @@ fn find_wall_contacts(cands: &mut [WallCandidate], walls: &[Wall], x: Vec3, r: f
         let d = body - q;
         c.distance = d.length();
         c.point_body = q;
-        c.normal_body = if c.distance > 0.0 { d / c.distance } else { Vec3::ZERO };
+        c.normal_body = if c.distance > 0.0 {
+            d / c.distance
+        } else {
+            Vec3::ZERO
+        };
         c.active = false;
     }
     let tol = 1e-9 * r;

@@ -97,14 +97,17 @@ impl Wall {
             finite3("wall.vertices", *v)?;
         }
         let n = vertices.len();
-        if let Some(t) = triangles.iter().find(|t| t.iter().any(|&k| k as usize >= n)) {
+        if let Some(t) = triangles
+            .iter()
+            .find(|t| t.iter().any(|&k| k as usize >= n))
+        {
             return Err(DemError::InvalidMesh(format!(
                 "triangle {t:?} refers to a vertex past the {n} given"
             )));
         }
         let verts: Vec<Vec3> = vertices.iter().map(|&p| v3(p)).collect();
-        let mesh = TriMesh::new(verts, triangles)
-            .map_err(|e| DemError::InvalidMesh(format!("{e:?}")))?;
+        let mesh =
+            TriMesh::new(verts, triangles).map_err(|e| DemError::InvalidMesh(format!("{e:?}")))?;
         let mut wall = Self {
             mesh,
             material,
@@ -123,7 +126,12 @@ impl Wall {
     }
 
     /// A square plane of side `2 half_size` through `point` with the given `normal` (two triangles).
-    pub fn plane(point: [f64; 3], normal: [f64; 3], half_size: f64, material: usize) -> Result<Self> {
+    pub fn plane(
+        point: [f64; 3],
+        normal: [f64; 3],
+        half_size: f64,
+        material: usize,
+    ) -> Result<Self> {
         finite3("wall.point", point)?;
         positive("wall.half_size", half_size)?;
         let n = v3(finite3("wall.normal", normal)?);
@@ -227,7 +235,12 @@ impl Wall {
 
     fn update_reach(&mut self) {
         let c = v3(self.motion.center);
-        self.reach = self.mesh.vertices().iter().map(|&v| (v - c).length()).fold(0.0, f64::max);
+        self.reach = self
+            .mesh
+            .vertices()
+            .iter()
+            .map(|&v| (v - c).length())
+            .fold(0.0, f64::max);
     }
 
     /// Upper bound of the speed of any wall point [m/s].

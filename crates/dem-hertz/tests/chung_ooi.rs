@@ -9,17 +9,37 @@ use dem_hertz::impact::{ImpactCase, Target, run_impact};
 fn check_hertz(case: &ImpactCase, expected: [f64; 4]) {
     let out = run_impact(case).unwrap();
     let [d, f, t, _] = expected;
-    assert!(rel(out.max_overlap_m, d) < 0.01, "overlap {} vs {d}", out.max_overlap_m);
-    assert!(rel(out.max_force_n, f) < 0.01, "force {} vs {f}", out.max_force_n);
-    assert!(rel(out.contact_time_s, t) < 0.01, "contact time {} vs {t}", out.contact_time_s);
+    assert!(
+        rel(out.max_overlap_m, d) < 0.01,
+        "overlap {} vs {d}",
+        out.max_overlap_m
+    );
+    assert!(
+        rel(out.max_force_n, f) < 0.01,
+        "force {} vs {f}",
+        out.max_force_n
+    );
+    assert!(
+        rel(out.contact_time_s, t) < 0.01,
+        "contact time {} vs {t}",
+        out.contact_time_s
+    );
 }
 
 #[test]
 fn test1_two_spheres_elastic_normal_impact() {
     let hertz = reference("hertz");
-    for (m, row) in [(material(4.8e10, 0.20, 2800.0), hertz[0]), (material(2.0e10, 0.25, 2500.0), hertz[1])] {
+    for (m, row) in [
+        (material(4.8e10, 0.20, 2800.0), hertz[0]),
+        (material(2.0e10, 0.25, 2500.0), hertz[1]),
+    ] {
         let case = ImpactCase {
-            target: Target::Sphere { radius: 0.01, material: m, velocity: [0.0, 0.0, 10.0], angular_velocity: [0.0; 3] },
+            target: Target::Sphere {
+                radius: 0.01,
+                material: m,
+                velocity: [0.0, 0.0, 10.0],
+                angular_velocity: [0.0; 3],
+            },
             ..wall_case(0.01, m, 10.0, 0.0, 0.0, coefficients(1.0, 0.35))
         };
         check_hertz(&case, row);
@@ -29,8 +49,14 @@ fn test1_two_spheres_elastic_normal_impact() {
 #[test]
 fn test2_sphere_on_plane_elastic_normal_impact() {
     let hertz = reference("hertz");
-    for (m, row) in [(material(7.0e10, 0.30, 2699.0), hertz[2]), (material(4.0e10, 0.35, 1800.0), hertz[3])] {
-        check_hertz(&wall_case(0.1, m, 0.2, 0.0, 0.0, coefficients(1.0, 0.0)), row);
+    for (m, row) in [
+        (material(7.0e10, 0.30, 2699.0), hertz[2]),
+        (material(4.0e10, 0.35, 1800.0), hertz[3]),
+    ] {
+        check_hertz(
+            &wall_case(0.1, m, 0.2, 0.0, 0.0, coefficients(1.0, 0.0)),
+            row,
+        );
     }
 }
 
@@ -39,11 +65,22 @@ fn test2_sphere_on_plane_elastic_normal_impact() {
 #[test]
 fn test3_normal_impact_with_restitution() {
     let hertz = reference("hertz");
-    for (m, row) in [(material(3.8e11, 0.23, 4000.0), hertz[4]), (material(1.0e11, 0.25, 7000.0), hertz[5])] {
-        check_hertz(&wall_case(0.0025, m, 3.9, 0.0, 0.0, coefficients(1.0, 0.0)), row);
+    for (m, row) in [
+        (material(3.8e11, 0.23, 4000.0), hertz[4]),
+        (material(1.0e11, 0.25, 7000.0), hertz[5]),
+    ] {
+        check_hertz(
+            &wall_case(0.0025, m, 3.9, 0.0, 0.0, coefficients(1.0, 0.0)),
+            row,
+        );
         for e in [0.2, 0.4, 0.6, 0.8, 1.0] {
-            let out = run_impact(&wall_case(0.0025, m, 3.9, 0.0, 0.0, coefficients(e, 0.0))).unwrap();
-            assert!((out.restitution_normal - e).abs() < 1e-3, "e {e}: {}", out.restitution_normal);
+            let out =
+                run_impact(&wall_case(0.0025, m, 3.9, 0.0, 0.0, coefficients(e, 0.0))).unwrap();
+            assert!(
+                (out.restitution_normal - e).abs() < 1e-3,
+                "e {e}: {}",
+                out.restitution_normal
+            );
         }
     }
 }
@@ -66,9 +103,21 @@ fn test4_oblique_impact_constant_speed() {
             let et = 1.0 - mu * (1.0 + e) / t;
             let w = 2.5 * mu * (1.0 + e) * 3.9 * theta.to_radians().cos() / 0.0025;
             let th = ((t - 3.5 * mu * (1.0 + e)) / e).atan().to_degrees();
-            assert!(rel(out.tangential_restitution, et) < 2e-3, "theta {theta}: e_t {}", out.tangential_restitution);
-            assert!(rel(out.angular_velocity_rad_s, w) < 2e-3, "theta {theta}: w {}", out.angular_velocity_rad_s);
-            assert!((out.rebound_angle_deg - th).abs() < 0.05, "theta {theta}: {}", out.rebound_angle_deg);
+            assert!(
+                rel(out.tangential_restitution, et) < 2e-3,
+                "theta {theta}: e_t {}",
+                out.tangential_restitution
+            );
+            assert!(
+                rel(out.angular_velocity_rad_s, w) < 2e-3,
+                "theta {theta}: w {}",
+                out.angular_velocity_rad_s
+            );
+            assert!(
+                (out.rebound_angle_deg - th).abs() < 0.05,
+                "theta {theta}: {}",
+                out.rebound_angle_deg
+            );
         }
         err_et += rel(out.tangential_restitution, et_ref) / rows.len() as f64;
         err_w += rel(out.angular_velocity_rad_s, w_ref) / rows.len() as f64;
@@ -101,23 +150,43 @@ fn test5_oblique_impact_constant_normal_speed() {
         if psi >= 7.0 {
             assert!((spin + 5.0).abs() < 0.03, "psi {psi}: {spin}");
         }
-        assert!(spin <= previous + 1e-9, "psi {psi}: {spin} after {previous}");
+        assert!(
+            spin <= previous + 1e-9,
+            "psi {psi}: {spin} after {previous}"
+        );
         previous = spin;
     }
 }
 
 /// beta = -V'_st / V_st against x = 3.5 mu (1+e) V_n / V_st for a spinning sphere.
-fn spin_rebound(case: &ImpactCase, radius: f64, omega: f64, mu: f64, e: f64, vn: f64) -> (f64, f64) {
-    let out = run_impact(&ImpactCase { spin: omega, ..*case }).unwrap();
+fn spin_rebound(
+    case: &ImpactCase,
+    radius: f64,
+    omega: f64,
+    mu: f64,
+    e: f64,
+    vn: f64,
+) -> (f64, f64) {
+    let out = run_impact(&ImpactCase {
+        spin: omega,
+        ..*case
+    })
+    .unwrap();
     let vst = radius * omega;
     let x = 3.5 * mu * (1.0 + e) * vn / vst;
-    (x, -out.contact_point_tangential_out / out.contact_point_tangential_in)
+    (
+        x,
+        -out.contact_point_tangential_out / out.contact_point_tangential_in,
+    )
 }
 
 /// The test-6 curve of the paper, linearly interpolated in x.
 fn paper_beta(x: f64) -> f64 {
     let rows = reference("test6");
-    let k = rows.windows(2).position(|w| x <= w[1][0]).unwrap_or(rows.len() - 2);
+    let k = rows
+        .windows(2)
+        .position(|w| x <= w[1][0])
+        .unwrap_or(rows.len() - 2);
     let (a, b) = (rows[k], rows[k + 1]);
     a[1] + (b[1] - a[1]) * (x - a[0]) / (b[0] - a[0])
 }
@@ -153,12 +222,25 @@ fn test7_two_spheres_opposite_spin() {
     let m = material(7.0e10, 0.33, 2700.0);
     for w in [0.175, 1.0, 6.0, 21.0] {
         let case = ImpactCase {
-            target: Target::Sphere { radius: 0.1, material: m, velocity: [0.0, 0.0, 0.2], angular_velocity: [0.0, -w, 0.0] },
+            target: Target::Sphere {
+                radius: 0.1,
+                material: m,
+                velocity: [0.0, 0.0, 0.2],
+                angular_velocity: [0.0, -w, 0.0],
+            },
             ..wall_case(0.1, m, 0.2, 0.0, w, coefficients(0.5, 0.4))
         };
         let out = run_impact(&case).unwrap();
-        assert!(rel(out.angular_velocity_rad_s, w) < 1e-9, "w {w}: {}", out.angular_velocity_rad_s);
-        assert!(out.velocity_out[0].abs() < 1e-9, "w {w}: v_t {}", out.velocity_out[0]);
+        assert!(
+            rel(out.angular_velocity_rad_s, w) < 1e-9,
+            "w {w}: {}",
+            out.angular_velocity_rad_s
+        );
+        assert!(
+            out.velocity_out[0].abs() < 1e-9,
+            "w {w}: v_t {}",
+            out.velocity_out[0]
+        );
     }
 }
 
@@ -171,7 +253,12 @@ fn test8_spinning_sphere_on_large_sphere() {
     let big = material(7.0e10, 0.33, 2.7e6);
     let (mu, e, vn, r) = (0.4, 0.5, 0.2, 0.1);
     let case = ImpactCase {
-        target: Target::Sphere { radius: 0.5, material: big, velocity: [0.0; 3], angular_velocity: [0.0; 3] },
+        target: Target::Sphere {
+            radius: 0.5,
+            material: big,
+            velocity: [0.0; 3],
+            angular_velocity: [0.0; 3],
+        },
         ..wall_case(r, m, vn, 0.0, 0.0, coefficients(e, mu))
     };
     let omegas = [1.0, 2.0, 4.0, 10.0, 21.0];

@@ -24,7 +24,14 @@ pub fn coefficients(e: f64, mu: f64) -> ContactParams {
     ContactParams::new(mu, e, e, 0.0).unwrap()
 }
 
-pub fn wall_case(r: f64, m: Material, speed: f64, angle: f64, spin: f64, c: ContactParams) -> ImpactCase {
+pub fn wall_case(
+    r: f64,
+    m: Material,
+    speed: f64,
+    angle: f64,
+    spin: f64,
+    c: ContactParams,
+) -> ImpactCase {
     ImpactCase {
         radius: r,
         material: m,

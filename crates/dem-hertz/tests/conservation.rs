@@ -12,26 +12,56 @@ use proptest::prelude::*;
 fn elastic_frictionless_impact_conserves_energy() {
     let m = material(4.8e10, 0.20, 2800.0);
     let case = ImpactCase {
-        target: Target::Sphere { radius: 0.006, material: m, velocity: [0.0, 0.0, 3.0], angular_velocity: [0.0; 3] },
+        target: Target::Sphere {
+            radius: 0.006,
+            material: m,
+            velocity: [0.0, 0.0, 3.0],
+            angular_velocity: [0.0; 3],
+        },
         steps_per_contact: 2000.0,
         ..wall_case(0.01, m, 5.0, 30.0, 0.0, coefficients(1.0, 0.0))
     };
     let out = run_impact(&case).unwrap();
     let [before, after] = out.kinetic_energy;
-    assert!(((after - before) / before).abs() < 1e-6, "{before} -> {after}");
+    assert!(
+        ((after - before) / before).abs() < 1e-6,
+        "{before} -> {after}"
+    );
 }
 
 fn pair_impact(v: [f64; 3], w1: [f64; 3], w2: [f64; 3], offset: f64) -> Simulation {
     let mut materials = MaterialTable::new();
-    let a = materials.add_particle_material(material(2.7e9, 0.35, 920.0)).unwrap();
-    let b = materials.add_particle_material(material(9.0e9, 0.30, 2000.0)).unwrap();
-    materials.set_contact(a, b, dem_hertz::ContactParams::new(0.5, 0.7, 0.8, 0.05).unwrap()).unwrap();
+    let a = materials
+        .add_particle_material(material(2.7e9, 0.35, 920.0))
+        .unwrap();
+    let b = materials
+        .add_particle_material(material(9.0e9, 0.30, 2000.0))
+        .unwrap();
+    materials
+        .set_contact(
+            a,
+            b,
+            dem_hertz::ContactParams::new(0.5, 0.7, 0.8, 0.05).unwrap(),
+        )
+        .unwrap();
     let domain = Domain::new([-0.1; 3], [0.1; 3], [false; 3]).unwrap();
     let mut config = SimConfig::new(2e-8, domain);
     config.gravity = [0.0; 3];
     let mut sim = Simulation::new(config, materials).unwrap();
-    let s1 = SphereSpec { radius: 2.5e-3, material: a, position: [0.0, offset, 5.51e-3], velocity: v, angular_velocity: w1 };
-    let s2 = SphereSpec { radius: 3.0e-3, material: b, position: [0.0; 3], velocity: [0.0; 3], angular_velocity: w2 };
+    let s1 = SphereSpec {
+        radius: 2.5e-3,
+        material: a,
+        position: [0.0, offset, 5.51e-3],
+        velocity: v,
+        angular_velocity: w1,
+    };
+    let s2 = SphereSpec {
+        radius: 3.0e-3,
+        material: b,
+        position: [0.0; 3],
+        velocity: [0.0; 3],
+        angular_velocity: w2,
+    };
     sim.add_sphere(s1).unwrap();
     sim.add_sphere(s2).unwrap();
     sim
@@ -41,9 +71,19 @@ fn momenta(sim: &Simulation) -> ([f64; 3], [f64; 3]) {
     let p = sim.particles();
     let mut l = [0.0; 3];
     for i in 0..p.len() {
-        let (x, v, w, m, r) = (p.positions()[i], p.velocities()[i], p.angular_velocities()[i], p.masses()[i], p.radii()[i]);
+        let (x, v, w, m, r) = (
+            p.positions()[i],
+            p.velocities()[i],
+            p.angular_velocities()[i],
+            p.masses()[i],
+            p.radii()[i],
+        );
         let inertia = 0.4 * m * r * r;
-        let xv = [x[1] * v[2] - x[2] * v[1], x[2] * v[0] - x[0] * v[2], x[0] * v[1] - x[1] * v[0]];
+        let xv = [
+            x[1] * v[2] - x[2] * v[1],
+            x[2] * v[0] - x[0] * v[2],
+            x[0] * v[1] - x[1] * v[0],
+        ];
         for k in 0..3 {
             l[k] += m * xv[k] + inertia * w[k];
         }

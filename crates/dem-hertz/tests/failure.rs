@@ -4,14 +4,22 @@ use dem_hertz::{DemError, Domain, Material, MaterialTable, SimConfig, Simulation
 
 fn packed_pair(dt: f64, safety: f64) -> Simulation {
     let mut materials = MaterialTable::new();
-    let ice = materials.add_particle_material(Material::seed_ice()).unwrap();
+    let ice = materials
+        .add_particle_material(Material::seed_ice())
+        .unwrap();
     let domain = Domain::new([-0.1; 3], [0.1; 3], [false; 3]).unwrap();
     let mut config = SimConfig::new(dt, domain);
     config.safety = safety;
     config.gravity = [0.0; 3];
     let mut sim = Simulation::new(config, materials).unwrap();
     for (z, v) in [(0.0, 2.0), (5.2e-3, -2.0)] {
-        let spec = SphereSpec { radius: 2.5e-3, material: ice, position: [0.0, 0.0, z], velocity: [0.0, 0.0, v], angular_velocity: [0.0; 3] };
+        let spec = SphereSpec {
+            radius: 2.5e-3,
+            material: ice,
+            position: [0.0, 0.0, z],
+            velocity: [0.0, 0.0, v],
+            angular_velocity: [0.0; 3],
+        };
         sim.add_sphere(spec).unwrap();
     }
     sim
@@ -19,7 +27,11 @@ fn packed_pair(dt: f64, safety: f64) -> Simulation {
 
 fn all_finite(sim: &Simulation) -> bool {
     let p = sim.particles();
-    p.positions().iter().chain(p.velocities()).flatten().all(|c| c.is_finite())
+    p.positions()
+        .iter()
+        .chain(p.velocities())
+        .flatten()
+        .all(|c| c.is_finite())
 }
 
 /// dt = 2 x critical is refused before any step, naming both steps; the state stays finite.
@@ -62,8 +74,28 @@ fn invalid_inputs_name_the_field() {
     let err = Domain::new([0.0; 3], [1.0, 1.0, -1.0], [false; 3]).unwrap_err();
     assert!(err.to_string().contains("domain.max"), "{err}");
     let mut sim = packed_pair(1e-8, 0.2);
-    let spec = SphereSpec { radius: f64::NAN, material: 0, position: [0.0; 3], velocity: [0.0; 3], angular_velocity: [0.0; 3] };
-    assert!(sim.add_sphere(spec).unwrap_err().to_string().contains("sphere.radius"));
-    let spec = SphereSpec { radius: 1e-3, material: 7, ..spec };
-    assert!(sim.add_sphere(spec).unwrap_err().to_string().contains("sphere.material"));
+    let spec = SphereSpec {
+        radius: f64::NAN,
+        material: 0,
+        position: [0.0; 3],
+        velocity: [0.0; 3],
+        angular_velocity: [0.0; 3],
+    };
+    assert!(
+        sim.add_sphere(spec)
+            .unwrap_err()
+            .to_string()
+            .contains("sphere.radius")
+    );
+    let spec = SphereSpec {
+        radius: 1e-3,
+        material: 7,
+        ..spec
+    };
+    assert!(
+        sim.add_sphere(spec)
+            .unwrap_err()
+            .to_string()
+            .contains("sphere.material")
+    );
 }

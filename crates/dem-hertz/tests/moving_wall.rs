@@ -37,40 +37,72 @@ fn plate(w: f64, z0: f64, z1: f64, nx: usize, nz: usize, material: usize) -> Wal
 #[test]
 fn rotating_plate_strikes_sphere_like_a_moving_plane() {
     let mut materials = MaterialTable::new();
-    let ice = materials.add_particle_material(Material::seed_ice()).unwrap();
-    let steel = materials.add_wall_material(Material::new(7850.0, 2.0e11, 0.3).unwrap()).unwrap();
+    let ice = materials
+        .add_particle_material(Material::seed_ice())
+        .unwrap();
+    let steel = materials
+        .add_wall_material(Material::new(7850.0, 2.0e11, 0.3).unwrap())
+        .unwrap();
     let e = 0.6;
-    materials.set_contact(ice, steel, ContactParams::new(0.05, e, e, 0.0).unwrap()).unwrap();
+    materials
+        .set_contact(ice, steel, ContactParams::new(0.05, e, e, 0.0).unwrap())
+        .unwrap();
     let domain = Domain::new([-0.2; 3], [0.2; 3], [false; 3]).unwrap();
     let mut config = SimConfig::new(2e-7, domain);
     config.gravity = [0.0; 3];
     let mut sim = Simulation::new(config, materials).unwrap();
     let omega = 50.0;
     let wall = plate(0.01, 0.02, 0.12, 8, 20, steel)
-        .with_motion(WallMotion { angular_velocity: [omega, 0.0, 0.0], ..Default::default() })
+        .with_motion(WallMotion {
+            angular_velocity: [omega, 0.0, 0.0],
+            ..Default::default()
+        })
         .unwrap();
     let blade = sim.add_wall(wall).unwrap();
     let (r, zc) = (2.5e-3, 0.08);
     // Sphere just in front (-y side) of the plate, where the plate arrives first.
     let start_gap = 1e-4;
-    let spec = SphereSpec { radius: r, material: ice, position: [0.0, -(r + start_gap), zc], velocity: [0.0; 3], angular_velocity: [0.0; 3] };
+    let spec = SphereSpec {
+        radius: r,
+        material: ice,
+        position: [0.0, -(r + start_gap), zc],
+        velocity: [0.0; 3],
+        angular_velocity: [0.0; 3],
+    };
     sim.add_sphere(spec).unwrap();
     sim.run(1500).unwrap();
     let u = omega * zc;
     let p = sim.particles();
     let (v, m) = (p.velocities()[0], p.masses()[0]);
-    assert!((v[1] / (-(1.0 + e) * u) - 1.0).abs() < 5e-3, "rebound {v:?}, plane {}", -(1.0 + e) * u);
-    assert!(v[0].abs() < 1e-3 * u && v[2].abs() < 1e-2 * u, "tangential {v:?}");
+    assert!(
+        (v[1] / (-(1.0 + e) * u) - 1.0).abs() < 5e-3,
+        "rebound {v:?}, plane {}",
+        -(1.0 + e) * u
+    );
+    assert!(
+        v[0].abs() < 1e-3 * u && v[2].abs() < 1e-2 * u,
+        "tangential {v:?}"
+    );
     let loads = sim.walls()[blade].loads();
     assert_eq!(loads.impact_count, 1, "{:?}", loads.impacts);
     let j = loads.impulse;
-    assert!((j[1] / (m * (1.0 + e) * u) - 1.0).abs() < 5e-3, "impulse {j:?}");
+    assert!(
+        (j[1] / (m * (1.0 + e) * u) - 1.0).abs() < 5e-3,
+        "impulse {j:?}"
+    );
     // Impulse = momentum given to the sphere (Newton's third law), to round-off.
     assert!((j[1] + m * v[1]).abs() < 1e-9 * j[1].abs());
     // Per-triangle impulses (body frame) sum to the total; the plate turned only slightly.
     let sum_y: f64 = loads.triangle_impulse.iter().map(|t| t[1]).sum();
-    assert!((sum_y / j[1] - 1.0).abs() < 5e-3, "triangles {sum_y} vs {}", j[1]);
+    assert!(
+        (sum_y / j[1] - 1.0).abs() < 5e-3,
+        "triangles {sum_y} vs {}",
+        j[1]
+    );
     let impact = loads.impacts[0];
-    assert!((impact.position_body[2] - zc).abs() < 0.01 * zc, "{impact:?}");
+    assert!(
+        (impact.position_body[2] - zc).abs() < 0.01 * zc,
+        "{impact:?}"
+    );
     assert!((impact.normal_speed / u - 1.0).abs() < 0.02, "{impact:?}");
 }

@@ -10,7 +10,10 @@ fn ice() -> Material {
 }
 
 fn realised(e: f64, damping: DampingModel, speed: f64) -> f64 {
-    let case = dem_hertz::impact::ImpactCase { damping, ..wall_case(2.5e-3, ice(), speed, 0.0, 0.0, coefficients(e, 0.0)) };
+    let case = dem_hertz::impact::ImpactCase {
+        damping,
+        ..wall_case(2.5e-3, ice(), speed, 0.0, 0.0, coefficients(e, 0.0))
+    };
     run_impact(&case).unwrap().restitution_normal
 }
 
@@ -29,7 +32,13 @@ fn default_damping_reproduces_restitution() {
 /// Clipping F_n >= 0 gives the too-high values of A.4 (RK4 of the contact ODE), within 0.2 %.
 #[test]
 fn clipped_damping_matches_reference_table() {
-    for (e, expected) in [(0.1, 0.2527), (0.2, 0.3249), (0.5, 0.5503), (0.8, 0.8081), (0.95, 0.9505)] {
+    for (e, expected) in [
+        (0.1, 0.2527),
+        (0.2, 0.3249),
+        (0.5, 0.5503),
+        (0.8, 0.8081),
+        (0.95, 0.9505),
+    ] {
         let got = realised(e, DampingModel::Clipped, 2.0);
         assert!(rel(got, expected) < 2e-3, "e {e}: {got} vs {expected}");
     }
@@ -69,5 +78,8 @@ fn time_step_convergence_is_second_order() {
     // Where the contact starts within a step varies with dt, so single halvings scatter
     // (1.2-2.2 measured); the order over the fourfold refinement is asserted.
     let order = (errors[0] / errors[2]).log2() / 2.0;
-    assert!((1.5..2.6).contains(&order), "errors {errors:?}, order {order}");
+    assert!(
+        (1.5..2.6).contains(&order),
+        "errors {errors:?}, order {order}"
+    );
 }

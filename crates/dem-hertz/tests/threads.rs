@@ -3,12 +3,19 @@
 use dem_hertz::scenes::settling_box;
 
 fn run_on(threads: usize) -> (Vec<[f64; 3]>, Vec<[f64; 3]>, [f64; 3]) {
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().unwrap();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .unwrap();
     pool.install(|| {
         let mut sim = settling_box(16, 16, 10).unwrap();
         sim.run(1500).unwrap();
         let p = sim.particles();
-        (p.positions().to_vec(), p.angular_velocities().to_vec(), sim.walls()[0].loads().impulse)
+        (
+            p.positions().to_vec(),
+            p.angular_velocities().to_vec(),
+            sim.walls()[0].loads().impulse,
+        )
     })
 }
 
