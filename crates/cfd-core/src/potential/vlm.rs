@@ -9,11 +9,16 @@
 //!    with the induced velocities of all Z blades (the others are rotated copies of the key
 //!    blade carrying the same circulation: steady open-water symmetry).
 //! 3. Prescribed helical wake, no contraction: the trailing vortex from radius r leaves the
-//!    trailing edge on a helix of pitch angle beta_w(r) = beta_i(r), the hydrodynamic inflow
-//!    angle tan(beta_i) = (V_A + u_a) / (omega r - u_t), where u_a, u_t are the velocities
-//!    induced at mid-chord by everything except the key blade's bound vortices (the
-//!    lifting-line induced velocity). The first wake uses beta_w = (beta + phi) / 2; the wake
-//!    is then re-aligned `wake_iterations` times.
+//!    trailing edge on a helix of constant pitch angle beta_w(r), an estimate of the
+//!    hydrodynamic inflow angle beta_i. By default (`wake_iterations = 0`) it is the classical
+//!    estimate beta_w = (beta + phi) / 2, halfway between the undisturbed inflow angle
+//!    beta = atan(V_A / omega r) and the blade pitch angle phi (beta_i always lies between
+//!    them). With `wake_iterations > 0` the wake is re-aligned to the computed
+//!    tan(beta_i) = (V_A + u_a) / (omega r - u_t), u_a, u_t induced at mid-chord by everything
+//!    except the key blade's bound vortices (the lifting-line induced velocity). Measured
+//!    against the B-series, full alignment without wake contraction over-predicts KT by 20 to
+//!    50 % and diverges at heavy loading (docs/openwater-accuracy.md), so it is off by
+//!    default; the reported `RadialLoad::beta_i` is always the computed one.
 //! 4. Forces by Kutta-Joukowski, F = rho Gamma (V x l), on every bound segment and on the
 //!    trailing legs lying on the blade, with the full local velocity (which includes the
 //!    leading-edge suction of the lattice).
@@ -65,7 +70,7 @@ impl Default for VlmSettings {
             chordwise: 8,
             wake_turns: 8.0,
             wake_steps_per_turn: 36,
-            wake_iterations: 3,
+            wake_iterations: 0,
             thickness: true,
         }
     }

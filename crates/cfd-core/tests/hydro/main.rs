@@ -3,4 +3,6 @@
 
 mod bseries;
 mod common;
+mod failure;
+mod tier0;
 mod tier1;

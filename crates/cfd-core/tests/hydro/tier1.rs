@@ -1,29 +1,88 @@
-//! Tier 1 (vortex-lattice lifting surface) against the B-series regression.
+//! Tier 1 (vortex-lattice lifting surface) against the B-series regression and the seed.
 
 use cfd_core::bseries::BSeries;
-use cfd_core::potential::{Conditions, vlm};
+use cfd_core::potential::{Conditions, Side, vlm};
 
 use crate::common::{bseries_blade, j_range};
 
+/// Coarse lattice so the 48-point sweep stays within a few seconds.
+fn coarse() -> vlm::VlmSettings {
+    vlm::VlmSettings { spanwise: 10, chordwise: 6, wake_turns: 6.0, wake_steps_per_turn: 24, ..Default::default() }
+}
+
 #[test]
-fn print_b4_55_curve() {
-    for (ear, pd) in [(0.55, 1.0), (0.4, 0.6), (0.7, 1.2)] {
-    let blade0 = bseries_blade(4, ear, pd);
-    let reference = BSeries::new(4, ear, pd).unwrap();
-    eprintln!("EAR {ear} PD {pd}");
-    for j in j_range(reference.j_zero_thrust().unwrap(), 4) {
-        let c = Conditions::new(j, 10.0).unwrap();
-        let b = reference.point(j);
-        let mut line = format!("J {j:.3} ref {:.4} {:.4} |", b.kt, 10.0 * b.kq);
-        for (k, it) in [(1.0, 0), (1.0, 3), (0.75, 3), (0.6, 3)] {
-            let mut blade = blade0.clone();
-            for s in &mut blade.sections { for f in &mut s.camber { *f *= k; } }
-            let mut s = vlm::VlmSettings::default();
-            s.wake_iterations = it;
-            let r = vlm::solve(&blade, &c, &s).unwrap();
-            line += &format!(" k{k} i{it}: {:+.1}% {:+.1}% |", 100.0*(r.point.kt/b.kt-1.0), 100.0*(r.point.kq/b.kq-1.0));
+fn b4_40_55_70_against_the_regression() {
+    // The issue's targets (KT 5 %, 10KQ 7 %) are NOT met over the whole range: the lifting
+    // surface with thin-aerofoil camber over-predicts the lightly loaded end (KT -> 0), where
+    // the B-series' thick flat-faced sections lose camber effect to viscosity
+    // (docs/openwater-accuracy.md has the full table). Pinned here, on this coarse 10 x 6
+    // lattice, the measured envelope with margin: up to 0.5 J(KT=0) relative errors below
+    // 15 % (KT) and 25 % (10KQ); beyond, where KT -> 0 makes relative errors meaningless,
+    // absolute errors below 0.04 in KT and 0.08 in 10KQ.
+    let mut failures = Vec::new();
+    for ear in [0.40, 0.55, 0.70] {
+        for pd in [0.6, 0.8, 1.0, 1.2] {
+            let blade = bseries_blade(4, ear, pd);
+            let reference = BSeries::new(4, ear, pd).unwrap();
+            let j0 = reference.j_zero_thrust().unwrap();
+            for j in j_range(j0, 4) {
+                let r = vlm::solve(&blade, &Conditions::new(j, 10.0).unwrap(), &coarse()).unwrap();
+                let b = reference.point(j);
+                let (ekt, ekq) = (r.point.kt / b.kt - 1.0, r.point.kq / b.kq - 1.0);
+                let (dkt, dkq) = (r.point.kt - b.kt, 10.0 * (r.point.kq - b.kq));
+                let line = format!("B4-{:.0} P/D {pd} J {j:.3}: KT {:+.1} % ({dkt:+.4}), 10KQ {:+.1} % ({dkq:+.4})", ear * 100.0, 100.0 * ekt, 100.0 * ekq);
+                eprintln!("{line}");
+                let ok = if j <= 0.5 * j0 {
+                    ekt.abs() < 0.15 && ekq.abs() < 0.25
+                } else {
+                    dkt.abs() < 0.04 && dkq.abs() < 0.08
+                };
+                if !ok {
+                    failures.push(line);
+                }
+            }
         }
-        eprintln!("{line}");
     }
+    assert!(failures.is_empty(), "outside the envelope: {failures:#?}");
+}
+
+#[test]
+fn lattice_refinement_converges() {
+    // Observed order of KT under halving of both spacings (M x N = 7x4, 14x8, 28x16).
+    // The discrete lattice with a tip inset converges slowly and not always monotonically;
+    // pinned: the finest change is below 3 % of KT (measured about 1 %), order printed.
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let cond = Conditions::new(0.5, 10.0).unwrap();
+    let kt = |m, n| vlm::solve(&blade, &cond, &vlm::VlmSettings { spanwise: m, chordwise: n, ..coarse() }).unwrap().point.kt;
+    let (a, b, c) = (kt(7, 4), kt(14, 8), kt(28, 16));
+    let order = ((a - b) / (b - c)).abs().log2();
+    eprintln!("KT {a:.5} {b:.5} {c:.5}: observed order {order:.2}");
+    assert!(((b - c) / c).abs() < 0.03, "finest change {}", (b - c) / c);
+}
+
+#[test]
+fn pressure_field_has_suction_on_the_back_and_integrates_to_thrust_sign() {
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let r = vlm::solve(&blade, &Conditions::new(0.5, 10.0).unwrap(), &coarse()).unwrap();
+    let p = &r.pressure;
+    assert!(p.face.iter().chain(&p.back).all(|v| v.is_finite()));
+    // At 0.7 R mid-chord the back is below and the face above the back pressure.
+    let (face, back) = (p.at(0.7, 0.5, Side::Face), p.at(0.7, 0.5, Side::Back));
+    assert!(back < 0.0 && face > back, "face {face} back {back}");
+    // Radial loads: circulation positive over the blade, thrust per length positive.
+    assert!(r.radial.iter().all(|l| l.circulation > 0.0 && l.thrust_per_length > 0.0));
+}
+
+#[test]
+fn seed_surrogate_against_table_6_is_reported() {
+    // The seed's P1489R offsets are not public: the surrogate is B4-60 at P/D 0.8 (where the
+    // regression matches Table 6 best). No pass mark (issue 7); this pins only that the
+    // comparison runs and stays within a factor 1.5 of the seed's KT at J 0.3..0.5.
+    let blade = bseries_blade(4, 0.60, 0.8);
+    let table6 = [(0.3, 0.2586, 0.3451), (0.4, 0.212, 0.2928), (0.5, 0.1658, 0.2404)];
+    for (j, kt, kq10) in table6 {
+        let r = vlm::solve(&blade, &Conditions::new(j, 10.0).unwrap(), &coarse()).unwrap();
+        eprintln!("J {j}: KT {:.4} (seed {kt}), 10KQ {:.4} (seed {kq10})", r.point.kt, 10.0 * r.point.kq);
+        assert!((r.point.kt / kt - 1.0).abs() < 0.5);
     }
 }

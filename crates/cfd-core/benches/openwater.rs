@@ -1,0 +1,29 @@
+//! Open-water solves: tier 0 (blade-element momentum) and tier 1 (vortex lattice) on
+//! B4-55 P/D 1.0 at J = 0.5.
+
+use cfd_core::bem;
+use cfd_core::potential::{BladeDescription, Conditions, vlm};
+use criterion::{Criterion, criterion_group, criterion_main};
+use propeller_geom::Propeller;
+
+fn openwater(c: &mut Criterion) {
+    let prop = Propeller::wageningen_b(4, 0.55, 1.0, 0.25).expect("B-series geometry");
+    let blade = BladeDescription::from_propeller(&prop).expect("blade");
+    let cond = Conditions::new(0.5, 10.0).expect("conditions");
+    c.bench_function("tier0 bem 30 strips", |b| {
+        b.iter(|| bem::solve(&blade, &cond, &bem::BemSettings::default()).expect("bem"))
+    });
+    for (m, n) in [(6, 4), (10, 6), (14, 8)] {
+        let s = vlm::VlmSettings::with_panels(m, n);
+        c.bench_function(&format!("tier1 vlm {m}x{n}"), |b| {
+            b.iter(|| vlm::solve(&blade, &cond, &s).expect("vlm"))
+        });
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10);
+    targets = openwater
+}
+criterion_main!(benches);
