@@ -137,11 +137,11 @@ fn rolling_torque(limit: f64, c: &ContactInput) -> Vec3 {
 /// normal approach speed.
 #[derive(Debug, Clone, Copy, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct HertzImpact {
-    /// Maximum overlap delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) [m].
+    /// Maximum overlap delta_max = (15 m* v^2 / (16 E* sqrt(R*)))^(2/5) \[m\].
     pub max_overlap: f64,
-    /// Maximum force F_max = 4/3 E* sqrt(R*) delta_max^(3/2) [N].
+    /// Maximum force F_max = 4/3 E* sqrt(R*) delta_max^(3/2) \[N\].
     pub max_force: f64,
-    /// Contact duration t_c = 2.943195 delta_max / v [s].
+    /// Contact duration t_c = 2.943195 delta_max / v \[s\].
     pub contact_time: f64,
 }
 

@@ -18,7 +18,7 @@ pub enum Target {
     Wall,
     /// A second sphere centred at the origin.
     Sphere {
-        /// Radius [m].
+        /// Radius \[m\].
         radius: f64,
         /// Material.
         material: Material,
@@ -32,7 +32,7 @@ pub enum Target {
 /// Inputs of one impact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ImpactCase {
-    /// Radius of the impacting sphere [m].
+    /// Radius of the impacting sphere \[m\].
     pub radius: f64,
     /// Its material.
     pub material: Material,
@@ -40,7 +40,7 @@ pub struct ImpactCase {
     pub target: Target,
     /// Impact speed [m/s].
     pub speed: f64,
-    /// Angle between the velocity and the inward normal [deg] (0 = head-on).
+    /// Angle between the velocity and the inward normal \[deg\] (0 = head-on).
     pub angle_deg: f64,
     /// Spin about +y [rad/s].
     pub spin: f64,
@@ -97,17 +97,17 @@ impl ImpactCase {
 /// Measured outcome of one impact.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct ImpactOutcome {
-    /// Duration of the contact (overlap > 0), zero crossings interpolated [s].
+    /// Duration of the contact (overlap > 0), zero crossings interpolated \[s\].
     pub contact_time_s: f64,
-    /// Largest normal contact force [N].
+    /// Largest normal contact force \[N\].
     pub max_force_n: f64,
-    /// Largest overlap [m].
+    /// Largest overlap \[m\].
     pub max_overlap_m: f64,
     /// Normal restitution -v_n'/v_n of the relative centre velocity.
     pub restitution_normal: f64,
     /// Tangential restitution v_t'/v_t of the impacting sphere's centre (NaN if v_t = 0).
     pub tangential_restitution: f64,
-    /// Rebound angle of the contact point, atan(v_ct' / v_n') [deg].
+    /// Rebound angle of the contact point, atan(v_ct' / v_n') \[deg\].
     pub rebound_angle_deg: f64,
     /// Spin of the impacting sphere about +y after the impact [rad/s].
     pub angular_velocity_rad_s: f64,
@@ -121,9 +121,9 @@ pub struct ImpactOutcome {
     pub target_velocity_out: [f64; 3],
     /// Spin of the target sphere about +y after the impact [rad/s].
     pub target_angular_velocity_rad_s: f64,
-    /// Total kinetic energy before and after [J].
+    /// Total kinetic energy before and after \[J\].
     pub kinetic_energy: [f64; 2],
-    /// Time step used [s].
+    /// Time step used \[s\].
     pub dt_s: f64,
     /// Steps taken.
     pub steps: u64,

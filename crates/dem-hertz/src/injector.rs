@@ -13,17 +13,17 @@ use serde::{Deserialize, Serialize};
 /// by an earlier sphere is skipped for that wave.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Injector {
-    /// Corner of the lattice region [m].
+    /// Corner of the lattice region \[m\].
     pub origin: [f64; 3],
-    /// First edge of the region [m].
+    /// First edge of the region \[m\].
     pub edge_u: [f64; 3],
-    /// Second edge of the region [m].
+    /// Second edge of the region \[m\].
     pub edge_v: [f64; 3],
     /// Lattice points along `edge_u`.
     pub count_u: usize,
     /// Lattice points along `edge_v`.
     pub count_v: usize,
-    /// Radius of the released spheres [m].
+    /// Radius of the released spheres \[m\].
     pub radius: f64,
     /// Material index of the released spheres.
     pub material: usize,
@@ -31,9 +31,9 @@ pub struct Injector {
     pub velocity: [f64; 3],
     /// Release rate [particles/s].
     pub rate: f64,
-    /// Start of the release window [s].
+    /// Start of the release window \[s\].
     pub start: f64,
-    /// End of the release window [s].
+    /// End of the release window \[s\].
     pub end: f64,
 }
 
@@ -53,7 +53,7 @@ impl Injector {
         positive("injector.radius", self.radius)?;
         positive("injector.rate", self.rate)?;
         non_negative("injector.start", self.start)?;
-        if !(finite("injector.end", self.end)? > self.start) {
+        if finite("injector.end", self.end)? <= self.start {
             return Err(DemError::InvalidInput {
                 field: "injector.end",
                 value: self.end,
@@ -63,7 +63,7 @@ impl Injector {
         Ok(())
     }
 
-    /// Time between two waves [s].
+    /// Time between two waves \[s\].
     pub fn interval(&self) -> f64 {
         (self.count_u * self.count_v) as f64 / self.rate
     }

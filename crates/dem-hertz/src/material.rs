@@ -8,7 +8,7 @@ use serde::{Deserialize, Serialize};
 pub struct Material {
     /// Density rho [kg/m^3].
     pub density: f64,
-    /// Young's modulus E [Pa].
+    /// Young's modulus E \[Pa\].
     pub young: f64,
     /// Poisson's ratio nu [-].
     pub poisson: f64,

@@ -6,7 +6,7 @@ use crate::math::{Vec3, v3};
 use crate::sim::Domain;
 use rayon::prelude::*;
 
-/// Displacement `d` reduced to its minimum image on the periodic axes (`period[k] = 0` if the
+/// Displacement `d` reduced to its minimum image on the periodic axes (`period\[k\] = 0` if the
 /// axis is not periodic). Positions are kept wrapped in the box, so one shift suffices.
 #[inline]
 pub(crate) fn min_image(mut d: Vec3, period: &[f64; 3]) -> Vec3 {

@@ -67,11 +67,11 @@ pub fn write_particles_vtp(particles: &Particles, path: impl AsRef<Path>) -> Res
 /// One sample of the loads on one wall.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct WallLoadSample {
-    /// Time [s].
+    /// Time \[s\].
     pub time: f64,
     /// Wall index.
     pub wall: usize,
-    /// Total force on the wall, world frame [N].
+    /// Total force on the wall, world frame \[N\].
     pub force: [f64; 3],
     /// Torque about the wall centre, world frame [N m].
     pub torque: [f64; 3],

@@ -25,11 +25,11 @@ pub struct Particles {
 /// One sphere to add: the initial state a caller chooses.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SphereSpec {
-    /// Radius [m].
+    /// Radius \[m\].
     pub radius: f64,
     /// Index into the material table.
     pub material: usize,
-    /// Centre position [m].
+    /// Centre position \[m\].
     pub position: [f64; 3],
     /// Velocity [m/s].
     pub velocity: [f64; 3],
@@ -53,7 +53,7 @@ impl Particles {
         &self.id
     }
 
-    /// Radii [m].
+    /// Radii \[m\].
     pub fn radii(&self) -> &[f64] {
         &self.radius
     }
@@ -63,7 +63,7 @@ impl Particles {
         &self.material
     }
 
-    /// Centre positions [m].
+    /// Centre positions \[m\].
     pub fn positions(&self) -> &[[f64; 3]] {
         &self.position
     }
@@ -78,7 +78,7 @@ impl Particles {
         &self.angular_velocity
     }
 
-    /// Total force of the last step (contacts, external hook, gravity, buoyancy) [N].
+    /// Total force of the last step (contacts, external hook, gravity, buoyancy) \[N\].
     pub fn forces(&self) -> &[[f64; 3]] {
         &self.force
     }
@@ -88,7 +88,7 @@ impl Particles {
         &self.torque
     }
 
-    /// Masses [kg].
+    /// Masses \[kg\].
     pub fn masses(&self) -> &[f64] {
         &self.mass
     }
@@ -109,7 +109,7 @@ impl Particles {
         self.id.binary_search(&id).ok()
     }
 
-    /// Translational plus rotational kinetic energy [J], summed in slot order.
+    /// Translational plus rotational kinetic energy \[J\], summed in slot order.
     pub fn kinetic_energy(&self) -> f64 {
         (0..self.len())
             .map(|i| {
@@ -150,7 +150,7 @@ impl Particles {
         id
     }
 
-    /// Keeps the particles for which `keep[slot]` is true, in order.
+    /// Keeps the particles for which `keep\[slot\]` is true, in order.
     pub(crate) fn retain(&mut self, keep: &[bool]) {
         fn filter<T: Copy>(v: &mut Vec<T>, keep: &[bool]) {
             let mut k = 0;

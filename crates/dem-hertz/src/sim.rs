@@ -15,9 +15,9 @@ use serde::{Deserialize, Serialize};
 /// exits); periodic axes wrap.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Domain {
-    /// Lower corner [m].
+    /// Lower corner \[m\].
     pub min: [f64; 3],
-    /// Upper corner [m].
+    /// Upper corner \[m\].
     pub max: [f64; 3],
     /// Periodic axes.
     pub periodic: [bool; 3],
@@ -58,7 +58,7 @@ impl Domain {
 /// Run settings.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SimConfig {
-    /// Time step [s]. Must not exceed [`SimConfig::safety`] x min(Rayleigh, Hertz time).
+    /// Time step \[s\]. Must not exceed [`SimConfig::safety`] x min(Rayleigh, Hertz time).
     pub dt: f64,
     /// The simulation box.
     pub domain: Domain,
@@ -66,7 +66,7 @@ pub struct SimConfig {
     pub gravity: [f64; 3],
     /// Density of the surrounding fluid for buoyancy, `-rho_f V g` [kg/m^3] (0: none).
     pub fluid_density: f64,
-    /// Verlet skin [m]: pairs closer than `r_i + r_j + skin` are listed.
+    /// Verlet skin \[m\]: pairs closer than `r_i + r_j + skin` are listed.
     pub skin: f64,
     /// End-of-contact treatment of the normal damping.
     pub damping: DampingModel,
@@ -117,15 +117,15 @@ impl SimConfig {
 /// The critical time step and where it comes from.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct TimeStepReport {
-    /// Smallest Rayleigh time of the spheres present [s].
+    /// Smallest Rayleigh time of the spheres present \[s\].
     pub rayleigh: f64,
-    /// Smallest Hertz contact time at the impact speed [s].
+    /// Smallest Hertz contact time at the impact speed \[s\].
     pub hertz: f64,
     /// Impact speed used for the Hertz time [m/s].
     pub speed: f64,
     /// Safety factor.
     pub safety: f64,
-    /// `safety * min(rayleigh, hertz)` [s].
+    /// `safety * min(rayleigh, hertz)` \[s\].
     pub critical: f64,
 }
 
@@ -394,7 +394,7 @@ impl Simulation {
         &self.materials
     }
 
-    /// Simulated time [s].
+    /// Simulated time \[s\].
     pub fn time(&self) -> f64 {
         self.time
     }
@@ -778,7 +778,7 @@ impl Simulation {
                         });
                     }
                 }
-                (!candidates.is_empty()).then(|| WallGroup {
+                (!candidates.is_empty()).then_some(WallGroup {
                     particle: i as u32,
                     candidates,
                     force: Vec3::ZERO,

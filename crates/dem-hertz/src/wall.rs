@@ -13,7 +13,7 @@ use serde::{Deserialize, Serialize};
 /// and moves with `velocity + angular_velocity x (x - center(t))`.
 #[derive(Debug, Clone, Copy, PartialEq, Default, Serialize, Deserialize)]
 pub struct WallMotion {
-    /// A point on the rotation axis at t = 0 [m].
+    /// A point on the rotation axis at t = 0 \[m\].
     pub center: [f64; 3],
     /// Angular velocity vector (axis times rate) [rad/s].
     pub angular_velocity: [f64; 3],
@@ -24,15 +24,15 @@ pub struct WallMotion {
 /// A first contact between a particle and a wall.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Impact {
-    /// Time of the first contact step [s].
+    /// Time of the first contact step \[s\].
     pub time: f64,
     /// Identity of the particle.
     pub particle_id: u64,
     /// Index of the triangle hit.
     pub triangle: u32,
-    /// Contact point in the world frame [m].
+    /// Contact point in the world frame \[m\].
     pub position: [f64; 3],
-    /// Contact point in the wall's body frame [m].
+    /// Contact point in the wall's body frame \[m\].
     pub position_body: [f64; 3],
     /// Normal approach speed relative to the wall surface [m/s].
     pub normal_speed: f64,
@@ -41,11 +41,11 @@ pub struct Impact {
 /// Loads the particles exert on one wall.
 #[derive(Debug, Clone, Default, PartialEq, Serialize, Deserialize)]
 pub struct WallLoads {
-    /// Force on each triangle during the last step, in the wall's body frame [N].
+    /// Force on each triangle during the last step, in the wall's body frame \[N\].
     pub triangle_force: Vec<[f64; 3]>,
     /// Impulse accumulated on each triangle since the start, in the body frame [N s].
     pub triangle_impulse: Vec<[f64; 3]>,
-    /// Total force on the wall during the last step, world frame [N].
+    /// Total force on the wall during the last step, world frame \[N\].
     pub force: [f64; 3],
     /// Total torque about the wall's current centre during the last step, world frame [N m].
     pub torque: [f64; 3],
