@@ -5,6 +5,7 @@ mod chung_ooi;
 mod common;
 mod conservation;
 mod failure;
+mod injection_output;
 mod moving_wall;
 mod restitution;
 mod threads;
