@@ -26,6 +26,32 @@
 //!
 //! Verified against Hertz theory and the Chung & Ooi (2011) benchmarks (see `tests/`).
 //!
+//! # Using it
+//! - Build a [`MaterialTable`] (particle and wall materials; pair properties default to the
+//!   seed's Table 5), a [`SimConfig`] (time step, [`Domain`] with periodic axes or exits,
+//!   gravity, fluid density for buoyancy, skin, [`DampingModel`]), then a [`Simulation`].
+//! - Add spheres ([`Simulation::add_sphere`]), walls ([`Simulation::add_wall`]) and injectors
+//!   ([`Simulation::add_injector`]).
+//! - Step with [`Simulation::step_with`] / [`Simulation::run_with`] and an
+//!   [`ExternalForces`] hook (a closure `FnMut(time, &Particles, &mut forces, &mut torques)` or
+//!   a type): it is called once per step after the contacts, with positions at the new time and
+//!   half-step velocities, and writes one force and torque per particle slot. A CFD coupling
+//!   reads [`Particles::positions`], [`Particles::velocities`], [`Particles::radii`] there.
+//!   Slots change when particles leave; [`Particles::ids`] are permanent.
+//! - A rotating wall: [`Wall::from_mesh`] (body-frame vertices and triangles) then
+//!   [`Wall::with_motion`] with a [`WallMotion`] (axis point, angular velocity vector,
+//!   translation velocity). Contacts are searched in the body frame; the wall surface velocity
+//!   `v + omega x (x - c)` enters the relative velocity.
+//! - Wall loads: [`Wall::loads`] gives [`WallLoads`]: per-triangle force of the last step and
+//!   accumulated impulse (body frame, so a blade's pressure map is `impulse . normal / area /
+//!   time` with [`Wall::triangle_normals`] and [`Wall::triangle_areas`]), total force and
+//!   torque about the rotation centre (world frame), and every [`Impact`] (time, triangle,
+//!   world and body position, normal speed). [`WallLoadLog`] writes the history as CSV;
+//!   [`write_particles_vtp`] writes the particles for ParaView.
+//! - Errors ([`DemError`]): bad input names the field and limit; a time step above
+//!   `safety x min(Rayleigh, Hertz)` is refused at the first step; overlaps above
+//!   `max_overlap_ratio` or speeds above `max_speed` stop the run as `Unstable`.
+//!
 //! # Example: a sphere dropped on a rotating blade-like plate, with a fluid-drag hook
 //! ```
 //! use dem_hertz::{

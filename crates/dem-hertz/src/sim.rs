@@ -520,8 +520,8 @@ impl Simulation {
             self.rebuild_lists()?;
         }
         self.compute_forces(external)?;
-        self.kick();
-        self.check_speeds()
+        let max2 = self.kick();
+        self.check_speeds(max2)
     }
 
     fn kick_and_drift(&mut self) {
@@ -559,7 +559,8 @@ impl Simulation {
         self.exits = exits;
     }
 
-    fn kick(&mut self) {
+    /// Second half kick; returns the largest squared speed (NaN counted as infinite).
+    fn kick(&mut self) -> f64 {
         let dt = self.config.dt;
         let p = &mut self.particles;
         let (force, torque, inv_m, inv_i) = (&p.force, &p.torque, &p.inv_mass, &p.inv_inertia);
@@ -568,25 +569,18 @@ impl Simulation {
             .zip(p.angular_velocity.par_iter_mut())
             .enumerate()
             .with_min_len(1024)
-            .for_each(|(i, (v, w))| {
+            .map(|(i, (v, w))| {
                 for k in 0..3 {
                     v[k] += 0.5 * dt * force[i][k] * inv_m[i];
                     w[k] += 0.5 * dt * torque[i][k] * inv_i[i];
                 }
-            });
-    }
-
-    fn check_speeds(&self) -> Result<()> {
-        let max2 = self
-            .particles
-            .velocity
-            .par_iter()
-            .with_min_len(4096)
-            .map(|v| {
                 let s = v3(*v).length_squared();
                 if s.is_nan() { f64::INFINITY } else { s }
             })
-            .reduce(|| 0.0, f64::max);
+            .reduce(|| 0.0, f64::max)
+    }
+
+    fn check_speeds(&self, max2: f64) -> Result<()> {
         if max2 > self.config.max_speed * self.config.max_speed {
             return Err(self.unstable(format!(
                 "particle speed {:e} m/s exceeds max_speed {} m/s (energy blow-up; reduce dt)",
