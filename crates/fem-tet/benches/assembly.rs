@@ -1,2 +1,52 @@
-//! Assembly and factorisation benchmark (filled in below).
-fn main() {}
+//! Assembly and factorisation of the TET10 cantilever stiffness at about 20k, 100k and
+//! 300k DOF (box meshes [11n, n, n], n = 4, 7, 10), with the memory of the Cholesky factor
+//! and the process peak RSS printed per size. The 300k case runs when
+//! `FEM_BENCH_LARGE=1` is set (each sample takes tens of seconds on 2 cores).
+//!
+//! `cargo bench -p fem-tet -- --warm-up-time 1 --measurement-time 3`
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use fem_tet::{Dirichlet, ElementOrder, Material, StaticAnalysis, generate};
+
+fn peak_rss_mib() -> f64 {
+    let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
+    status
+        .lines()
+        .find(|l| l.starts_with("VmHWM:"))
+        .and_then(|l| l.split_whitespace().nth(1))
+        .and_then(|kb| kb.parse::<f64>().ok())
+        .map_or(f64::NAN, |kb| kb / 1024.0)
+}
+
+fn bench(c: &mut Criterion) {
+    let mut sizes = vec![4, 7];
+    if std::env::var("FEM_BENCH_LARGE").is_ok_and(|v| v == "1") {
+        sizes.push(10);
+    }
+    let nab = Material::new(117.6e9, 0.34, 7600.0).unwrap();
+    let stiffer = Material::new(120e9, 0.34, 7600.0).unwrap();
+    let bcs = [Dirichlet::fixed("x0")];
+    let mut group = c.benchmark_group("tet10_cantilever");
+    group.sample_size(10);
+    for n in sizes {
+        let mesh = generate::box_mesh([1.0, 0.1, 0.1], [11 * n, n, n], ElementOrder::Quadratic).unwrap();
+        let dofs = 3 * mesh.num_nodes();
+        let mut analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
+        let st = analysis.stats();
+        eprintln!(
+            "{dofs} DOF: pattern {:.3} s, assembly {:.3} s, symbolic {:.3} s, numeric factor {:.3} s; K nnz {} ({:.1} MiB), L nnz {} ({:.1} MiB); peak RSS {:.0} MiB",
+            st.pattern_s, st.assembly_s, st.symbolic_s, st.factor_s, st.matrix_nnz, st.matrix_nnz as f64 * 12.0 / 1048576.0,
+            st.factor_nnz, st.factor_bytes as f64 / 1048576.0, peak_rss_mib()
+        );
+        group.bench_with_input(BenchmarkId::new("assemble_and_factor", dofs), &mesh, |b, mesh| {
+            b.iter(|| StaticAnalysis::new(mesh, nab, &bcs).unwrap().stats().factor_nnz)
+        });
+        group.bench_with_input(BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs), &(), |b, _| {
+            b.iter(|| analysis.update_material(stiffer).unwrap())
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);

@@ -33,7 +33,7 @@ pub fn annulus_sector(
 ) -> Result<TetMesh> {
     crate::error::positive("r_in", r_in)?;
     crate::error::positive("thickness", thickness)?;
-    if !(r_out > r_in) {
+    if r_out.is_nan() || r_out <= r_in {
         return Err(FemError::InvalidParameter { field: "r_out", value: r_out, limit: "> r_in" });
     }
     if !(angle > 0.0 && angle <= std::f64::consts::PI) {

@@ -38,6 +38,8 @@
 //! # Ok::<(), fem_tet::FemError>(())
 //! ```
 #![warn(missing_docs)]
+// Index loops over small fixed-size element arrays read like the formulas they implement.
+#![allow(clippy::needless_range_loop)]
 
 pub mod assembly;
 pub mod element;

@@ -38,7 +38,7 @@ impl TetMesh {
     /// element (the error names the element).
     pub fn new(points: Vec<[f64; 3]>, order: ElementOrder, cells: Vec<usize>) -> Result<Self> {
         let npc = order.nodes_per_cell();
-        if cells.is_empty() || cells.len() % npc != 0 {
+        if cells.is_empty() || !cells.len().is_multiple_of(npc) {
             return Err(FemError::InvalidMesh(format!(
                 "connectivity length {} is not a positive multiple of {npc} nodes per element",
                 cells.len()
@@ -147,7 +147,7 @@ impl TetMesh {
     /// any orientation). Every face must be a face of some element; it is stored outward.
     pub fn add_face_group(&mut self, name: &str, faces: &[usize]) -> Result<()> {
         let npf = self.order.nodes_per_face();
-        if faces.len() % npf != 0 {
+        if !faces.len().is_multiple_of(npf) {
             return Err(FemError::InvalidMesh(format!(
                 "face group `{name}`: length {} is not a multiple of {npf} nodes per face",
                 faces.len()

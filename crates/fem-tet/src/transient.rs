@@ -98,7 +98,7 @@ pub fn newmark(
     options: NewmarkOptions,
 ) -> Result<TransientHistory> {
     options.validate()?;
-    if amplitude_table.is_empty() || amplitude_table.windows(2).any(|w| !(w[1].0 > w[0].0)) {
+    if amplitude_table.is_empty() || amplitude_table.windows(2).any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater)) {
         return Err(FemError::InvalidParameter {
             field: "amplitude_table",
             value: amplitude_table.len() as f64,

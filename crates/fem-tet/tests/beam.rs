@@ -35,25 +35,42 @@ fn tet10_bending_stress_at_probe() {
     assert!(err.abs() < 0.02, "sigma_xx {:.4e} vs {beam:.4e}", p.stress[0]);
 }
 
-/// Tip deflection over refinements: the observed order p = log2(|w_h − w_h/2| /
-/// |w_h/2 − w_h/4|) (no exact 3-D value needed). TET4 converges at about p = 2 from far
-/// above the answer (locking); TET10 is close from the start.
+/// Same mesh as CalculiX: the structured 20 × 2 × 2 TET10 beam exported with
+/// `write_inp` and solved by ccx 2.20 gives w = 3.3780e-4 m and σ_xx(0.1, 0.05, 0.1) =
+/// 5.44729 MPa (data/reference/fem_tet_calculix_cantilever.csv, 5 digits). Same element,
+/// quadrature and loads, so the 0.3 % is generous: they agree to 1e-5.
+#[test]
+fn tet10_matches_calculix_on_the_same_mesh() {
+    let mesh = cantilever_mesh([20, 2, 2], ElementOrder::Quadratic);
+    let s = cantilever(&mesh);
+    let w = tip_w(&mesh, &s);
+    assert!(rel(w, 3.3780e-4).abs() < 0.003, "w = {w:.6e}");
+    let sigma = fem_tet::probe(&mesh, &s, [0.1, 0.05, 0.1]).unwrap().stress[0];
+    assert!(rel(sigma, 5.44729e6).abs() < 0.003, "sigma_xx = {sigma:.6e}");
+}
+
+/// Converged 3-D tip deflection: CalculiX C3D10 at 197,568 DOF (peers/RESULTS.md, sq4).
+const W_3D: f64 = 3.396996e-4;
+
+/// Observed order of the tip-deflection error against the converged 3-D value, from
+/// meshes n and 2n ([10n, n, n] cells). Measured: TET4 1.7 (n = 4 → 8; it is still
+/// pre-asymptotic, O(h²) is the limit), TET10 2.0 (n = 2 → 4; the clamped edge is
+/// singular, so the smooth-solution O(h³) is not reached). TET4 locking: at equal DOF
+/// (3,075) its error is 22 % against 0.6 % for TET10.
 #[test]
 fn cantilever_convergence_order_and_tet4_locking() {
-    let w = |n: usize, order| {
+    let err = |n: usize, order| {
         let mesh = cantilever_mesh([10 * n, n, n], order);
-        tip_w(&mesh, &cantilever(&mesh))
+        rel(tip_w(&mesh, &cantilever(&mesh)), W_3D).abs()
     };
-    let (a, b, c) = (w(2, ElementOrder::Linear), w(4, ElementOrder::Linear), w(8, ElementOrder::Linear));
-    let p4 = ((a - b) / (b - c)).abs().log2();
-    assert!(p4 > 1.5 && p4 < 2.6, "TET4 observed order {p4}");
-    // TET4 at 8×80 elements (… DOF) is still far below the TET10 answer at 2×20.
-    let theory = timoshenko_tip(0.1, 0.1);
-    let tet10 = w(2, ElementOrder::Quadratic);
-    let (e4, e10) = (rel(b, theory).abs(), rel(tet10, theory).abs());
-    // Equal DOF: TET4 with n = 4 has 5·5·41·3 = 3075 DOF, TET10 with n = 2: 5·5·41·3 = 3075.
-    assert!(e4 > 10.0 * e10, "TET4 {e4:.3} vs TET10 {e10:.3}");
-    assert!(e4 > 0.2, "TET4 locking: error {e4:.3}");
+    let (e4a, e4b) = (err(4, ElementOrder::Linear), err(8, ElementOrder::Linear));
+    let (e10a, e10b) = (err(2, ElementOrder::Quadratic), err(4, ElementOrder::Quadratic));
+    let (p4, p10) = ((e4a / e4b).log2(), (e10a / e10b).log2());
+    assert!((1.3..2.6).contains(&p4), "TET4 observed order {p4}");
+    assert!((1.5..3.5).contains(&p10), "TET10 observed order {p10}");
+    // Equal DOF: TET4 n = 4 and TET10 n = 2 both have 41 × 5 × 5 nodes = 3,075 DOF.
+    assert!(e4a > 10.0 * e10a, "TET4 {e4a:.3} vs TET10 {e10a:.3}");
+    assert!(e4a > 0.15, "TET4 locking: error {e4a:.3}");
 }
 
 /// TET10 observed order of the strain-energy error on the ν = 0 rotating bar (smooth,

@@ -1,4 +1,5 @@
 //! Verification of fem-tet against analytic solutions, NAFEMS LE10 and CalculiX.
+#![allow(clippy::needless_range_loop)]
 
 mod common;
 mod beam;

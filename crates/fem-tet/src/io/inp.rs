@@ -1,5 +1,6 @@
 //! CalculiX `.inp` export of a complete static model (mesh, material, Dirichlet conditions,
-//! loads), so that a result can be cross-checked with `ccx`.
+//! loads), so that a result can be cross-checked with `ccx`. Numbers are written with 13
+//! significant digits: ccx reads at most 20 characters per field.
 
 use std::fmt::Write as _;
 
@@ -44,7 +45,7 @@ fn inp_text(m: &InpModel<'_>) -> Result<String> {
     };
     s.push_str("*HEADING\nfem-tet model\n*NODE, NSET=NALL\n");
     for (i, p) in mesh.points().iter().enumerate() {
-        w(&mut s, format_args!("{}, {:.15e}, {:.15e}, {:.15e}\n", i + 1, p[0], p[1], p[2]));
+        w(&mut s, format_args!("{}, {:.12e}, {:.12e}, {:.12e}\n", i + 1, p[0], p[1], p[2]));
     }
     let ty = match mesh.order() {
         ElementOrder::Linear => "C3D4",
@@ -66,15 +67,15 @@ fn inp_text(m: &InpModel<'_>) -> Result<String> {
         set_names.push(name);
     }
     let mat = m.material;
-    w(&mut s, format_args!("*MATERIAL, NAME=M1\n*ELASTIC\n{:.15e}, {:.15e}\n", mat.young(), mat.poisson()));
+    w(&mut s, format_args!("*MATERIAL, NAME=M1\n*ELASTIC\n{:.12e}, {:.12e}\n", mat.young(), mat.poisson()));
     if mat.density() > 0.0 {
-        w(&mut s, format_args!("*DENSITY\n{:.15e}\n", mat.density()));
+        w(&mut s, format_args!("*DENSITY\n{:.12e}\n", mat.density()));
     }
     s.push_str("*SOLID SECTION, ELSET=EALL, MATERIAL=M1\n*BOUNDARY\n");
     for (bc, name) in m.constraints.iter().zip(&set_names) {
         for (c, v) in bc.components.iter().enumerate() {
             if let Some(v) = v {
-                w(&mut s, format_args!("{name}, {0}, {0}, {v:.15e}\n", c + 1));
+                w(&mut s, format_args!("{name}, {0}, {0}, {v:.12e}\n", c + 1));
             }
         }
     }
@@ -100,13 +101,13 @@ fn write_loads(s: &mut String, m: &InpModel<'_>) -> Result<()> {
                 let g = acceleration.iter().map(|a| a * a).sum::<f64>().sqrt();
                 if g > 0.0 {
                     let d = acceleration.map(|a| a / g);
-                    let _ = writeln!(dload, "EALL, GRAV, {g:.15e}, {:.15e}, {:.15e}, {:.15e}", d[0], d[1], d[2]);
+                    let _ = writeln!(dload, "EALL, GRAV, {g:.12e}, {:.12e}, {:.12e}, {:.12e}", d[0], d[1], d[2]);
                 }
             }
             Load::Centrifugal { omega, axis_point: p, axis_direction: a } => {
                 let _ = writeln!(
                     dload,
-                    "EALL, CENTRIF, {:.15e}, {:.15e}, {:.15e}, {:.15e}, {:.15e}, {:.15e}, {:.15e}",
+                    "EALL, CENTRIF, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}",
                     omega * omega, p[0], p[1], p[2], a[0], a[1], a[2]
                 );
             }
@@ -116,9 +117,11 @@ fn write_loads(s: &mut String, m: &InpModel<'_>) -> Result<()> {
     if !cload.is_empty() {
         let f = load_vector(mesh, m.material, &cload)?;
         s.push_str("*CLOAD\n");
+        // Round-off residues (corner nodes of TRI6 faces carry exactly zero) are dropped.
+        let max = f.iter().fold(0.0f64, |m, v| m.max(v.abs()));
         for (g, v) in f.iter().enumerate() {
-            if *v != 0.0 {
-                let _ = writeln!(s, "{}, {}, {v:.15e}", g / 3 + 1, g % 3 + 1);
+            if v.abs() > 1e-12 * max {
+                let _ = writeln!(s, "{}, {}, {v:.12e}", g / 3 + 1, g % 3 + 1);
             }
         }
     }
@@ -140,7 +143,7 @@ fn write_face_pressures(out: &mut String, mesh: &TetMesh, group: &str, pressures
         let mut key = [f[0], f[1], f[2]];
         key.sort_unstable();
         if let Some(&(e, lf)) = lookup.get(&key) {
-            let _ = writeln!(out, "{}, P{}, {p:.15e}", e + 1, CCX_FACE[lf]);
+            let _ = writeln!(out, "{}, P{}, {p:.12e}", e + 1, CCX_FACE[lf]);
         }
     }
     Ok(())

@@ -23,8 +23,17 @@ pub fn read_msh(path: impl AsRef<std::path::Path>) -> Result<TetMesh> {
 /// Parses the bytes of a Gmsh MSH 4.1 file; `name` labels errors.
 pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
     let format = |message: String| FemError::Format { path: name.to_owned(), message };
-    let msh = mshio::parse_msh_bytes(bytes)
-        .map_err(|e| format(format!("not a Gmsh MSH 4.1 file (write it with `gmsh -format msh41`): {e:?}")))?;
+    if let Some(version) = header_version(bytes)
+        && version != "4.1"
+    {
+        return Err(format(format!("MSH version {version} is not supported: write MSH 4.1 (`gmsh -format msh41` or Mesh.MshFileVersion = 4.1)")));
+    }
+    let msh = mshio::parse_msh_bytes(bytes).map_err(|e| {
+        // mshio's message ends with a hex dump of the rest of the file: keep the diagnosis only.
+        let text = e.to_string();
+        let diagnosis = text.split("Hex dump").next().unwrap_or_default().trim().replace('\n', " ");
+        format(format!("cannot parse as Gmsh MSH 4.1: {diagnosis}"))
+    })?;
     let nodes = msh.data.nodes.as_ref().ok_or_else(|| format("no $Nodes section".into()))?;
     let elements = msh.data.elements.as_ref().ok_or_else(|| format("no $Elements section".into()))?;
     let mut points = Vec::new();
@@ -94,7 +103,7 @@ pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
     let order = order.ok_or_else(|| format("no tetrahedra (Tet4 or Tet10) found".into()))?;
     let mut mesh = TetMesh::new(points, order, cells)?;
     for (group, list) in &faces {
-        if list.len() % order.nodes_per_face() != 0 {
+        if !list.len().is_multiple_of(order.nodes_per_face()) {
             return Err(format(format!("physical surface `{group}` mixes triangle orders")));
         }
         mesh.add_face_group(group, list)?;
@@ -139,6 +148,13 @@ fn physical_names(bytes: &[u8]) -> HashMap<(i32, i32), String> {
         }
     }
     names
+}
+
+/// The version field of `$MeshFormat`, if the file starts with one.
+fn header_version(bytes: &[u8]) -> Option<String> {
+    let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64)]).into_owned();
+    let mut lines = head.lines().map(str::trim);
+    (lines.next()? == "$MeshFormat").then(|| lines.next()?.split_whitespace().next().map(str::to_owned))?
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {
