@@ -87,7 +87,13 @@ impl BladeDescription {
         chord_fractions: Vec<f64>,
         sections: Vec<BladeSection>,
     ) -> Result<Self, HydroError> {
-        let d = Self { blades, diameter, hub_ratio, chord_fractions, sections };
+        let d = Self {
+            blades,
+            diameter,
+            hub_ratio,
+            chord_fractions,
+            sections,
+        };
         d.validate()?;
         Ok(d)
     }
@@ -143,8 +149,20 @@ impl BladeDescription {
 
     fn validate_section(&self, sec: &BladeSection) -> Result<(), HydroError> {
         check_range("sections.chord_over_d", sec.chord_over_d, 0.0, 2.0, "0..=2")?;
-        check_range("sections.pitch_over_d", sec.pitch_over_d, 0.05, 4.0, "0.05..=4")?;
-        check_range("sections.skew_rad", sec.skew_rad, -1.5, 1.5, "-1.5..=1.5 rad")?;
+        check_range(
+            "sections.pitch_over_d",
+            sec.pitch_over_d,
+            0.05,
+            4.0,
+            "0.05..=4",
+        )?;
+        check_range(
+            "sections.skew_rad",
+            sec.skew_rad,
+            -1.5,
+            1.5,
+            "-1.5..=1.5 rad",
+        )?;
         check_range("sections.rake_over_d", sec.rake_over_d, -1.0, 1.0, "-1..=1")?;
         let n = self.chord_fractions.len();
         if sec.camber.len() != n || sec.thickness.len() != n {
@@ -171,7 +189,10 @@ impl BladeDescription {
     fn bracket(&self, x: f64) -> (usize, f64) {
         let secs = &self.sections;
         let x = x.clamp(secs[0].r_over_r, 1.0);
-        let i = secs.partition_point(|s| s.r_over_r <= x).clamp(1, secs.len() - 1) - 1;
+        let i = secs
+            .partition_point(|s| s.r_over_r <= x)
+            .clamp(1, secs.len() - 1)
+            - 1;
         let w = (x - secs[i].r_over_r) / (secs[i + 1].r_over_r - secs[i].r_over_r);
         (i, w)
     }

@@ -63,6 +63,10 @@ pub(crate) fn check_range(
     if value.is_finite() && value >= min && value <= max {
         Ok(value)
     } else {
-        Err(HydroError::OutOfRange { field, value, limit })
+        Err(HydroError::OutOfRange {
+            field,
+            value,
+            limit,
+        })
     }
 }

@@ -35,7 +35,11 @@ impl BladeDescription {
         let sections = (0..RADIAL_STATIONS)
             .map(|k| {
                 let t = 0.5 * std::f64::consts::PI * k as f64 / (RADIAL_STATIONS - 1) as f64;
-                let x = if k + 1 == RADIAL_STATIONS { 1.0 } else { x_h + (1.0 - x_h) * t.sin() };
+                let x = if k + 1 == RADIAL_STATIONS {
+                    1.0
+                } else {
+                    x_h + (1.0 - x_h) * t.sin()
+                };
                 section_at(prop, x, &chord_fractions)
             })
             .collect();
@@ -48,9 +52,16 @@ fn section_at(prop: &Propeller, x: f64, chord_fractions: &[f64]) -> BladeSection
     let r = x * prop.radius();
     let phi = prop.pitch_angle(x);
     let skew = prop.skew(x);
-    let x_shape = if prop.chord(x) > 1e-6 * d { x } else { TIP_SHAPE_RADIUS };
+    let x_shape = if prop.chord(x) > 1e-6 * d {
+        x
+    } else {
+        TIP_SHAPE_RADIUS
+    };
     let c_shape = prop.chord(x_shape);
-    let camber = chord_fractions.iter().map(|&u| prop.camber_at(x_shape, u) / c_shape).collect();
+    let camber = chord_fractions
+        .iter()
+        .map(|&u| prop.camber_at(x_shape, u) / c_shape)
+        .collect();
     let thickness = chord_fractions
         .iter()
         .map(|&u| (prop.thickness_at(x_shape, u) / c_shape).clamp(0.0, 0.3))

@@ -11,8 +11,9 @@
 use std::f64::consts::PI;
 
 use super::blade::BladeDescription;
-use super::singularity::{V3, add, cross, dot, norm, rotate_x, scale, source_segment, sub,
-    vortex_segment};
+use super::singularity::{
+    V3, add, cross, dot, norm, rotate_x, scale, source_segment, sub, vortex_segment,
+};
 
 /// Squared core size (relative to the segment length) of the regularised kernels.
 const CORE2: f64 = 1e-8;
@@ -71,8 +72,9 @@ impl Lattice {
         let s_v: Vec<f64> = (1..=n)
             .map(|i| 0.5 * (1.0 - ((2 * i - 1) as f64 * PI / (2 * n) as f64).cos()))
             .collect();
-        let s_c: Vec<f64> =
-            (1..=n).map(|i| 0.5 * (1.0 - (i as f64 * PI / n as f64).cos())).collect();
+        let s_c: Vec<f64> = (1..=n)
+            .map(|i| 0.5 * (1.0 - (i as f64 * PI / n as f64).cos()))
+            .collect();
         let lines = rho_b
             .iter()
             .zip(&wake.tan_beta)
@@ -99,7 +101,19 @@ impl Lattice {
                 (a.cos(), a.sin())
             })
             .collect();
-        Self { m, n, rho_b, rho_c, s_v, s_c, lines, cps, normals, sources, angles }
+        Self {
+            m,
+            n,
+            rho_b,
+            rho_c,
+            s_v,
+            s_c,
+            lines,
+            cps,
+            normals,
+            sources,
+            angles,
+        }
     }
 
     /// Number of unknowns M N.
@@ -187,8 +201,17 @@ pub(crate) fn boundary_radii(blade: &BladeDescription, m: usize) -> Vec<f64> {
 }
 
 /// The points of boundary line at r/R = `rho`: vortex points, trailing edge, helical wake.
-fn line_points(blade: &BladeDescription, rho: f64, s_v: &[f64], tan_beta: f64, wake: &WakeShape) -> Vec<V3> {
-    let mut pts: Vec<V3> = s_v.iter().map(|&s| blade.surface_point(rho, s, 0.0)).collect();
+fn line_points(
+    blade: &BladeDescription,
+    rho: f64,
+    s_v: &[f64],
+    tan_beta: f64,
+    wake: &WakeShape,
+) -> Vec<V3> {
+    let mut pts: Vec<V3> = s_v
+        .iter()
+        .map(|&s| blade.surface_point(rho, s, 0.0))
+        .collect();
     let te = blade.surface_point(rho, 1.0, 0.0);
     pts.push(te);
     let r = (te[1] * te[1] + te[2] * te[2]).sqrt();
@@ -207,12 +230,24 @@ fn line_points(blade: &BladeDescription, rho: f64, s_v: &[f64], tan_beta: f64, w
 fn surface_normal(blade: &BladeDescription, rho: f64, s: f64) -> V3 {
     let (h_s, h_r) = (1e-4, 1e-4);
     let (s0, s1) = ((s - h_s).max(0.0), (s + h_s).min(1.0));
-    let (r0, r1) = ((rho - h_r).max(blade.sections[0].r_over_r), (rho + h_r).min(1.0));
-    let ds = sub(blade.surface_point(rho, s1, 0.0), blade.surface_point(rho, s0, 0.0));
-    let dr = sub(blade.surface_point(r1, s, 0.0), blade.surface_point(r0, s, 0.0));
+    let (r0, r1) = (
+        (rho - h_r).max(blade.sections[0].r_over_r),
+        (rho + h_r).min(1.0),
+    );
+    let ds = sub(
+        blade.surface_point(rho, s1, 0.0),
+        blade.surface_point(rho, s0, 0.0),
+    );
+    let dr = sub(
+        blade.surface_point(r1, s, 0.0),
+        blade.surface_point(r0, s, 0.0),
+    );
     let n = cross(ds, dr);
     let n = scale(n, 1.0 / norm(n));
     // Orient toward the back: the side the camber offset points to.
-    let up = sub(blade.surface_point(rho, s, 1e-4 * blade.diameter), blade.surface_point(rho, s, 0.0));
+    let up = sub(
+        blade.surface_point(rho, s, 1e-4 * blade.diameter),
+        blade.surface_point(rho, s, 0.0),
+    );
     if dot(n, up) < 0.0 { scale(n, -1.0) } else { n }
 }

@@ -29,8 +29,8 @@
 //! ```
 
 pub mod blade;
-mod from_geom;
 pub mod error;
+mod from_geom;
 mod lattice;
 pub mod section;
 mod singularity;
@@ -63,7 +63,12 @@ pub struct Conditions {
 impl Conditions {
     /// Fresh water at 15 deg C.
     pub fn new(j: f64, rps: f64) -> Result<Self, HydroError> {
-        let c = Self { j, rps, density: FRESH_WATER_DENSITY, viscosity: FRESH_WATER_VISCOSITY };
+        let c = Self {
+            j,
+            rps,
+            density: FRESH_WATER_DENSITY,
+            viscosity: FRESH_WATER_VISCOSITY,
+        };
         c.validate()?;
         Ok(c)
     }
@@ -126,13 +131,22 @@ impl PressureField {
             Side::Back => &self.back,
         };
         let n = self.chord_fractions.len();
-        let row = |j: usize| blade::interp(&self.chord_fractions, &values[j * n..(j + 1) * n], chord_fraction);
+        let row = |j: usize| {
+            blade::interp(
+                &self.chord_fractions,
+                &values[j * n..(j + 1) * n],
+                chord_fraction,
+            )
+        };
         let rows: Vec<f64> = (0..self.r_over_r.len()).map(row).collect();
         blade::interp(&self.r_over_r, &rows, r_over_r)
     }
 
     /// Pressure at many (r/R, chord fraction, side) points, e.g. the FEM's surface nodes.
     pub fn sample(&self, points: &[(f64, f64, Side)]) -> Vec<f64> {
-        points.iter().map(|&(r, s, side)| self.at(r, s, side)).collect()
+        points
+            .iter()
+            .map(|&(r, s, side)| self.at(r, s, side))
+            .collect()
     }
 }

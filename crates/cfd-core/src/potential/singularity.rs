@@ -23,7 +23,11 @@ pub(crate) fn dot(a: V3, b: V3) -> f64 {
 }
 #[inline]
 pub(crate) fn cross(a: V3, b: V3) -> V3 {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 #[inline]
 pub(crate) fn norm(a: V3) -> f64 {
@@ -34,7 +38,11 @@ pub(crate) fn norm(a: V3) -> f64 {
 /// rotation y' = y cos a - z sin a, z' = y sin a + z cos a).
 #[inline]
 pub(crate) fn rotate_x(p: V3, cos_a: f64, sin_a: f64) -> V3 {
-    [p[0], p[1] * cos_a - p[2] * sin_a, p[1] * sin_a + p[2] * cos_a]
+    [
+        p[0],
+        p[1] * cos_a - p[2] * sin_a,
+        p[1] * sin_a + p[2] * cos_a,
+    ]
 }
 
 /// Velocity at `p` of a straight vortex segment a -> b of unit circulation (Biot-Savart,

@@ -3,7 +3,7 @@
 //! Method (PUF-2 / MPUF-3A family: Kerwin & Lee 1978; Greeley & Kerwin 1982, "Numerical
 //! methods for propeller design and analysis in steady flow", SNAME Trans. 90):
 //!
-//! 1. Lattice on the key blade's mean surface ([`super::lattice`]), horseshoes of unknown
+//! 1. Lattice on the key blade's mean surface (module `lattice`: Lan spacing, quarter-strip tip inset), horseshoes of unknown
 //!    circulation Gamma_ij, thickness line sources of known strength V_s dt.
 //! 2. Flow tangency at every control point, n . (V_A e_x - Omega x r + v_Gamma + v_sigma) = 0,
 //!    with the induced velocities of all Z blades (the others are rotated copies of the key
@@ -79,7 +79,11 @@ impl Default for VlmSettings {
 impl VlmSettings {
     /// A coarse lattice of `spanwise` x `chordwise` with the default wake.
     pub fn with_panels(spanwise: usize, chordwise: usize) -> Self {
-        Self { spanwise, chordwise, ..Self::default() }
+        Self {
+            spanwise,
+            chordwise,
+            ..Self::default()
+        }
     }
 
     fn validate(&self) -> Result<(), HydroError> {
@@ -95,7 +99,11 @@ impl VlmSettings {
             return Err(bad("chordwise", self.chordwise, "2..=40"));
         }
         if !(6..=360).contains(&self.wake_steps_per_turn) {
-            return Err(bad("wake_steps_per_turn", self.wake_steps_per_turn, "6..=360"));
+            return Err(bad(
+                "wake_steps_per_turn",
+                self.wake_steps_per_turn,
+                "6..=360",
+            ));
         }
         if self.wake_iterations > 20 {
             return Err(bad("wake_iterations", self.wake_iterations, "0..=20"));
@@ -188,7 +196,11 @@ fn initial_wake(blade: &BladeDescription, s: &VlmSettings, v_a: f64, omega: f64)
             (0.5 * (beta + phi)).tan()
         })
         .collect();
-    WakeShape { tan_beta, turns: s.wake_turns, steps_per_turn: s.wake_steps_per_turn }
+    WakeShape {
+        tan_beta,
+        turns: s.wake_turns,
+        steps_per_turn: s.wake_steps_per_turn,
+    }
 }
 
 /// Builds the lattice and checks its panels (tip panels included).
@@ -199,7 +211,15 @@ fn build(
     v_a: f64,
     omega: f64,
 ) -> Result<Lattice, HydroError> {
-    let lattice = Lattice::new(blade, s.spanwise, s.chordwise, wake, v_a, omega, s.thickness);
+    let lattice = Lattice::new(
+        blade,
+        s.spanwise,
+        s.chordwise,
+        wake,
+        v_a,
+        omega,
+        s.thickness,
+    );
     check_panels(&lattice, blade)?;
     Ok(lattice)
 }
@@ -237,13 +257,12 @@ fn inflow(p: V3, v_a: f64, omega: f64) -> V3 {
 
 fn solve_circulation(lattice: &Lattice, v_a: f64, omega: f64) -> Result<Vec<f64>, HydroError> {
     let nu = lattice.unknowns();
-    let mut scratch = vec![[0.0; 3]; (lattice.m + 1) * lattice.n];
-    let mut row = vec![[0.0; 3]; nu];
+    let mut work = Work::new(lattice);
     let mut a = Mat::<f64>::zeros(nu, nu);
     let mut rhs = Mat::<f64>::zeros(nu, 1);
     for (r, (&p, &n)) in lattice.cps.iter().zip(&lattice.normals).enumerate() {
-        lattice.unit_velocities(p, false, &mut scratch, &mut row);
-        for (c, v) in row.iter().enumerate() {
+        lattice.unit_velocities(p, false, &mut work.lines, &mut work.row);
+        for (c, v) in work.row.iter().enumerate() {
             a[(r, c)] = dot(*v, n);
         }
         let v0 = add(inflow(p, v_a, omega), lattice.source_velocity(p));
@@ -260,6 +279,21 @@ fn solve_circulation(lattice: &Lattice, v_a: f64, omega: f64) -> Result<Vec<f64>
     Ok(gamma)
 }
 
+/// Work buffers of the velocity evaluation, allocated once per sweep over points.
+struct Work {
+    lines: Vec<V3>,
+    row: Vec<V3>,
+}
+
+impl Work {
+    fn new(lattice: &Lattice) -> Self {
+        Self {
+            lines: vec![[0.0; 3]; (lattice.m + 1) * lattice.n],
+            row: vec![[0.0; 3]; lattice.unknowns()],
+        }
+    }
+}
+
 /// Total velocity at `p`: inflow, thickness sources and all vortices.
 fn velocity_at(
     lattice: &Lattice,
@@ -268,22 +302,27 @@ fn velocity_at(
     v_a: f64,
     omega: f64,
     skip_key_bound: bool,
-    scratch: &mut [V3],
-    row: &mut [V3],
+    work: &mut Work,
 ) -> V3 {
-    lattice.unit_velocities(p, skip_key_bound, scratch, row);
-    let induced = row.iter().zip(gamma).fold([0.0; 3], |acc, (v, &g)| add(acc, scale(*v, g)));
-    add(add(inflow(p, v_a, omega), induced), lattice.source_velocity(p))
+    lattice.unit_velocities(p, skip_key_bound, &mut work.lines, &mut work.row);
+    let induced = work
+        .row
+        .iter()
+        .zip(gamma)
+        .fold([0.0; 3], |acc, (v, &g)| add(acc, scale(*v, g)));
+    add(
+        add(inflow(p, v_a, omega), induced),
+        lattice.source_velocity(p),
+    )
 }
 
 /// tan(beta_i) per strip from the lifting-line induced velocity at mid-chord.
 fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius: f64) -> Vec<f64> {
-    let mut scratch = vec![[0.0; 3]; (lattice.m + 1) * lattice.n];
-    let mut row = vec![[0.0; 3]; lattice.unknowns()];
+    let mut work = Work::new(lattice);
     (0..lattice.m)
         .map(|j| {
             let p = mid_chord_point(lattice, j);
-            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut scratch, &mut row);
+            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
             let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
             let e_theta = [0.0, p[2] / r, -p[1] / r];
             // Relative tangential speed toward the blade is -v . e_theta.
@@ -326,8 +365,7 @@ impl Loads {
         let omega = 2.0 * PI * cond.rps;
         let v_a = cond.j * cond.rps * blade.diameter;
         let (m, n) = (lattice.m, lattice.n);
-        let mut scratch = vec![[0.0; 3]; (m + 1) * n];
-        let mut row = vec![[0.0; 3]; m * n];
+        let mut work = Work::new(lattice);
         let mut strip_inv = vec![[0.0_f64; 2]; m];
         let mut add_force = |strip: usize, p: V3, f: V3| {
             // Thrust is -F_x; torque about +x opposing the rotation is (p x F)_x.
@@ -338,7 +376,7 @@ impl Loads {
             for i in 0..n {
                 let (a, b) = lattice.bound(i, j);
                 let mid = scale(add(a, b), 0.5);
-                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut scratch, &mut row);
+                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut work);
                 let f = scale(cross(v, sub(b, a)), cond.density * gamma[j * n + i]);
                 add_force(j, mid, f);
             }
@@ -352,7 +390,7 @@ impl Loads {
                 }
                 let (a, b) = (lattice.lines[k][mi], lattice.lines[k][mi + 1]);
                 let mid = scale(add(a, b), 0.5);
-                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut scratch, &mut row);
+                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut work);
                 let f = scale(cross(v, sub(b, a)), cond.density * g);
                 let half = scale(f, if k == 0 || k == m { 1.0 } else { 0.5 });
                 if k > 0 {
@@ -368,7 +406,7 @@ impl Loads {
         let (mut inv, mut tot) = ([0.0; 2], [0.0; 2]);
         for j in 0..m {
             let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * radius;
-            let drag = strip_drag(lattice, blade, cond, gamma, j, &mut scratch, &mut row);
+            let drag = strip_drag(lattice, blade, cond, gamma, j, &mut work);
             let strip_total = [strip_inv[j][0] + drag[0], strip_inv[j][1] + drag[1]];
             for c in 0..2 {
                 inv[c] += strip_inv[j][c];
@@ -385,17 +423,30 @@ impl Loads {
         }
         let z = blade.blades as f64;
         if !(tot.iter().chain(&inv)).all(|x| x.is_finite()) {
-            return Err(HydroError::Breakdown { stage: "forces", reason: "non-finite force".into() });
+            return Err(HydroError::Breakdown {
+                stage: "forces",
+                reason: "non-finite force".into(),
+            });
         }
-        Ok(Self { inviscid: [z * inv[0], z * inv[1]], total: [z * tot[0], z * tot[1]], radial })
+        Ok(Self {
+            inviscid: [z * inv[0], z * inv[1]],
+            total: [z * tot[0], z * tot[1]],
+            radial,
+        })
     }
 
-    fn into_result(self, cond: &Conditions, blade: &BladeDescription, pressure: PressureField) -> VlmResult {
+    fn into_result(
+        self,
+        cond: &Conditions,
+        blade: &BladeDescription,
+        pressure: PressureField,
+    ) -> VlmResult {
         let (n, d) = (cond.rps, blade.diameter);
         let kt_of = |t: f64| t / (cond.density * n * n * d.powi(4));
         let kq_of = |q: f64| q / (cond.density * n * n * d.powi(5));
         let mut point = OpenWaterPoint::new(cond.j, kt_of(self.total[0]), kq_of(self.total[1]));
-        let inviscid = OpenWaterPoint::new(cond.j, kt_of(self.inviscid[0]), kq_of(self.inviscid[1]));
+        let inviscid =
+            OpenWaterPoint::new(cond.j, kt_of(self.inviscid[0]), kq_of(self.inviscid[1]));
         let regime = if point.kt <= 0.0 {
             point.eta = 0.0;
             Regime::Windmilling
@@ -404,7 +455,13 @@ impl Loads {
         } else {
             Regime::Propelling
         };
-        VlmResult { point, inviscid, regime, radial: self.radial, pressure }
+        VlmResult {
+            point,
+            inviscid,
+            regime,
+            radial: self.radial,
+            pressure,
+        }
     }
 }
 
@@ -415,13 +472,12 @@ fn strip_drag(
     cond: &Conditions,
     gamma: &[f64],
     j: usize,
-    scratch: &mut [V3],
-    row: &mut [V3],
+    work: &mut Work,
 ) -> [f64; 2] {
     let omega = 2.0 * PI * cond.rps;
     let v_a = cond.j * cond.rps * blade.diameter;
     let p = mid_chord_point(lattice, j);
-    let v = velocity_at(lattice, gamma, p, v_a, omega, true, scratch, row);
+    let v = velocity_at(lattice, gamma, p, v_a, omega, true, work);
     let rv = blade.at(lattice.rho_c[j]);
     let chord = rv.chord_over_d * blade.diameter;
     let w = norm(v);
@@ -441,8 +497,7 @@ fn pressure_field(
     density: f64,
 ) -> PressureField {
     let (m, n) = (lattice.m, lattice.n);
-    let mut scratch = vec![[0.0; 3]; (m + 1) * n];
-    let mut row = vec![[0.0; 3]; m * n];
+    let mut work = Work::new(lattice);
     let mut face = Vec::with_capacity(m * n);
     let mut back = Vec::with_capacity(m * n);
     for j in 0..m {
@@ -460,7 +515,7 @@ fn pressure_field(
         s_sheet.push(1.0);
         for i in 0..n {
             let p = lattice.cps[j * n + i];
-            let v = velocity_at(lattice, gamma, p, v_a, omega, false, &mut scratch, &mut row);
+            let v = velocity_at(lattice, gamma, p, v_a, omega, false, &mut work);
             let g = super::blade::interp(&s_sheet, &sheet, lattice.s_c[i]);
             let e_c = chord_direction(lattice, j, i);
             let r2 = p[1] * p[1] + p[2] * p[2];
