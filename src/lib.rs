@@ -10,8 +10,16 @@
 //! physics lives in the crates it re-exports.
 #![warn(missing_docs)]
 
+pub mod blade;
 pub mod cli;
+pub mod error;
+pub mod ice;
+pub mod output;
 pub mod plan;
 pub mod report;
 pub mod results;
+pub mod rules;
 pub mod scenario;
+pub mod scene;
+pub mod studies;
+pub mod workflow;

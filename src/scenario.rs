@@ -233,17 +233,44 @@ impl Default for FemSettings {
     }
 }
 
-/// The blade material, by library name (see `uri3_rules` materials).
+/// The blade material: strength by `uri3_rules` library name, elastic constants given
+/// here (defaults: NAB, seed Table 3).
 #[derive(Debug, Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct MaterialChoice {
-    /// Library key, e.g. `nab` (seed Table 3).
+    /// Library key of the strength data, e.g. `nab` (seed Table 3).
     pub name: String,
+    /// Young's modulus, Pa.
+    #[serde(default = "nab_young")]
+    pub youngs_modulus: f64,
+    /// Poisson ratio.
+    #[serde(default = "nab_poisson")]
+    pub poisson: f64,
+    /// Density, kg/m³.
+    #[serde(default = "nab_density")]
+    pub density: f64,
+}
+
+fn nab_young() -> f64 {
+    117.6e9
+}
+
+fn nab_poisson() -> f64 {
+    0.34
+}
+
+fn nab_density() -> f64 {
+    7600.0
 }
 
 impl Default for MaterialChoice {
     fn default() -> Self {
-        Self { name: "nab".into() }
+        Self {
+            name: "nab".into(),
+            youngs_modulus: nab_young(),
+            poisson: nab_poisson(),
+            density: nab_density(),
+        }
     }
 }
 
@@ -350,6 +377,15 @@ impl Scenario {
         }
         if !(1..=40).contains(&self.fem.strips) {
             return invalid("fem.strips", self.fem.strips, "must be in 1..=40");
+        }
+        positive("material.youngs_modulus", self.material.youngs_modulus)?;
+        positive("material.density", self.material.density)?;
+        if !(self.material.poisson.is_finite() && (0.0..0.5).contains(&self.material.poisson)) {
+            return invalid(
+                "material.poisson",
+                self.material.poisson,
+                "must be in [0, 0.5)",
+            );
         }
         positive("rules.full_scale_diameter", self.rules.full_scale_diameter)?;
         if let Some(n) = self.rules.full_scale_rps {

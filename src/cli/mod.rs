@@ -3,6 +3,10 @@
 //! Each subcommand is a module with an `Args` struct (clap) and a `run` function, so the
 //! binary in `src/main.rs` only dispatches.
 
+pub mod fem;
+pub mod geom;
+pub mod openwater;
+pub mod run;
 pub mod uri3;
 
 /// The result every subcommand returns: a printable error on failure.

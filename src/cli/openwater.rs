@@ -2,9 +2,9 @@
 
 use std::time::Instant;
 
+use cfd_core::bem;
 use cfd_core::bseries::OpenWaterPoint;
 use cfd_core::potential::{BladeDescription, Conditions, vlm};
-use cfd_core::bem;
 use propeller_geom::PropellerSpec;
 use serde::Serialize;
 
@@ -15,7 +15,11 @@ pub struct Args {
     /// `b-series:4:0.55:1.0:0.25`.
     pub propeller: String,
     /// Advance coefficients, comma separated.
-    #[arg(long, value_delimiter = ',', default_value = "0.1,0.2,0.3,0.4,0.5,0.6,0.7")]
+    #[arg(
+        long,
+        value_delimiter = ',',
+        default_value = "0.1,0.2,0.3,0.4,0.5,0.6,0.7"
+    )]
     pub j: Vec<f64>,
     /// Fidelity tier: 0 blade-element momentum, 1 vortex-lattice lifting surface.
     #[arg(long, default_value_t = 1)]
@@ -68,7 +72,13 @@ pub fn run(args: Args) -> super::CliResult {
     }
     println!("{:>6} {:>8} {:>8} {:>7}", "J", "KT", "10KQ", "eta");
     for p in &points {
-        println!("{:>6.3} {:>8.4} {:>8.4} {:>7.4}", p.j, p.kt, 10.0 * p.kq, p.eta);
+        println!(
+            "{:>6.3} {:>8.4} {:>8.4} {:>7.4}",
+            p.j,
+            p.kt,
+            10.0 * p.kq,
+            p.eta
+        );
     }
     println!("tier {} in {:.3} s", args.tier, curve.wall_time_s);
     Ok(())

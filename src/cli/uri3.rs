@@ -554,7 +554,9 @@ mod tests {
         let a = report(&parse(&["--ducted", "--cp"])).unwrap().assessment;
         assert_eq!(a.loads.load_cases.len(), 3);
         assert_eq!(a.loads.design_rps, 2.5);
-        let e = report(&parse(&["--material", "gold"])).err().expect("unknown material");
+        let e = report(&parse(&["--material", "gold"]))
+            .err()
+            .expect("unknown material");
         assert!(e.to_string().contains("unknown material"));
         let table = table(&a, None);
         assert!(table.contains("Fb  backward blade force") && table.contains("20 % from TE"));

@@ -1,0 +1,192 @@
+//! The FEM blade: propeller-geom's mapped solid mesh handed to fem-tet, with its wetted
+//! faces kept in one group whose order matches [`BladeFem::wetted`], so a pressure field
+//! sampled at each face's (r/R, chord fraction, side) becomes a `Load::FacePressures`.
+//!
+//! The seed's FEM model (section 3.2): the blade clamped where it meets the hub, pressure
+//! applied to face and back in radial strips (Table 9) or, here also, as the full field.
+
+use crate::error::BrashError;
+use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis, TetMesh};
+use propeller_geom::{BoundaryTag, Propeller, SolidMeshOptions, TetOrder};
+use serde::Serialize;
+
+/// Name of the clamped root face group.
+pub const ROOT: &str = "root";
+/// Name of the group of every wetted face (face, back, edges, tip), in [`BladeFem::wetted`]
+/// order.
+pub const WETTED: &str = "wetted";
+
+/// A wetted boundary face of the blade.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct WettedFace {
+    /// Which surface it belongs to.
+    pub tag: BoundaryTag,
+    /// r/R of its centroid.
+    pub r_over_r: f64,
+    /// Chord fraction from the leading edge of its centroid.
+    pub chord_fraction: f64,
+    /// Area, m².
+    pub area: f64,
+}
+
+/// One blade ready for fem-tet.
+#[derive(Debug, Clone)]
+pub struct BladeFem {
+    /// The mesh with groups [`ROOT`] and [`WETTED`].
+    pub mesh: TetMesh,
+    /// The wetted faces, in the order of the [`WETTED`] group.
+    pub wetted: Vec<WettedFace>,
+    /// Hub radius, m (the centrifugal axis passes through the origin along x).
+    pub radius: f64,
+}
+
+impl BladeFem {
+    /// Meshes blade 0 of `prop` with `grid` = span × chord × thickness cells.
+    pub fn new(
+        prop: &Propeller,
+        grid: [usize; 3],
+        order: ElementOrder,
+    ) -> Result<Self, BrashError> {
+        let options = SolidMeshOptions {
+            span: grid[0],
+            chord: grid[1],
+            thickness: grid[2],
+            order: match order {
+                ElementOrder::Linear => TetOrder::Linear,
+                ElementOrder::Quadratic => TetOrder::Quadratic,
+            },
+        };
+        let solid = prop.blade_solid_mesh(&options)?;
+        let cells: Vec<usize> = solid.tets.iter().flatten().copied().collect();
+        let mut mesh = TetMesh::new(solid.points.clone(), order, cells)?;
+        let mut root = Vec::new();
+        let mut wetted_nodes = Vec::new();
+        let mut wetted = Vec::new();
+        for (f, face) in solid.boundary.iter().enumerate() {
+            match face.tag {
+                BoundaryTag::Root => root.extend_from_slice(&face.nodes),
+                BoundaryTag::Hub => {}
+                tag => {
+                    wetted_nodes.extend_from_slice(&face.nodes);
+                    wetted.push(WettedFace {
+                        tag,
+                        r_over_r: face.params[0],
+                        chord_fraction: face.params[1],
+                        area: solid.face_area(f),
+                    });
+                }
+            }
+        }
+        mesh.add_face_group(ROOT, &root)?;
+        mesh.add_face_group(WETTED, &wetted_nodes)?;
+        Ok(Self {
+            mesh,
+            wetted,
+            radius: prop.radius(),
+        })
+    }
+
+    /// Number of elements.
+    pub fn elements(&self) -> usize {
+        self.mesh.num_cells()
+    }
+
+    /// Total area of the wetted faces for which `keep` holds, m².
+    pub fn area_where(&self, keep: impl Fn(&WettedFace) -> bool) -> f64 {
+        self.wetted.iter().filter(|f| keep(f)).map(|f| f.area).sum()
+    }
+
+    /// The clamped-root static analysis (factorised once, reused for every load set).
+    pub fn analysis(&self, material: Material) -> Result<StaticAnalysis<'_>, BrashError> {
+        Ok(StaticAnalysis::new(
+            &self.mesh,
+            material,
+            &[Dirichlet::fixed(ROOT)],
+        )?)
+    }
+
+    /// A pressure per wetted face (Pa, positive into the blade) as a load.
+    pub fn face_pressures(&self, pressures: Vec<f64>) -> Load {
+        Load::FacePressures {
+            group: WETTED.into(),
+            pressures,
+        }
+    }
+
+    /// The seed's strip method (section 3.2, Table 9): the blade from hub to tip cut into
+    /// `strips` equal radial strips; on each strip and side the pressure is replaced by its
+    /// area-weighted mean, applied uniformly.
+    pub fn strip_average(&self, pressures: &[f64], strips: usize) -> Vec<f64> {
+        let hub = self.wetted.iter().map(|f| f.r_over_r).fold(1.0, f64::min);
+        let strip_of = |f: &WettedFace| {
+            let s = ((f.r_over_r - hub) / (1.0 - hub) * strips as f64).floor();
+            (s.max(0.0) as usize).min(strips - 1)
+        };
+        let side_of = |f: &WettedFace| usize::from(f.tag == BoundaryTag::Back);
+        let mut sum = vec![[0.0f64; 2]; strips];
+        let mut area = vec![[0.0f64; 2]; strips];
+        for (f, &p) in self.wetted.iter().zip(pressures) {
+            sum[strip_of(f)][side_of(f)] += p * f.area;
+            area[strip_of(f)][side_of(f)] += f.area;
+        }
+        self.wetted
+            .iter()
+            .map(|f| {
+                let (s, k) = (strip_of(f), side_of(f));
+                if area[s][k] > 0.0 {
+                    sum[s][k] / area[s][k]
+                } else {
+                    0.0
+                }
+            })
+            .collect()
+    }
+
+    /// The centrifugal load of the blade turning at `rps` about the shaft (x axis).
+    pub fn centrifugal(rps: f64) -> Load {
+        Load::Centrifugal {
+            omega: 2.0 * std::f64::consts::PI * rps,
+            axis_point: [0.0; 3],
+            axis_direction: [1.0, 0.0, 0.0],
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn blade() -> BladeFem {
+        let prop = Propeller::wageningen_b(4, 0.6, 0.8, 0.22).unwrap();
+        BladeFem::new(&prop, [6, 6, 1], ElementOrder::Quadratic).unwrap()
+    }
+
+    #[test]
+    fn strip_average_preserves_the_force_of_each_strip() {
+        let b = blade();
+        let p: Vec<f64> = b
+            .wetted
+            .iter()
+            .map(|f| 1e3 * f.r_over_r * (1.0 + f.chord_fraction))
+            .collect();
+        let q = b.strip_average(&p, 3);
+        let force = |v: &[f64]| b.wetted.iter().zip(v).map(|(f, p)| f.area * p).sum::<f64>();
+        approx::assert_relative_eq!(force(&p), force(&q), max_relative = 1e-12);
+    }
+
+    #[test]
+    fn uniform_pressure_is_in_equilibrium_with_the_root() {
+        let b = blade();
+        let nab = Material::new(117.6e9, 0.34, 7600.0).unwrap();
+        let analysis = b.analysis(nab).unwrap();
+        let p = b.face_pressures(
+            b.wetted
+                .iter()
+                .map(|f| if f.tag == BoundaryTag::Face { 1e4 } else { 0.0 })
+                .collect(),
+        );
+        let sol = analysis.solve(&[p]).unwrap();
+        assert!(sol.equilibrium_error < 1e-8, "{}", sol.equilibrium_error);
+        assert!(sol.max_von_mises().0 > 0.0);
+    }
+}

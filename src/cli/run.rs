@@ -1,0 +1,73 @@
+//! `brash run [SCENARIO] [--fidelity quick|standard|fine] [--out DIR] [--json]`: the whole
+//! superposition workflow on a scenario file, or on the embedded seed case.
+
+use super::CliResult;
+use crate::scenario::{Fidelity, Scenario};
+use serde_json::json;
+use std::path::PathBuf;
+
+/// Arguments of `brash run`.
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Scenario TOML file; without it, the embedded seed case (data/scenarios/seed-default.toml).
+    pub scenario: Option<PathBuf>,
+    /// Override the scenario's fidelity.
+    #[arg(long, value_enum)]
+    pub fidelity: Option<Fidelity>,
+    /// Run folder (default: runs/<scenario name>).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Print the results as JSON on standard output (the plan and progress go to stderr).
+    #[arg(long)]
+    pub json: bool,
+    /// Print the plan and stop.
+    #[arg(long)]
+    pub plan_only: bool,
+}
+
+/// Runs the workflow.
+pub fn run(args: Args) -> CliResult {
+    let scenario = match &args.scenario {
+        Some(path) => Scenario::from_file(path)?,
+        None => Scenario::seed_default(),
+    };
+    let level = args.fidelity.unwrap_or(scenario.fidelity.level);
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
+    let plan = crate::plan::Plan::new(&scenario, level, &crate::plan::UnitCosts::default());
+    eprint!("{}", plan.to_text());
+    if args.plan_only {
+        if args.json {
+            super::print_json(&plan)?;
+        }
+        return Ok(());
+    }
+    let results = crate::workflow::run(&scenario, level, &out, !args.json)?;
+    eprintln!("report: {}", out.join("report.md").display());
+    if args.json {
+        let ow = &results.open_water;
+        super::print_json(&json!({
+            "scenario": results.scenario,
+            "open_water": { "j": ow.j, "kt": ow.kt, "kq": ow.kq, "eta": ow.eta },
+            "ice_flow": results.ice_flow,
+            "strength": results.strength,
+            "uri3": results.uri3,
+            "plan": results.plan,
+            "missing": results.missing,
+            "wall_time_s": results.wall_time_s,
+        }))?;
+    } else {
+        for c in results.strength.iter().chain(&results.uri3) {
+            println!(
+                "{:<44} {:>10.3} MPa   SF {:>7.2}",
+                c.case, c.max_von_mises_mpa, c.safety_factor
+            );
+        }
+        for m in &results.missing {
+            println!("missing: {m}");
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,216 @@
+//! Stage 3: the crushed-ice flow at one advance coefficient (seed sections 3.1 and 4.2–4.3).
+//!
+//! The scene, as the seed sets it up: the propeller turns at n in a uniform inflow V_A = J n D
+//! (bollard: V_A = 0); after an open-water run-in, ice spheres are released from a lattice one
+//! diameter upstream over the UR I3 load-case-2 patch (0.9–1.0 R, the whole chord); the flow
+//! carries them to the blades, some hit, and the blades' loads are recorded.
+//!
+//! The models: the finite-volume flow of `cfd-core` with its actuator-line rotor, calibrated
+//! to tier 1 (the fluid sees the blades as body forces); `dem-hertz` spheres and the whole
+//! propeller as a rotating rigid triangle mesh (the ice sees the blades as walls); the
+//! `fsi-coupling` driver between them (drag, pressure gradient, virtual mass, void fraction,
+//! sub-cycling).
+//!
+//! What comes out, per J: mean KT, KQ and eta over the run-in (open water) and over the
+//! interaction window (ice) with the eta drop (seed Table 7); time histories of thrust and
+//! torque (Figs. 9–11, 17); the impact map (Fig. 16 and the conclusion: pressure side near
+//! the leading edge); the per-strip load ratio ice/open water at the critical instant and
+//! the contact pressure on the blade, which the superposition (workflow step 4) applies.
+
+use crate::blade::BladeFem;
+use crate::error::BrashError;
+use crate::plan::Plan;
+use crate::report::RunFolder;
+use crate::results::IceFlowPoint;
+use crate::scenario::Scenario;
+use cfd_core::potential::vlm::VlmResult;
+use propeller_geom::{BoundaryTag, Propeller};
+use serde::Serialize;
+
+/// One sample of the time histories.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct HistorySample {
+    /// Time, s.
+    pub time: f64,
+    /// Thrust on the propeller (hydrodynamic + contact), N, positive ahead.
+    pub thrust: f64,
+    /// Torque absorbed by the propeller (hydrodynamic + contact), N m.
+    pub torque: f64,
+    /// Contact part of the thrust, N.
+    pub contact_thrust: f64,
+    /// Contact part of the torque, N m.
+    pub contact_torque: f64,
+    /// Particles in the domain.
+    pub particles: usize,
+}
+
+/// Contact pressure on one blade-surface triangle at the critical instant, in blade-0
+/// coordinates (every blade is blade 0 turned by 2 pi k / Z).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ContactSample {
+    /// Surface.
+    pub tag: BoundaryTag,
+    /// r/R of the triangle.
+    pub r_over_r: f64,
+    /// Chord fraction from the LE.
+    pub chord_fraction: f64,
+    /// Normal contact pressure, Pa, positive into the blade.
+    pub pressure: f64,
+}
+
+/// An impact in blade coordinates.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct ImpactSample {
+    /// Time, s.
+    pub time: f64,
+    /// Surface hit.
+    pub tag: BoundaryTag,
+    /// r/R.
+    pub r_over_r: f64,
+    /// Chord fraction from the LE.
+    pub chord_fraction: f64,
+    /// Normal approach speed, m/s.
+    pub normal_speed: f64,
+}
+
+/// The outcome of one ice-flow run.
+#[derive(Debug, Clone, Serialize)]
+pub struct IceFlowOutcome {
+    /// The Table 7 row.
+    pub point: IceFlowPoint,
+    /// Strip centres r/R of the rotor's force points.
+    pub strip_r_over_r: Vec<f64>,
+    /// Per strip: blade load in ice at the critical instant over its open-water mean.
+    pub strip_ratio: Vec<f64>,
+    /// Contact pressure on the blade at the critical instant.
+    pub contact: Vec<ContactSample>,
+    /// Impacts.
+    pub impacts: Vec<ImpactSample>,
+    /// Thrust and torque histories.
+    pub history: Vec<HistorySample>,
+    /// Time of the critical instant, s.
+    pub critical_time: f64,
+    /// Wall time of the run, s.
+    pub wall_time_s: f64,
+}
+
+impl IceFlowOutcome {
+    /// The strip load ratio at r/R (linear between strip centres, constant beyond).
+    pub fn strip_scale(&self, r_over_r: f64) -> f64 {
+        interp(&self.strip_r_over_r, &self.strip_ratio, r_over_r).unwrap_or(1.0)
+    }
+
+    /// The contact pressure on each wetted FEM face: the pressure of the contact sample
+    /// nearest in (r/R, chord fraction) on the same side, for faces within a sample's
+    /// reach; zero elsewhere.
+    pub fn contact_pressure_on(&self, fem: &BladeFem) -> Vec<f64> {
+        fem.wetted
+            .iter()
+            .map(|f| {
+                let nearest = self
+                    .contact
+                    .iter()
+                    .filter(|s| s.tag == f.tag)
+                    .map(|s| {
+                        let d = (s.r_over_r - f.r_over_r)
+                            .hypot(0.5 * (s.chord_fraction - f.chord_fraction));
+                        (d, s.pressure)
+                    })
+                    .min_by(|a, b| a.0.total_cmp(&b.0));
+                match nearest {
+                    Some((d, p)) if d < CONTACT_REACH => p,
+                    _ => 0.0,
+                }
+            })
+            .collect()
+    }
+}
+
+/// Largest (r/R, chord) distance over which a DEM triangle's contact pressure is carried to
+/// an FEM face: about one DEM surface cell.
+const CONTACT_REACH: f64 = 0.04;
+
+fn interp(x: &[f64], y: &[f64], t: f64) -> Option<f64> {
+    let (first, last) = (x.first()?, x.last()?);
+    if t <= *first {
+        return y.first().copied();
+    }
+    if t >= *last {
+        return y.last().copied();
+    }
+    let k = x.windows(2).position(|w| w[0] <= t && t <= w[1])?;
+    let s = (t - x[k]) / (x[k + 1] - x[k]);
+    Some(y[k] + s * (y[k + 1] - y[k]))
+}
+
+/// Means of thrust and torque over `[t0, t1]`.
+pub fn window_means(history: &[HistorySample], t0: f64, t1: f64) -> Option<(f64, f64)> {
+    let inside: Vec<&HistorySample> = history
+        .iter()
+        .filter(|h| h.time >= t0 && h.time <= t1)
+        .collect();
+    if inside.is_empty() {
+        return None;
+    }
+    let n = inside.len() as f64;
+    let thrust = inside.iter().map(|h| h.thrust).sum::<f64>() / n;
+    let torque = inside.iter().map(|h| h.torque).sum::<f64>() / n;
+    Some((thrust, torque))
+}
+
+/// KT, KQ and eta from mean thrust and torque (seed eqs. 20–23).
+pub fn coefficients(thrust: f64, torque: f64, j: f64, rho: f64, n: f64, d: f64) -> (f64, f64, f64) {
+    let kt = thrust / (rho * n * n * d.powi(4));
+    let kq = torque / (rho * n * n * d.powi(5));
+    let eta = if kq > 0.0 && kt > 0.0 {
+        j * kt / (2.0 * std::f64::consts::PI * kq)
+    } else {
+        0.0
+    };
+    (kt, kq, eta)
+}
+
+/// Runs the ice flow at `j` and writes its histories into `folder`.
+pub fn run(
+    scenario: &Scenario,
+    plan: &Plan,
+    prop: &Propeller,
+    tier1: &VlmResult,
+    j: f64,
+    folder: &RunFolder,
+    progress: bool,
+) -> Result<IceFlowOutcome, BrashError> {
+    crate::scene::simulate(scenario, plan, prop, tier1, j, folder, progress)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn coefficients_follow_the_seed_definitions() {
+        // Seed Table 7, J = 0.6 open water: KT 0.1196, 10KQ 0.1881 give eta 0.6072.
+        let (rho, n, d) = (1000.0_f64, 10.0_f64, 0.22_f64);
+        let t = 0.1196 * rho * n * n * d.powi(4);
+        let q = 0.01881 * rho * n * n * d.powi(5);
+        let (kt, kq, eta) = coefficients(t, q, 0.6, rho, n, d);
+        approx::assert_relative_eq!(kt, 0.1196, max_relative = 1e-12);
+        approx::assert_relative_eq!(kq, 0.01881, max_relative = 1e-12);
+        approx::assert_relative_eq!(eta, 0.6072, max_relative = 1e-3);
+    }
+
+    #[test]
+    fn window_means_average_only_inside() {
+        let h = |t: f64, v: f64| HistorySample {
+            time: t,
+            thrust: v,
+            torque: 2.0 * v,
+            contact_thrust: 0.0,
+            contact_torque: 0.0,
+            particles: 0,
+        };
+        let hist = [h(0.0, 100.0), h(1.0, 1.0), h(2.0, 3.0), h(3.0, 100.0)];
+        assert_eq!(window_means(&hist, 0.5, 2.5), Some((2.0, 4.0)));
+        assert_eq!(window_means(&hist, 5.0, 6.0), None);
+    }
+}

@@ -1,0 +1,298 @@
+//! What a run writes: the seed's tables side by side with Brash's, as JSON, CSV, SVG and
+//! `report.md`, and the blade stress field as VTU for ParaView.
+
+use crate::blade::BladeFem;
+use crate::error::BrashError;
+use crate::report::{Markdown, PlotLabels, RunFolder, Series};
+use crate::results::{IceFlowPoint, OpenWater, RunResults};
+use crate::scenario::Scenario;
+use crate::workflow::{LoadSet, OperatingLoads, superposed_pressure};
+use fem_tet::StaticAnalysis;
+
+/// The seed's numbers (`data/reference/seed-paper.toml`, copied from the paper's tables).
+pub const SEED_PAPER_TOML: &str = include_str!("../data/reference/seed-paper.toml");
+
+/// The seed's tables used for comparison.
+#[derive(Debug, Clone, serde::Deserialize)]
+pub struct SeedTables {
+    /// Table 6.
+    pub open_water: SeedOpenWater,
+    /// Table 7.
+    pub ice_flow: SeedIceFlow,
+    /// Table 8.
+    pub fem_mesh_study: SeedMeshStudy,
+    /// Table 9.
+    pub fem_strip_study: SeedStripStudy,
+}
+
+/// Seed Table 6.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(non_snake_case, missing_docs)]
+pub struct SeedOpenWater {
+    pub J: Vec<f64>,
+    pub KT: Vec<f64>,
+    pub KQ10: Vec<f64>,
+}
+
+/// Seed Table 7.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(non_snake_case, missing_docs)]
+pub struct SeedIceFlow {
+    pub J: Vec<f64>,
+    pub KQ10_ow: Vec<f64>,
+    pub KQ10_ice: Vec<f64>,
+    pub KT_ow: Vec<f64>,
+    pub KT_ice: Vec<f64>,
+    pub eta_ow: Vec<f64>,
+    pub eta_ice: Vec<f64>,
+    pub eta_drop: Vec<f64>,
+}
+
+/// Seed Table 8.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(missing_docs)]
+pub struct SeedMeshStudy {
+    pub elements: Vec<f64>,
+    pub max_stress_mpa: Vec<f64>,
+}
+
+/// Seed Table 9.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(missing_docs)]
+pub struct SeedStripStudy {
+    pub strips: Vec<f64>,
+    pub max_stress_mpa: Vec<f64>,
+}
+
+/// Parses the seed's tables.
+pub fn seed_tables() -> SeedTables {
+    toml::from_str(SEED_PAPER_TOML).expect("the embedded seed tables are valid TOML")
+}
+
+/// Writes `open_water.{json,csv,svg}`.
+pub fn write_open_water(folder: &RunFolder, ow: &OpenWater) -> Result<(), BrashError> {
+    folder.write_json("open_water.json", ow)?;
+    let rows: Vec<Vec<f64>> = (0..ow.j.len())
+        .map(|k| vec![ow.j[k], ow.kt[k], 10.0 * ow.kq[k], ow.eta[k]])
+        .collect();
+    folder.write_csv("open_water.csv", &["j", "kt", "10kq", "eta"], &rows)?;
+    let seed = seed_tables().open_water;
+    let zip = |x: &[f64], y: &[f64], s: f64| x.iter().zip(y).map(|(&a, &b)| (a, s * b)).collect();
+    let series = [
+        Series::line("KT (Brash)", zip(&ow.j, &ow.kt, 1.0)),
+        Series::line("10KQ (Brash)", zip(&ow.j, &ow.kq, 10.0)),
+        Series::line("eta (Brash)", zip(&ow.j, &ow.eta, 1.0)),
+        Series::markers("KT (seed Table 6)", zip(&seed.J, &seed.KT, 1.0)),
+        Series::markers("10KQ (seed Table 6)", zip(&seed.J, &seed.KQ10, 1.0)),
+    ];
+    let labels = PlotLabels {
+        title: "Open water",
+        x: "J",
+        y: "KT, 10KQ, eta",
+    };
+    folder.line_plot("open_water.svg", &labels, &series)?;
+    Ok(())
+}
+
+/// Writes `ice_flow.{json,csv}`.
+pub fn write_ice_flow(folder: &RunFolder, points: &[IceFlowPoint]) -> Result<(), BrashError> {
+    folder.write_json("ice_flow.json", &points)?;
+    let rows: Vec<Vec<f64>> = points
+        .iter()
+        .map(|p| {
+            vec![
+                p.j,
+                p.kt_open_water,
+                p.kt,
+                10.0 * p.kq_open_water,
+                10.0 * p.kq,
+                p.eta_open_water,
+                p.eta,
+                p.eta_drop,
+            ]
+        })
+        .collect();
+    let header = [
+        "j", "kt_ow", "kt_ice", "10kq_ow", "10kq_ice", "eta_ow", "eta_ice", "eta_drop",
+    ];
+    folder.write_csv("ice_flow.csv", &header, &rows)?;
+    Ok(())
+}
+
+/// Writes the blade's von Mises field of the most loaded ice case (or the first open-water
+/// case) as `blade_stress.vtu`.
+pub fn write_blade_vtu(
+    folder: &RunFolder,
+    fem: &BladeFem,
+    analysis: &StaticAnalysis<'_>,
+    points: &[OperatingLoads],
+    scenario: &Scenario,
+) -> Result<(), BrashError> {
+    let Some(p) = points.iter().max_by(|a, b| a.j.total_cmp(&b.j)) else {
+        return Ok(());
+    };
+    let scale = |r: f64| p.ice.as_ref().map_or(1.0, |i| i.strip_scale(r));
+    let set = LoadSet {
+        name: String::new(),
+        hydro: &p.tier1.pressure,
+        strip_scale: p.ice.as_ref().map(|_| &scale as &dyn Fn(f64) -> f64),
+        contact: p
+            .ice
+            .as_ref()
+            .map(|i| i.contact_pressure_on(fem))
+            .unwrap_or_default(),
+    };
+    let pressure = blade_pressure(fem, &set, scenario.fem.strips);
+    let loads = [
+        fem.face_pressures(pressure),
+        BladeFem::centrifugal(scenario.operation.rps),
+    ];
+    let sol = analysis.solve(&loads)?;
+    fem_tet::io::write_vtu(folder.path("blade_stress.vtu"), &fem.mesh, Some(&sol))?;
+    Ok(())
+}
+
+fn blade_pressure(fem: &BladeFem, set: &LoadSet<'_>, strips: usize) -> Vec<f64> {
+    fem.strip_average(&superposed_pressure(fem, set), strips)
+}
+
+fn f3(v: f64) -> String {
+    format!("{v:.4}")
+}
+
+/// Writes `report.md`: the plan, the seed's tables side by side with Brash's, the
+/// strength and rule results, and what is missing.
+pub fn write_report(
+    folder: &RunFolder,
+    scenario: &Scenario,
+    results: &RunResults,
+    _points: &[OperatingLoads],
+) -> Result<(), BrashError> {
+    let seed = seed_tables();
+    let mut md = Markdown::new(&format!("Brash run: {}", scenario.name));
+    md.paragraph(&scenario.description);
+    md.heading("Plan");
+    md.paragraph(&format!("```\n{}```", results.plan.to_text()));
+    md.heading("Open water (seed Table 6)");
+    let ow = &results.open_water;
+    let rows: Vec<Vec<String>> = (0..ow.j.len())
+        .map(|k| {
+            let s = seed
+                .open_water
+                .J
+                .iter()
+                .position(|&j| (j - ow.j[k]).abs() < 1e-9);
+            let seed_kt = s.map_or("-".into(), |s| f3(seed.open_water.KT[s]));
+            let seed_kq = s.map_or("-".into(), |s| f3(seed.open_water.KQ10[s]));
+            vec![
+                f3(ow.j[k]),
+                f3(ow.kt[k]),
+                seed_kt,
+                f3(10.0 * ow.kq[k]),
+                seed_kq,
+                f3(ow.eta[k]),
+            ]
+        })
+        .collect();
+    md.table(&["J", "KT", "KT seed", "10KQ", "10KQ seed", "eta"], &rows);
+    md.paragraph(&format!("Model: {}.", ow.model));
+    md.image("open water", "open_water.svg");
+    md.heading("Crushed-ice flow (seed Table 7)");
+    if results.ice_flow.is_empty() {
+        md.paragraph("No ice-flow run completed (see Missing).");
+    } else {
+        let rows: Vec<Vec<String>> = results
+            .ice_flow
+            .iter()
+            .map(|p| {
+                let s = seed.ice_flow.J.iter().position(|&j| (j - p.j).abs() < 1e-9);
+                let seed_drop = s.map_or("-".into(), |s| {
+                    format!("{:.2} %", 100.0 * seed.ice_flow.eta_drop[s])
+                });
+                vec![
+                    f3(p.j),
+                    f3(p.kt_open_water),
+                    f3(p.kt),
+                    f3(10.0 * p.kq_open_water),
+                    f3(10.0 * p.kq),
+                    f3(p.eta_open_water),
+                    f3(p.eta),
+                    format!("{:.2} %", 100.0 * p.eta_drop),
+                    seed_drop,
+                    format!(
+                        "{} ({:.0} % face, {:.0} % LE)",
+                        p.impacts,
+                        100.0 * p.face_share,
+                        100.0 * p.leading_edge_share
+                    ),
+                ]
+            })
+            .collect();
+        md.table(
+            &[
+                "J",
+                "KT ow",
+                "KT ice",
+                "10KQ ow",
+                "10KQ ice",
+                "eta ow",
+                "eta ice",
+                "eta drop",
+                "seed drop",
+                "impacts",
+            ],
+            &rows,
+        );
+    }
+    md.heading("Strength (seed section 4.4, eq. 19)");
+    let rows: Vec<Vec<String>> = results
+        .strength
+        .iter()
+        .map(|c| {
+            vec![
+                c.case.clone(),
+                format!("{:.3}", c.max_von_mises_mpa),
+                format!("{:.1}", c.safety_factor),
+                format!("{:.2e}", c.max_displacement_m),
+                format!("{:.1e}", c.equilibrium_residual),
+            ]
+        })
+        .collect();
+    md.table(
+        &[
+            "case",
+            "max von Mises (MPa)",
+            "SF",
+            "max displacement (m)",
+            "equilibrium residual",
+        ],
+        &rows,
+    );
+    md.paragraph(
+        "The seed's safety factors: 23.5 (J = 0.6, ice), 44.4 (J = 0, ice), 68.3 (J = 0, open water); \
+         seed Table 9 strip study: 12.159 / 15.512 / 15.544 MPa for 3 / 7 / 11 strips.",
+    );
+    md.heading("UR I3 check at full scale");
+    let rows: Vec<Vec<String>> = results
+        .uri3
+        .iter()
+        .map(|c| {
+            vec![
+                c.case.clone(),
+                format!("{:.1}", c.max_von_mises_mpa),
+                format!("{:.2}", c.safety_factor),
+            ]
+        })
+        .collect();
+    md.table(&["case", "max von Mises (MPa)", "SF (required 1.5)"], &rows);
+    md.heading("Missing");
+    if results.missing.is_empty() {
+        md.paragraph("Every stage completed.");
+    } else {
+        let list: Vec<String> = results.missing.iter().map(|m| format!("- {m}")).collect();
+        md.paragraph(&list.join("\n"));
+    }
+    md.paragraph(&format!("Wall time: {:.1} s.", results.wall_time_s));
+    folder.write_bytes("report.md", md.as_str().as_bytes())?;
+    Ok(())
+}

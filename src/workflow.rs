@@ -1,0 +1,346 @@
+//! The superposition workflow, stage by stage (DESIGN.md, "The chain"):
+//!
+//! 1. geometry (`propeller-geom`);
+//! 2. open water, tier 1 (`cfd_core::potential::vlm`): seed Table 6 and the face/back
+//!    pressure field;
+//! 3. crushed-ice flow ([`crate::ice`]): seed Table 7, time histories, impact map;
+//! 4. load superposition: the tier-1 pressure field scaled per radial strip by the
+//!    instantaneous actuator-line strip loads in ice, plus the DEM contact pressure, plus
+//!    the centrifugal load;
+//! 5. FEM (`fem-tet`) by the seed's strip method and by the full field; SF = sigma_ref /
+//!    sigma_max (seed eq. 19); the strip study (Table 9) and, above quick fidelity, the
+//!    mesh study (Table 8);
+//! 6. the UR I3 check on the same blade at full scale ([`crate::rules`]).
+//!
+//! A stage that fails is recorded in [`RunResults::missing`]; the stages after it that do
+//! not need it still run, and every file already written stays valid.
+
+use crate::blade::BladeFem;
+use crate::error::BrashError;
+use crate::ice::{self, IceFlowOutcome};
+use crate::plan::{Plan, UnitCosts};
+use crate::report::RunFolder;
+use crate::results::{OpenWater, RunResults, StrengthCase};
+use crate::rules::{self, RuleCheck, RuleInputs};
+use crate::scenario::{Fidelity, Scenario};
+use cfd_core::potential::{self, BladeDescription, Conditions, PressureField, vlm};
+use fem_tet::{ElementOrder, Material};
+use propeller_geom::{BoundaryTag, Propeller};
+use std::path::Path;
+use std::time::Instant;
+
+/// The built-in propellers, by name (`builtin:NAME`).
+pub const BUILTIN_PROPELLERS: [(&str, &str); 2] = [
+    (
+        "p1489r-surrogate",
+        include_str!("../data/propellers/p1489r-surrogate.toml"),
+    ),
+    ("b4-60", include_str!("../data/propellers/b4-60.toml")),
+];
+
+/// Resolves a propeller spec: `builtin:NAME`, `b-series:Z:EAR:PD:D` or a file path.
+pub fn resolve_propeller(spec: &str) -> Result<Propeller, BrashError> {
+    if let Some(name) = spec.strip_prefix("builtin:") {
+        let (_, text) = BUILTIN_PROPELLERS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or_else(|| {
+                BrashError::stage(
+                    "propeller",
+                    format!(
+                        "unknown builtin propeller `{name}`; known: {}",
+                        BUILTIN_PROPELLERS.map(|(n, _)| n).join(", ")
+                    ),
+                )
+            })?;
+        return Ok(Propeller::from_toml_str(text)?);
+    }
+    Ok(Propeller::from_spec(spec)?)
+}
+
+/// Blade elastic constants of the scenario's material.
+pub fn elastic_material(scenario: &Scenario) -> Result<Material, BrashError> {
+    let m = &scenario.material;
+    Ok(Material::new(m.youngs_modulus, m.poisson, m.density)?)
+}
+
+/// Tier-1 settings for the plan's panel counts.
+fn vlm_settings(plan: &Plan) -> vlm::VlmSettings {
+    let [chordwise, spanwise] = plan.resolution.panels;
+    vlm::VlmSettings::with_panels(spanwise, chordwise)
+}
+
+/// The tier-1 solution at one J, with the scenario's water.
+pub fn tier1(
+    blade: &BladeDescription,
+    scenario: &Scenario,
+    plan: &Plan,
+    j: f64,
+) -> Result<vlm::VlmResult, BrashError> {
+    let mut cond = Conditions::new(j, scenario.operation.rps).map_err(hydro)?;
+    cond.density = scenario.water.density;
+    cond.viscosity = scenario.water.viscosity / scenario.water.density;
+    vlm::solve(blade, &cond, &vlm_settings(plan)).map_err(hydro)
+}
+
+fn hydro(e: potential::HydroError) -> BrashError {
+    BrashError::stage("open water", e.to_string())
+}
+
+/// Stage 2: the open-water sweep.
+pub fn open_water(
+    blade: &BladeDescription,
+    scenario: &Scenario,
+    plan: &Plan,
+) -> Result<OpenWater, BrashError> {
+    let mut out = OpenWater {
+        model: format!("tier 1 vortex lattice, {:?} panels", plan.resolution.panels),
+        ..OpenWater::default()
+    };
+    for &j in &scenario.operation.open_water_j {
+        let r = tier1(blade, scenario, plan, j)?;
+        out.j.push(j);
+        out.kt.push(r.point.kt);
+        out.kq.push(r.point.kq);
+        out.eta.push(r.point.eta);
+    }
+    Ok(out)
+}
+
+/// One superposed load set on the FEM blade.
+pub struct LoadSet<'a> {
+    /// Name of the case.
+    pub name: String,
+    /// Hydrodynamic pressure field (tier 1) at the case's J.
+    pub hydro: &'a PressureField,
+    /// Per-strip scale of the hydrodynamic field (ice / open water), by r/R; `None` = 1.
+    pub strip_scale: Option<&'a dyn Fn(f64) -> f64>,
+    /// Contact pressure per wetted face, Pa; empty = none.
+    pub contact: Vec<f64>,
+}
+
+/// The wetted-face pressure of a load set (Pa, positive into the blade): the superposition
+/// of step 4.
+pub fn superposed_pressure(blade: &BladeFem, set: &LoadSet<'_>) -> Vec<f64> {
+    blade
+        .wetted
+        .iter()
+        .enumerate()
+        .map(|(k, f)| {
+            let side = match f.tag {
+                BoundaryTag::Back => potential::Side::Back,
+                _ => potential::Side::Face,
+            };
+            let scale = set.strip_scale.map_or(1.0, |s| s(f.r_over_r));
+            let p = scale * set.hydro.at(f.r_over_r, f.chord_fraction, side);
+            p + set.contact.get(k).copied().unwrap_or(0.0)
+        })
+        .collect()
+}
+
+/// Solves one load set, strip-averaged (`strips = Some(n)`) or as the full field.
+pub fn strength_case(
+    blade: &BladeFem,
+    analysis: &fem_tet::StaticAnalysis<'_>,
+    set: &LoadSet<'_>,
+    strips: Option<usize>,
+    rps: f64,
+    sigma_ref_mpa: f64,
+) -> Result<StrengthCase, BrashError> {
+    let mut p = superposed_pressure(blade, set);
+    if let Some(n) = strips {
+        p = blade.strip_average(&p, n);
+    }
+    let loads = [blade.face_pressures(p), BladeFem::centrifugal(rps)];
+    let sol = analysis.solve(&loads)?;
+    let s_max = sol.max_von_mises().0 / 1e6;
+    let how = strips.map_or("full field".to_string(), |n| format!("{n} strips"));
+    Ok(StrengthCase {
+        case: format!("{}, {how}", set.name),
+        max_von_mises_mpa: s_max,
+        safety_factor: sigma_ref_mpa / s_max,
+        max_displacement_m: sol.max_displacement().0,
+        equilibrium_residual: sol.equilibrium_error,
+    })
+}
+
+/// Everything the strength stage needs from the earlier stages, per operating point.
+pub struct OperatingLoads {
+    /// J of the point.
+    pub j: f64,
+    /// Tier-1 solution at J.
+    pub tier1: vlm::VlmResult,
+    /// The ice-flow outcome at J, if it ran.
+    pub ice: Option<IceFlowOutcome>,
+}
+
+/// Runs the whole chain and writes the run folder.
+pub fn run(
+    scenario: &Scenario,
+    level: Fidelity,
+    out: &Path,
+    progress: bool,
+) -> Result<RunResults, BrashError> {
+    let start = Instant::now();
+    let plan = Plan::new(scenario, level, &UnitCosts::default());
+    let folder = RunFolder::create(out)?;
+    folder.write_json("plan.json", &plan)?;
+    let mut results = RunResults {
+        scenario: scenario.name.clone(),
+        plan: plan.clone(),
+        open_water: OpenWater::default(),
+        ice_flow: Vec::new(),
+        strength: Vec::new(),
+        uri3: Vec::new(),
+        missing: Vec::new(),
+        wall_time_s: 0.0,
+    };
+    let prop = resolve_propeller(&scenario.propeller.spec)?;
+    let blade = BladeDescription::from_propeller(&prop).map_err(hydro)?;
+
+    results.open_water = open_water(&blade, scenario, &plan)?;
+    crate::output::write_open_water(&folder, &results.open_water)?;
+
+    let mut points = Vec::new();
+    let bollard = scenario.operation.bollard.then_some(0.0);
+    for j in scenario.operation.ice_j.iter().copied().chain(bollard) {
+        let t1 = match tier1(&blade, scenario, &plan, j) {
+            Ok(t1) => t1,
+            Err(e) => {
+                results.missing.push(format!("tier 1 at J = {j}: {e}"));
+                continue;
+            }
+        };
+        let ice = match scenario.active_ice() {
+            None => None,
+            Some(_) => match ice::run(scenario, &plan, &prop, &t1, j, &folder, progress) {
+                Ok(o) => Some(o),
+                Err(e) => {
+                    results.missing.push(format!("ice flow at J = {j}: {e}"));
+                    None
+                }
+            },
+        };
+        if let Some(o) = &ice {
+            results.ice_flow.push(o.point.clone());
+        }
+        points.push(OperatingLoads { j, tier1: t1, ice });
+    }
+    crate::output::write_ice_flow(&folder, &results.ice_flow)?;
+
+    match strength(scenario, &plan, &prop, &points, &folder) {
+        Ok(cases) => results.strength = cases,
+        Err(e) => results.missing.push(format!("strength: {e}")),
+    }
+    match rule_check(scenario, &plan, &prop) {
+        Ok(check) => {
+            folder.write_json("uri3.json", &check)?;
+            results.uri3 = check.cases.clone();
+        }
+        Err(e) => results.missing.push(format!("UR I3 check: {e}")),
+    }
+    results.wall_time_s = start.elapsed().as_secs_f64();
+    folder.write_json("results.json", &results)?;
+    crate::output::write_report(&folder, scenario, &results, &points)?;
+    Ok(results)
+}
+
+/// The FEM grid of a fidelity, span × chord × thickness.
+fn fem_grid(plan: &Plan) -> [usize; 3] {
+    plan.resolution.fem_grid
+}
+
+fn element_order(scenario: &Scenario) -> ElementOrder {
+    if scenario.fem.order == 1 {
+        ElementOrder::Linear
+    } else {
+        ElementOrder::Quadratic
+    }
+}
+
+fn sigma_ref(scenario: &Scenario) -> Result<f64, BrashError> {
+    let m = uri3_rules::Material::from_library(&scenario.material.name)?;
+    Ok(m.sigma_ref_mpa(uri3_rules::Edition::Ur2007Corr1))
+}
+
+/// Stage 5: FEM of every operating point, open water and ice, strips and full field, the
+/// strip study (Table 9) and the mesh study (Table 8).
+fn strength(
+    scenario: &Scenario,
+    plan: &Plan,
+    prop: &Propeller,
+    points: &[OperatingLoads],
+    folder: &RunFolder,
+) -> Result<Vec<StrengthCase>, BrashError> {
+    let sigma_ref = sigma_ref(scenario)?;
+    let order = element_order(scenario);
+    let fem = BladeFem::new(prop, fem_grid(plan), order)?;
+    let analysis = fem.analysis(elastic_material(scenario)?)?;
+    let rps = scenario.operation.rps;
+    let strips = scenario.fem.strips;
+    let mut cases = Vec::new();
+    for p in points {
+        let ow = LoadSet {
+            name: format!("J={} open water", p.j),
+            hydro: &p.tier1.pressure,
+            strip_scale: None,
+            contact: Vec::new(),
+        };
+        cases.push(strength_case(
+            &fem,
+            &analysis,
+            &ow,
+            Some(strips),
+            rps,
+            sigma_ref,
+        )?);
+        if let Some(ice) = &p.ice {
+            let scale = |r: f64| ice.strip_scale(r);
+            let set = LoadSet {
+                name: format!("J={} ice", p.j),
+                hydro: &p.tier1.pressure,
+                strip_scale: Some(&scale),
+                contact: ice.contact_pressure_on(&fem),
+            };
+            cases.push(strength_case(
+                &fem,
+                &analysis,
+                &set,
+                Some(strips),
+                rps,
+                sigma_ref,
+            )?);
+            if scenario.fem.full_field {
+                cases.push(strength_case(&fem, &analysis, &set, None, rps, sigma_ref)?);
+            }
+        }
+    }
+    if let Some(p) = points.iter().max_by(|a, b| a.j.total_cmp(&b.j)) {
+        let studies = crate::studies::run(scenario, plan, prop, p, sigma_ref, folder)?;
+        cases.extend(studies);
+    }
+    if scenario.output.vtk {
+        crate::output::write_blade_vtu(folder, &fem, &analysis, points, scenario)?;
+    }
+    Ok(cases)
+}
+
+/// Stage 6: the rule check at full scale.
+fn rule_check(scenario: &Scenario, plan: &Plan, prop: &Propeller) -> Result<RuleCheck, BrashError> {
+    let d_full = scenario.rules.full_scale_diameter;
+    let rps = scenario.rules.full_scale_rps.unwrap_or_else(|| {
+        // Froude similarity: n_full = n_model sqrt(D_model / D_full).
+        scenario.operation.rps * (prop.diameter() / d_full).sqrt()
+    });
+    let strength = uri3_rules::Material::from_library(&scenario.material.name)?;
+    rules::check(&RuleInputs {
+        propeller: prop,
+        class: &scenario.rules.class,
+        diameter_m: d_full,
+        rps,
+        strength: &strength,
+        elastic: elastic_material(scenario)?,
+        grid: fem_grid(plan),
+        order: element_order(scenario),
+    })
+}
