@@ -287,3 +287,78 @@ impl ParticleBackend for PointParticles {
         p
     }
 }
+
+/// A fully periodic fluid reduced to its mean velocity `U` (the `k = 0` Fourier mode of eq. 2):
+/// `rho V_box dU/dt = sum_cells S V_cell`, no pressure gradient. It keeps the exact momentum
+/// budget of the exchange, so the coupling's bookkeeping (sub-cycling, Verlet weights,
+/// stencils) can be checked to round-off; it is not a flow solver.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct UniformFlow {
+    grid: CartesianGrid,
+    density: f64,
+    viscosity: f64,
+    velocity: [f64; 3],
+    force: [f64; 3],
+}
+
+impl UniformFlow {
+    /// A fluid moving at `velocity` in the fully periodic `grid`.
+    pub fn new(grid: CartesianGrid, density: f64, viscosity: f64, velocity: [f64; 3]) -> Result<Self> {
+        if grid.periodic != [true; 3] {
+            return Err(CouplingError::InvalidParameter { field: "grid.periodic", value: 0.0, limit: "periodic on every axis" });
+        }
+        Ok(Self { grid, density: positive("density", density)?, viscosity: positive("viscosity", viscosity)?, velocity: finite3("velocity", velocity)?, force: [0.0; 3] })
+    }
+
+    /// The mean velocity (m/s).
+    pub fn velocity(&self) -> [f64; 3] {
+        self.velocity
+    }
+}
+
+impl FlowBackend for UniformFlow {
+    fn grid(&self) -> CartesianGrid {
+        self.grid
+    }
+    fn density(&self) -> f64 {
+        self.density
+    }
+    fn viscosity(&self) -> f64 {
+        self.viscosity
+    }
+    fn export_fields(&self, out: &mut FlowFields) {
+        for (a, v) in out.velocity.iter_mut().enumerate() {
+            v.fill(self.velocity[a]);
+        }
+        out.pressure.fill(0.0);
+    }
+    fn set_fluid_fraction(&mut self, eps: &[f64]) -> Result<()> {
+        check_len("fluid fraction", eps.len(), self.grid.cell_count())
+    }
+    fn set_momentum_source(&mut self, source: &[[f64; 3]]) -> Result<()> {
+        check_len("momentum source", source.len(), self.grid.cell_count())?;
+        let v = self.grid.cell_volume();
+        self.force = [0.0; 3];
+        for s in source {
+            for k in 0..3 {
+                self.force[k] += s[k] * v;
+            }
+        }
+        Ok(())
+    }
+    fn step(&mut self, dt: f64) -> Result<()> {
+        positive("dt", dt)?;
+        let mass = self.density * self.grid.cell_volume() * self.grid.cell_count() as f64;
+        for k in 0..3 {
+            self.velocity[k] += dt * self.force[k] / mass;
+        }
+        Ok(())
+    }
+    fn stable_dt(&mut self) -> f64 {
+        f64::INFINITY
+    }
+    fn momentum(&self) -> [f64; 3] {
+        let mass = self.density * self.grid.cell_volume() * self.grid.cell_count() as f64;
+        self.velocity.map(|u| mass * u)
+    }
+}

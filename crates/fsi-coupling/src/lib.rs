@@ -45,7 +45,9 @@
 
 pub mod backend;
 pub mod bed;
+pub mod cfd;
 pub mod coupled;
+pub mod dem;
 pub mod drag;
 pub mod error;
 pub mod forces;

@@ -10,6 +10,10 @@ use crate::grid::{CouplingGrid, check_len};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
+/// Below this many stencil entries the loops stay on the calling thread: waking the pool
+/// costs more than the work.
+const PARALLEL_THRESHOLD: usize = 1 << 14;
+
 /// How a particle's volume is spread over the coupling cells.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(tag = "kernel", rename_all = "kebab-case")]
@@ -345,9 +349,12 @@ impl VoidFraction {
     /// `eps_f` gathered at each particle with its own stencil.
     pub fn at_particles(&self, stencils: &Stencils, out: &mut [f64]) -> Result<()> {
         check_len("fluid fraction at particles", out.len(), stencils.len())?;
-        out.par_iter_mut().enumerate().for_each(|(p, e)| {
-            *e = stencils.particle(p).map(|(c, w)| w * self.coarse[c]).sum();
-        });
+        let gather = |(p, e): (usize, &mut f64)| *e = stencils.particle(p).map(|(c, w)| w * self.coarse[c]).sum();
+        if out.len() * stencils.stride < PARALLEL_THRESHOLD {
+            out.iter_mut().enumerate().for_each(gather);
+        } else {
+            out.par_iter_mut().enumerate().for_each(gather);
+        }
         Ok(())
     }
 }
