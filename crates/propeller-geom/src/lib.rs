@@ -24,6 +24,24 @@
 //! edge, which adds the skew-induced rake r theta_skew tan(phi); Carlton, *Marine
 //! Propellers and Propulsion*, ch. 3). Left-handed propellers are the mirror image in y.
 //!
+//! ## Meshes
+//!
+//! Both meshes come from one structured grid: span stations clustered to the tip
+//! (r/R = hub + (tip - hub) sin(pi i / 2n)), cosine chord spacing, uniform through the
+//! thickness. A tip that closes to zero chord is cut at r/R = 0.995
+//! ([`mesh::TIP_CUT_R_OVER_R`]) and closed by a flat tip face.
+//!
+//! - [`Propeller::blade_surface_mesh`], [`Propeller::propeller_surface_mesh`]: closed,
+//!   outward-wound triangulations ([`SurfaceMesh`], plain arrays, parry3d `TriMesh`, STL,
+//!   VTK), each triangle tagged ([`BoundaryTag`]) with its (r/R, chord fraction).
+//! - [`Propeller::blade_solid_mesh`]: TET4 or TET10 ([`SolidMesh`]), node order
+//!   [`TET10_EDGES`], tagged boundary faces (face, back, root, tip, leading and trailing
+//!   edge). Edges stay [`MIN_EDGE_THICKNESS_RATIO`] or more of the local maximum
+//!   thickness thick (default [`DEFAULT_EDGE_THICKNESS_RATIO`]), so edge elements do not
+//!   degenerate; every Jacobian at [`mesh::JACOBIAN_CHECK_POINTS`] is positive.
+//! - [`Patch`] selects triangles or boundary faces by (r/R, chord fraction from LE or TE,
+//!   side), as the URI3 load cases define their areas.
+//!
 //! ## Sources
 //!
 //! - Wageningen B-series outline, thickness, pitch and rake: Oosterveld and van Oossanen
@@ -73,8 +91,8 @@ pub use description::{
 };
 pub use error::GeomError;
 pub use mesh::{
-    BoundaryTag, ChordFrom, Patch, SolidMesh, SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions,
-    TET10_EDGES, TetOrder,
+    BoundaryFace, BoundaryTag, ChordFrom, Patch, SolidMesh, SolidMeshOptions, SurfaceMesh,
+    SurfaceMeshOptions, TET10_EDGES, TetOrder,
 };
 pub use propeller::{MassProperties, Propeller, SectionGeometry, SectionProperties, Side};
 pub use section::SectionFamily;

@@ -8,7 +8,9 @@ mod solid;
 mod surface;
 
 pub use patch::{ChordFrom, Patch};
-pub use solid::{SolidMesh, SolidMeshOptions, TET10_EDGES, TetOrder};
+pub use solid::{
+    BoundaryFace, JACOBIAN_CHECK_POINTS, SolidMesh, SolidMeshOptions, TET10_EDGES, TetOrder,
+};
 pub use surface::{SurfaceMesh, SurfaceMeshOptions};
 
 use crate::error::GeomError;
