@@ -8,7 +8,11 @@ fn surface(c: &mut Criterion) {
     let p = Propeller::wageningen_b(4, 0.60, 0.80, 0.22).unwrap();
     let mut g = c.benchmark_group("propeller_surface_mesh");
     for n in [8, 24, 64] {
-        let o = SurfaceMeshOptions { span: n, chord: n, edge: 1 };
+        let o = SurfaceMeshOptions {
+            span: n,
+            chord: n,
+            edge: 1,
+        };
         g.bench_function(format!("{n}x{n}"), |b| {
             b.iter(|| black_box(p.propeller_surface_mesh(black_box(&o)).unwrap()))
         });
@@ -20,7 +24,12 @@ fn solid(c: &mut Criterion) {
     let p = Propeller::wageningen_b(4, 0.60, 0.80, 0.22).unwrap();
     let mut g = c.benchmark_group("blade_solid_mesh_tet10");
     for (s, ch, t) in [(4, 8, 1), (8, 16, 2), (16, 32, 4)] {
-        let o = SolidMeshOptions { span: s, chord: ch, thickness: t, order: TetOrder::Quadratic };
+        let o = SolidMeshOptions {
+            span: s,
+            chord: ch,
+            thickness: t,
+            order: TetOrder::Quadratic,
+        };
         g.bench_function(format!("{s}x{ch}x{t}"), |b| {
             b.iter(|| black_box(p.blade_solid_mesh(black_box(&o)).unwrap()))
         });

@@ -8,7 +8,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     if args.len() != 4 {
         return Err("usage: bseries_toml Z EAR PD D".into());
     }
-    let p = Propeller::wageningen_b(args[0].parse()?, args[1].parse()?, args[2].parse()?, args[3].parse()?)?;
+    let p = Propeller::wageningen_b(
+        args[0].parse()?,
+        args[1].parse()?,
+        args[2].parse()?,
+        args[3].parse()?,
+    )?;
     print!("{}", p.to_toml_string());
     Ok(())
 }

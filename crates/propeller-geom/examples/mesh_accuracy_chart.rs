@@ -39,20 +39,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let v_ref = reference_volume(&p, TIP_CUT_R_OVER_R);
     let mut rows: Vec<(String, usize, f64, f64)> = Vec::new();
     for n in [4, 8, 16, 32, 64, 128] {
-        let o = SurfaceMeshOptions { span: n, chord: n, edge: 1 };
+        let o = SurfaceMeshOptions {
+            span: n,
+            chord: n,
+            edge: 1,
+        };
         let (t, m) = timed(|| p.blade_surface_mesh(&o).unwrap());
-        rows.push(("surface".into(), m.triangles.len(), t, (m.volume() / v_ref - 1.0).abs()));
+        rows.push((
+            "surface".into(),
+            m.triangles.len(),
+            t,
+            (m.volume() / v_ref - 1.0).abs(),
+        ));
     }
     for (order, name) in [(TetOrder::Linear, "TET4"), (TetOrder::Quadratic, "TET10")] {
         for n in [2, 4, 8, 16, 32] {
-            let o = SolidMeshOptions { span: n, chord: 2 * n, thickness: (n / 4).max(1), order };
+            let o = SolidMeshOptions {
+                span: n,
+                chord: 2 * n,
+                thickness: (n / 4).max(1),
+                order,
+            };
             let (t, m) = timed(|| p.blade_solid_mesh(&o).unwrap());
-            rows.push((name.into(), m.tets.len(), t, (m.volume() / v_ref - 1.0).abs()));
+            rows.push((
+                name.into(),
+                m.tets.len(),
+                t,
+                (m.volume() / v_ref - 1.0).abs(),
+            ));
         }
     }
     let docs = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs");
     std::fs::create_dir_all(&docs)?;
-    let mut csv = String::from("# B4-60 P/D 0.80 D 0.22 m blade volume error vs mesh generation time (release)\nmethod,elements,seconds,relative_volume_error\n");
+    let mut csv = String::from(
+        "# B4-60 P/D 0.80 D 0.22 m blade volume error vs mesh generation time (release)\nmethod,elements,seconds,relative_volume_error\n",
+    );
     for (m, e, t, err) in &rows {
         csv.push_str(&format!("{m},{e},{t:.6e},{err:.6e}\n"));
     }
@@ -60,31 +81,52 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let svg = docs.join("propeller-geom-accuracy.svg");
     let root = SVGBackend::new(&svg, (720, 480)).into_drawing_area();
     root.fill(&WHITE)?;
-    let (tmin, tmax) = rows.iter().fold((f64::MAX, 0.0f64), |a, r| (a.0.min(r.2), a.1.max(r.2)));
-    let (emin, emax) = rows.iter().fold((f64::MAX, 0.0f64), |a, r| (a.0.min(r.3), a.1.max(r.3)));
+    let (tmin, tmax) = rows
+        .iter()
+        .fold((f64::MAX, 0.0f64), |a, r| (a.0.min(r.2), a.1.max(r.2)));
+    let (emin, emax) = rows
+        .iter()
+        .fold((f64::MAX, 0.0f64), |a, r| (a.0.min(r.3), a.1.max(r.3)));
     let mut chart = ChartBuilder::on(&root)
-        .caption("Blade volume error vs meshing time (B4-60)", ("sans-serif", 20))
+        .caption(
+            "Blade volume error vs meshing time (B4-60)",
+            ("sans-serif", 20),
+        )
         .margin(12)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d((tmin * 0.5..tmax * 2.0).log_scale(), (emin * 0.5..emax * 2.0).log_scale())?;
+        .build_cartesian_2d(
+            (tmin * 0.5..tmax * 2.0).log_scale(),
+            (emin * 0.5..emax * 2.0).log_scale(),
+        )?;
     chart
         .configure_mesh()
         .x_desc("wall time [s]")
         .y_desc("|V / V_ref - 1|")
         .draw()?;
     for (name, colour) in [("surface", BLUE), ("TET4", RED), ("TET10", GREEN)] {
-        let pts: Vec<(f64, f64)> = rows.iter().filter(|r| r.0 == name).map(|r| (r.2, r.3)).collect();
+        let pts: Vec<(f64, f64)> = rows
+            .iter()
+            .filter(|r| r.0 == name)
+            .map(|r| (r.2, r.3))
+            .collect();
         chart
             .draw_series(LineSeries::new(pts.clone(), colour))?
             .label(name)
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
         chart.draw_series(pts.into_iter().map(|p| Circle::new(p, 3, colour.filled())))?;
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()?;
     root.present()?;
     for r in &rows {
-        println!("{:8} {:7} elements {:.3e} s error {:.3e}", r.0, r.1, r.2, r.3);
+        println!(
+            "{:8} {:7} elements {:.3e} s error {:.3e}",
+            r.0, r.1, r.2, r.3
+        );
     }
     Ok(())
 }

@@ -30,8 +30,12 @@ const A4: [f64; 9] = [0.617, 0.613, 0.601, 0.586, 0.561, 0.524, 0.463, 0.351, 0.
 const B3: [f64; 9] = [0.350, 0.350, 0.350, 0.355, 0.389, 0.442, 0.478, 0.500, 0.5];
 const B4: [f64; 9] = [0.350, 0.350, 0.351, 0.355, 0.389, 0.443, 0.479, 0.500, 0.5];
 /// t/D = A_r - B_r Z.
-const TA: [f64; 9] = [0.0526, 0.0464, 0.0402, 0.0340, 0.0278, 0.0216, 0.0154, 0.0092, 0.0030];
-const TB: [f64; 9] = [0.0040, 0.0035, 0.0030, 0.0025, 0.0020, 0.0015, 0.0010, 0.0005, 0.0];
+const TA: [f64; 9] = [
+    0.0526, 0.0464, 0.0402, 0.0340, 0.0278, 0.0216, 0.0154, 0.0092, 0.0030,
+];
+const TB: [f64; 9] = [
+    0.0040, 0.0035, 0.0030, 0.0025, 0.0020, 0.0015, 0.0010, 0.0005, 0.0,
+];
 /// Local over nominal pitch of the four-bladed series (root pitch reduction).
 const PITCH4: [f64; 9] = [0.822, 0.887, 0.950, 0.992, 1.0, 1.0, 1.0, 1.0, 1.0];
 
@@ -62,11 +66,7 @@ impl Propeller {
     }
 }
 
-fn check_range(
-    name: &str,
-    v: f64,
-    range: &std::ops::RangeInclusive<f64>,
-) -> Result<(), GeomError> {
+fn check_range(name: &str, v: f64, range: &std::ops::RangeInclusive<f64>) -> Result<(), GeomError> {
     if v.is_finite() && range.contains(&v) {
         Ok(())
     } else {

@@ -249,7 +249,10 @@ fn required<'a>(
     family: SectionFamily,
 ) -> Result<&'a Vec<f64>, GeomError> {
     v.as_ref().ok_or_else(|| {
-        GeomError::field(name, format!("required by section family {}", family.name()))
+        GeomError::field(
+            name,
+            format!("required by section family {}", family.name()),
+        )
     })
 }
 

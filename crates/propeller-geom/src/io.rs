@@ -24,7 +24,10 @@ impl Propeller {
             path: shown.clone(),
             source,
         })?;
-        if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) {
+        if path
+            .extension()
+            .is_some_and(|e| e.eq_ignore_ascii_case("json"))
+        {
             parse_json(&text, &shown)
         } else {
             parse_toml(&text, &shown)
@@ -50,7 +53,11 @@ fn parse_json(text: &str, path: &str) -> Result<Propeller, GeomError> {
     let desc: PropellerDescription = serde_json::from_str(text).map_err(|e| {
         // serde_json names unknown and missing keys but not the key of a mistyped value:
         // quote the offending line so the field is visible.
-        let line = text.lines().nth(e.line().saturating_sub(1)).unwrap_or("").trim();
+        let line = text
+            .lines()
+            .nth(e.line().saturating_sub(1))
+            .unwrap_or("")
+            .trim();
         GeomError::Parse {
             format: "JSON",
             path: path.to_string(),

@@ -312,7 +312,10 @@ impl Propeller {
         let skew = self.skew(x);
         let tmax = self.thickness_max(x);
         let fmax = self.camber.as_ref().map_or(0.0, |f| f.eval(x) * chord);
-        let b = self.tmax_position.as_ref().map_or(0.5, |b| b.eval(x).clamp(0.05, 0.95));
+        let b = self
+            .tmax_position
+            .as_ref()
+            .map_or(0.5, |b| b.eval(x).clamp(0.05, 0.95));
         Station {
             x,
             r,
@@ -357,21 +360,26 @@ impl Propeller {
     /// Local thickness (back minus face, normal to the pitch line) at (r/R, chord
     /// fraction), m.
     pub fn thickness_at(&self, r_over_r: f64, chord_fraction: f64) -> f64 {
-        let (yf, yb) = self.station(r_over_r).offsets(chord_fraction.clamp(0.0, 1.0));
+        let (yf, yb) = self
+            .station(r_over_r)
+            .offsets(chord_fraction.clamp(0.0, 1.0));
         yb - yf
     }
 
     /// Offset of the meanline from the pitch line towards the back at (r/R, chord
     /// fraction), m.
     pub fn camber_at(&self, r_over_r: f64, chord_fraction: f64) -> f64 {
-        let (yf, yb) = self.station(r_over_r).offsets(chord_fraction.clamp(0.0, 1.0));
+        let (yf, yb) = self
+            .station(r_over_r)
+            .offsets(chord_fraction.clamp(0.0, 1.0));
         0.5 * (yf + yb)
     }
 
     /// Face and back offsets (y_face, y_back) from the pitch line at (r/R, chord
     /// fraction), m, positive towards the back.
     pub fn section_offsets(&self, r_over_r: f64, chord_fraction: f64) -> (f64, f64) {
-        self.station(r_over_r).offsets(chord_fraction.clamp(0.0, 1.0))
+        self.station(r_over_r)
+            .offsets(chord_fraction.clamp(0.0, 1.0))
     }
 
     /// The section at r/R: chord, pitch, skew, rake, thickness, camber, leading and

@@ -33,7 +33,10 @@ impl FromStr for PropellerSpec {
     fn from_str(spec: &str) -> Result<Self, GeomError> {
         let Some(rest) = spec.strip_prefix(BSERIES_PREFIX) else {
             if spec.trim().is_empty() {
-                return Err(spec_error(spec, "empty: give a file path or b-series:Z:EAR:PD:D"));
+                return Err(spec_error(
+                    spec,
+                    "empty: give a file path or b-series:Z:EAR:PD:D",
+                ));
             }
             return Ok(PropellerSpec::File(PathBuf::from(spec)));
         };
@@ -48,7 +51,10 @@ impl FromStr for PropellerSpec {
             ));
         }
         let blades = parts[0].trim().parse::<u32>().map_err(|_| {
-            spec_error(spec, format!("field Z (blades): `{}` is not a whole number", parts[0]))
+            spec_error(
+                spec,
+                format!("field Z (blades): `{}` is not a whole number", parts[0]),
+            )
         })?;
         let number = |i: usize, name: &str| -> Result<f64, GeomError> {
             parts[i]
@@ -56,7 +62,12 @@ impl FromStr for PropellerSpec {
                 .parse::<f64>()
                 .ok()
                 .filter(|v| v.is_finite())
-                .ok_or_else(|| spec_error(spec, format!("field {name}: `{}` is not a number", parts[i])))
+                .ok_or_else(|| {
+                    spec_error(
+                        spec,
+                        format!("field {name}: `{}` is not a number", parts[i]),
+                    )
+                })
         };
         Ok(PropellerSpec::BSeries {
             blades,

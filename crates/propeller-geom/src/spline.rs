@@ -42,11 +42,18 @@ impl Akima {
         if t >= self.x[n - 1] {
             return self.y[n - 1] + self.slope[n - 1] * (t - self.x[n - 1]);
         }
-        let i = self.x.partition_point(|&xi| xi <= t).saturating_sub(1).min(n - 2);
+        let i = self
+            .x
+            .partition_point(|&xi| xi <= t)
+            .saturating_sub(1)
+            .min(n - 2);
         let h = self.x[i + 1] - self.x[i];
         let s = (t - self.x[i]) / h;
         let (h00, h10, h01, h11) = hermite(s);
-        h00 * self.y[i] + h10 * h * self.slope[i] + h01 * self.y[i + 1] + h11 * h * self.slope[i + 1]
+        h00 * self.y[i]
+            + h10 * h * self.slope[i]
+            + h01 * self.y[i + 1]
+            + h11 * h * self.slope[i + 1]
     }
 
     /// The abscissae.
@@ -96,11 +103,11 @@ fn akima_slopes(secant: &[f64]) -> Vec<f64> {
 
 /// Gauss-Legendre nodes and weights on [0, 1], five points (exact to degree 9).
 const GL5: [(f64, f64); 5] = [
-    (0.046_910_077_030_668_0, 0.118_463_442_528_094_5),
+    (0.046_910_077_030_668, 0.118_463_442_528_094_5),
     (0.230_765_344_947_158_5, 0.239_314_335_249_683_2),
     (0.5, 0.284_444_444_444_444_4),
     (0.769_234_655_052_841_5, 0.239_314_335_249_683_2),
-    (0.953_089_922_969_332_0, 0.118_463_442_528_094_5),
+    (0.953_089_922_969_332, 0.118_463_442_528_094_5),
 ];
 
 /// Composite five-point Gauss-Legendre rule on [0, 1] with `panels` equal panels:

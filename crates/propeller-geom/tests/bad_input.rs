@@ -49,7 +49,11 @@ fn bad_offset_files_name_the_field() {
             "radial.thickness_over_d[1]",
         ),
         ("hub_ratio = 0.2", "hub_ratio = 1.2", "hub_ratio"),
-        ("section = \"naca66-a08\"", "section = \"naca00\"", "section"),
+        (
+            "section = \"naca66-a08\"",
+            "section = \"naca00\"",
+            "section",
+        ),
         (
             "pitch_over_d = [0.8, 0.8, 0.8, 0.8]",
             "pitch_over_d = [0.8, nan, 0.8, 0.8]",
@@ -57,7 +61,11 @@ fn bad_offset_files_name_the_field() {
         ),
         ("blades = 4", "blades = 4\nblade_count = 4", "blade_count"),
         ("skew_deg = [", "skew = 3.0\nskew_deg = [", "skew"),
-        ("camber_over_c = [0.02, 0.02, 0.015, 0.01]", "", "radial.camber_over_c"),
+        (
+            "camber_over_c = [0.02, 0.02, 0.015, 0.01]",
+            "",
+            "radial.camber_over_c",
+        ),
     ];
     for (from, to, field) in cases {
         let text = GOOD.replace(from, to);
@@ -109,7 +117,10 @@ fn bad_bseries_specs_name_the_field() {
     ];
     for (spec, field) in cases {
         let msg = Propeller::from_spec(spec).unwrap_err().to_string();
-        assert!(msg.contains(field), "`{spec}`: error `{msg}` does not name `{field}`");
+        assert!(
+            msg.contains(field),
+            "`{spec}`: error `{msg}` does not name `{field}`"
+        );
     }
     assert!(matches!(
         Propeller::from_spec("no/such/file.toml"),

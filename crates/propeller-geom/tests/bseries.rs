@@ -62,7 +62,11 @@ fn b4_60_reproduces_table_at_stations() {
 fn rake_is_fifteen_degrees_aft() {
     let p = Propeller::wageningen_b(5, 0.75, 1.0, 2.0).unwrap();
     let drake = p.rake(1.0) - p.rake(0.2);
-    assert_relative_eq!(drake, 0.8 * p.radius() * 15f64.to_radians().tan(), epsilon = 1e-12);
+    assert_relative_eq!(
+        drake,
+        0.8 * p.radius() * 15f64.to_radians().tan(),
+        epsilon = 1e-12
+    );
 }
 
 /// Only the four-bladed series has the root pitch reduction.

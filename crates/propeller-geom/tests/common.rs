@@ -54,6 +54,9 @@ pub fn assert_closed_oriented(m: &SurfaceMesh) {
         }
     }
     for (e, c) in count {
-        assert_eq!(c, 1001, "edge {e:?} is not shared by exactly two opposed triangles");
+        assert_eq!(
+            c, 1001,
+            "edge {e:?} is not shared by exactly two opposed triangles"
+        );
     }
 }

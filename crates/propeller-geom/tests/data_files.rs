@@ -3,7 +3,9 @@
 use propeller_geom::Propeller;
 
 fn data(name: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../data/propellers").join(name)
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../data/propellers")
+        .join(name)
 }
 
 /// b4-60.toml is the B-series B4-60 at P/D 0.9 (the seed's nominal geometry): same EAR,

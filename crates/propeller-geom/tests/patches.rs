@@ -1,8 +1,8 @@
 //! Patch selection on surface triangles and solid boundary faces.
 
 use crate::common::b4_60;
-use propeller_geom::mesh::TIP_CUT_R_OVER_R;
 use propeller_geom::Propeller;
+use propeller_geom::mesh::TIP_CUT_R_OVER_R;
 
 /// Area of the back over r/R and chord-fraction ranges by the midpoint rule on
 /// |X_u x X_r| with central differences (200 x 200 cells).
@@ -17,23 +17,29 @@ fn back_area(p: &Propeller, r: [f64; 2], u: [f64; 2]) -> f64 {
             // Cosine substitution clusters cells at the leading edge.
             let w = (j as f64 + 0.5) / n as f64;
             let b = u[0] + (u[1] - u[0]) * (1.0 - (0.5 * std::f64::consts::PI * w).cos());
-            let db = (u[1] - u[0]) * 0.5 * std::f64::consts::PI * (0.5 * std::f64::consts::PI * w).sin() / n as f64;
+            let db =
+                (u[1] - u[0]) * 0.5 * std::f64::consts::PI * (0.5 * std::f64::consts::PI * w).sin()
+                    / n as f64;
             let h = 1e-6;
             let (xr1, xr0) = (x(a + h, b), x(a - h, b));
             let (xu1, xu0) = (x(a, b + h), x(a, (b - h).max(0.0)));
             let hu = b + h - (b - h).max(0.0);
             let xr = [0, 1, 2].map(|k| (xr1[k] - xr0[k]) / (2.0 * h));
             let xu = [0, 1, 2].map(|k| (xu1[k] - xu0[k]) / hu);
-            let c = [xr[1] * xu[2] - xr[2] * xu[1], xr[2] * xu[0] - xr[0] * xu[2], xr[0] * xu[1] - xr[1] * xu[0]];
+            let c = [
+                xr[1] * xu[2] - xr[2] * xu[1],
+                xr[2] * xu[0] - xr[0] * xu[2],
+                xr[0] * xu[1] - xr[1] * xu[0],
+            ];
             area += (c[0] * c[0] + c[1] * c[1] + c[2] * c[2]).sqrt() * dr * db;
         }
     }
     area
 }
-use proptest::prelude::*;
 use propeller_geom::{
     BoundaryTag, ChordFrom, Patch, Side, SolidMeshOptions, SurfaceMeshOptions, TetOrder,
 };
+use proptest::prelude::*;
 
 /// URI3 load case 1 (back, 0.6R to tip, LE to 0.2 chord): the selected triangles are on
 /// the back inside the ranges, and their area is the true surface area of that region
@@ -44,7 +50,11 @@ use propeller_geom::{
 fn uri3_case1_patch_area() {
     let p = b4_60();
     let m = p
-        .blade_surface_mesh(&SurfaceMeshOptions { span: 100, chord: 100, edge: 1 })
+        .blade_surface_mesh(&SurfaceMeshOptions {
+            span: 100,
+            chord: 100,
+            edge: 1,
+        })
         .unwrap();
     let patch = Patch::new([0.6, 1.0], ChordFrom::LeadingEdge, [0.0, 0.2], Side::Back).unwrap();
     let sel = m.select(&patch);
@@ -58,18 +68,32 @@ fn uri3_case1_patch_area() {
     assert!((area / strip - 1.0).abs() < 0.04, "{area} vs {strip}");
     // The same patch on the solid mesh's boundary faces.
     let s = p
-        .blade_solid_mesh(&SolidMeshOptions { span: 50, chord: 100, thickness: 1, order: TetOrder::Linear })
+        .blade_solid_mesh(&SolidMeshOptions {
+            span: 50,
+            chord: 100,
+            thickness: 1,
+            order: TetOrder::Linear,
+        })
         .unwrap();
     let faces = s.select_boundary(&patch);
     let solid_area: f64 = faces.iter().map(|&f| s.face_area(f)).sum();
-    assert!((solid_area / strip - 1.0).abs() < 0.06, "{solid_area} vs {strip}");
+    assert!(
+        (solid_area / strip - 1.0).abs() < 0.06,
+        "{solid_area} vs {strip}"
+    );
 }
 
 #[test]
 fn bad_patch_ranges_name_the_field() {
     let e = Patch::new([0.8, 0.6], ChordFrom::LeadingEdge, [0.0, 0.2], Side::Face).unwrap_err();
     assert!(e.to_string().contains("patch.r_over_r"));
-    let e = Patch::new([0.6, 1.0], ChordFrom::TrailingEdge, [0.0, f64::NAN], Side::Face).unwrap_err();
+    let e = Patch::new(
+        [0.6, 1.0],
+        ChordFrom::TrailingEdge,
+        [0.0, f64::NAN],
+        Side::Face,
+    )
+    .unwrap_err();
     assert!(e.to_string().contains("patch.chord_fraction"));
 }
 

@@ -1,8 +1,8 @@
 //! Invariances of the geometry (property tests).
 
 use crate::common::naca_left;
-use proptest::prelude::*;
 use propeller_geom::{Propeller, PropellerDescription, Rotation, Side};
+use proptest::prelude::*;
 
 fn right_twin(p: &Propeller) -> Propeller {
     let mut d: PropellerDescription = p.description().clone();

@@ -33,7 +33,13 @@ fn a08_meanline_peak_matches_reference() {
 /// interpolant; our Akima interpolant in sqrt(u) differs by < 0.5 %).
 #[test]
 fn naca66_thickness_table_and_area() {
-    for (x, t) in [(0.0125, 0.2088), (0.1, 0.5814), (0.45, 1.0), (0.8, 0.6220), (1.0, 0.0666)] {
+    for (x, t) in [
+        (0.0125, 0.2088),
+        (0.1, 0.5814),
+        (0.45, 1.0),
+        (0.8, 0.6220),
+        (1.0, 0.0666),
+    ] {
         assert_relative_eq!(naca66_thickness(x), t, epsilon = 1e-12);
     }
     let n = 100_000;

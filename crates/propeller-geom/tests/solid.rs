@@ -7,14 +7,23 @@ use propeller_geom::{
 };
 
 fn opts(span: usize, chord: usize, thickness: usize, order: TetOrder) -> SolidMeshOptions {
-    SolidMeshOptions { span, chord, thickness, order }
+    SolidMeshOptions {
+        span,
+        chord,
+        thickness,
+        order,
+    }
 }
 
 /// The boundary faces as a surface mesh (corner nodes).
 fn boundary_surface(m: &SolidMesh) -> SurfaceMesh {
     SurfaceMesh {
         vertices: m.points.clone(),
-        triangles: m.boundary.iter().map(|f| [f.nodes[0] as u32, f.nodes[1] as u32, f.nodes[2] as u32]).collect(),
+        triangles: m
+            .boundary
+            .iter()
+            .map(|f| [f.nodes[0] as u32, f.nodes[1] as u32, f.nodes[2] as u32])
+            .collect(),
         tags: m.boundary.iter().map(|f| f.tag).collect(),
         params: m.boundary.iter().map(|f| f.params).collect(),
         blade: vec![0; m.boundary.len()],
@@ -48,7 +57,10 @@ fn volume_converges_under_refinement() {
         let m = p.blade_solid_mesh(&opts(n, 2 * n, 2, order)).unwrap();
         (m.volume() / reference - 1.0).abs()
     };
-    let e4: Vec<f64> = [4, 8, 16].iter().map(|&n| err(n, TetOrder::Linear)).collect();
+    let e4: Vec<f64> = [4, 8, 16]
+        .iter()
+        .map(|&n| err(n, TetOrder::Linear))
+        .collect();
     let order4 = (e4[1] / e4[2]).log2();
     assert!(e4[2] < e4[1] && e4[1] < e4[0], "{e4:?}");
     assert!(order4 > 1.5, "TET4 observed order {order4} ({e4:?})");
@@ -63,10 +75,15 @@ fn volume_converges_under_refinement() {
 #[test]
 fn root_face_area_matches_hub_section() {
     for p in [b4_60(), naca_left()] {
-        let m = p.blade_solid_mesh(&opts(6, 24, 3, TetOrder::Quadratic)).unwrap();
+        let m = p
+            .blade_solid_mesh(&opts(6, 24, 3, TetOrder::Quadratic))
+            .unwrap();
         let root = m.tagged_area(BoundaryTag::Root);
         let section = p.section_properties(p.hub_ratio()).area_m2;
-        assert!((root / section - 1.0).abs() < 0.01, "root {root} vs section {section}");
+        assert!(
+            (root / section - 1.0).abs() < 0.01,
+            "root {root} vs section {section}"
+        );
     }
 }
 
@@ -76,9 +93,15 @@ fn root_face_area_matches_hub_section() {
 fn surface_volume_matches_tet_volume() {
     let p = b4_60();
     let surf = p
-        .blade_surface_mesh(&SurfaceMeshOptions { span: 32, chord: 48, edge: 1 })
+        .blade_surface_mesh(&SurfaceMeshOptions {
+            span: 32,
+            chord: 48,
+            edge: 1,
+        })
         .unwrap();
-    let tet = p.blade_solid_mesh(&opts(12, 24, 2, TetOrder::Quadratic)).unwrap();
+    let tet = p
+        .blade_solid_mesh(&opts(12, 24, 2, TetOrder::Quadratic))
+        .unwrap();
     let (vs, vt) = (surf.volume(), tet.volume());
     assert!((vs / vt - 1.0).abs() < 5e-3, "surface {vs} vs tets {vt}");
 }
@@ -89,7 +112,9 @@ fn surface_volume_matches_tet_volume() {
 #[test]
 fn boundary_faces_are_closed_and_outward() {
     let p = naca_left();
-    let m = p.blade_solid_mesh(&opts(5, 8, 2, TetOrder::Linear)).unwrap();
+    let m = p
+        .blade_solid_mesh(&opts(5, 8, 2, TetOrder::Linear))
+        .unwrap();
     let s = boundary_surface(&m);
     assert_closed_oriented(&s);
     assert!((s.volume() / m.volume() - 1.0).abs() < 1e-10);
@@ -103,7 +128,9 @@ fn boundary_faces_are_closed_and_outward() {
     ] {
         assert!(m.tagged_area(tag) > 0.0, "{tag:?} missing");
     }
-    let q = p.blade_solid_mesh(&opts(5, 8, 2, TetOrder::Quadratic)).unwrap();
+    let q = p
+        .blade_solid_mesh(&opts(5, 8, 2, TetOrder::Quadratic))
+        .unwrap();
     assert!(q.boundary.iter().all(|f| f.nodes.len() == 6));
     assert_eq!(q.boundary.len(), m.boundary.len());
 }
@@ -114,7 +141,9 @@ fn boundary_faces_are_closed_and_outward() {
 #[test]
 fn tet10_midside_nodes_on_true_surface() {
     let p = b4_60();
-    let m = p.blade_solid_mesh(&opts(4, 6, 1, TetOrder::Quadratic)).unwrap();
+    let m = p
+        .blade_solid_mesh(&opts(4, 6, 1, TetOrder::Quadratic))
+        .unwrap();
     let mut curved = 0;
     for f in m.boundary.iter().filter(|f| f.tag == BoundaryTag::Back) {
         for e in 0..3 {
@@ -133,8 +162,14 @@ fn tet10_midside_nodes_on_true_surface() {
 #[test]
 fn solid_mesh_bad_counts() {
     let p = b4_60();
-    let e = p.blade_solid_mesh(&opts(0, 8, 2, TetOrder::Linear)).unwrap_err().to_string();
+    let e = p
+        .blade_solid_mesh(&opts(0, 8, 2, TetOrder::Linear))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("span"), "{e}");
-    let e = p.blade_solid_mesh(&opts(4, 8, 0, TetOrder::Linear)).unwrap_err().to_string();
+    let e = p
+        .blade_solid_mesh(&opts(4, 8, 0, TetOrder::Linear))
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("thickness"), "{e}");
 }

@@ -22,14 +22,22 @@ fn blade_surface_is_closed_and_outward() {
         assert_closed_oriented(&m);
         let v = m.volume();
         let reference = volume_to(&p, TIP_CUT_R_OVER_R);
-        assert!((v / reference - 1.0).abs() < 0.01, "volume {v} vs {reference}");
+        assert!(
+            (v / reference - 1.0).abs() < 0.01,
+            "volume {v} vs {reference}"
+        );
         // The face looks downstream: its normals have a positive x component overall.
         let nx: f64 = (0..m.triangles.len())
             .filter(|&i| m.tags[i] == BoundaryTag::Face)
             .map(|i| m.triangle_normal(i)[0] * m.triangle_area(i))
             .sum();
         assert!(nx > 0.0);
-        for tag in [BoundaryTag::Face, BoundaryTag::Back, BoundaryTag::Root, BoundaryTag::Tip] {
+        for tag in [
+            BoundaryTag::Face,
+            BoundaryTag::Back,
+            BoundaryTag::Root,
+            BoundaryTag::Tip,
+        ] {
             assert!(m.tagged_area(tag) > 0.0, "{tag:?} missing");
         }
     }
@@ -54,8 +62,15 @@ fn propeller_with_hub_is_watertight() {
             - xs.iter().cloned().fold(f64::MAX, f64::min);
         let hub = std::f64::consts::PI * p.hub_radius().powi(2) * length;
         let expected = z as f64 * blade.volume() + hub;
-        assert!((m.volume() / expected - 1.0).abs() < 0.02, "Z {z}: {} vs {expected}", m.volume());
-        assert_eq!(m.blade.iter().filter(|&&b| b == z).count(), m.tags.iter().filter(|&&t| t == BoundaryTag::Hub).count());
+        assert!(
+            (m.volume() / expected - 1.0).abs() < 0.02,
+            "Z {z}: {} vs {expected}",
+            m.volume()
+        );
+        assert_eq!(
+            m.blade.iter().filter(|&&b| b == z).count(),
+            m.tags.iter().filter(|&&t| t == BoundaryTag::Hub).count()
+        );
     }
     let m = naca_left().propeller_surface_mesh(&OPTS).unwrap();
     assert_closed_oriented(&m);
@@ -68,7 +83,11 @@ fn propeller_with_hub_is_watertight() {
 fn trimesh_and_exports() {
     let p = b4_60();
     let m = p
-        .propeller_surface_mesh(&SurfaceMeshOptions { span: 8, chord: 8, edge: 1 })
+        .propeller_surface_mesh(&SurfaceMeshOptions {
+            span: 8,
+            chord: 8,
+            edge: 1,
+        })
         .unwrap();
     let tm = m.to_trimesh().unwrap();
     assert_eq!(tm.indices().len(), m.triangles.len());
@@ -93,7 +112,11 @@ fn trimesh_and_exports() {
 fn surface_mesh_failure_modes() {
     let p = b4_60();
     let e = p
-        .blade_surface_mesh(&SurfaceMeshOptions { span: 24, chord: 2, edge: 1 })
+        .blade_surface_mesh(&SurfaceMeshOptions {
+            span: 24,
+            chord: 2,
+            edge: 1,
+        })
         .unwrap_err()
         .to_string();
     assert!(e.contains("chord"), "{e}");
@@ -114,6 +137,9 @@ fn surface_mesh_failure_modes() {
         "#,
     )
     .unwrap();
-    let e = crowded.propeller_surface_mesh(&OPTS).unwrap_err().to_string();
+    let e = crowded
+        .propeller_surface_mesh(&OPTS)
+        .unwrap_err()
+        .to_string();
     assert!(e.contains("hub"), "{e}");
 }

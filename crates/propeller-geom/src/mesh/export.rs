@@ -4,8 +4,8 @@ use crate::error::GeomError;
 use crate::mesh::{SolidMesh, SurfaceMesh, TetOrder};
 use std::path::Path;
 use vtkio::model::{
-    Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, UnstructuredGridPiece,
-    Version, VertexNumbers, Vtk,
+    Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, UnstructuredGridPiece, Version,
+    VertexNumbers, Vtk,
 };
 
 fn io_error(path: &Path, source: std::io::Error) -> GeomError {
@@ -27,9 +27,8 @@ impl SurfaceMesh {
                     .map(|k| stl_io::Vertex::new(f32x3(self.vertices[k as usize]))),
             })
             .collect();
-        let mut file = std::io::BufWriter::new(
-            std::fs::File::create(path).map_err(|e| io_error(path, e))?,
-        );
+        let mut file =
+            std::io::BufWriter::new(std::fs::File::create(path).map_err(|e| io_error(path, e))?);
         stl_io::write_stl(&mut file, triangles.iter()).map_err(|e| io_error(path, e))
     }
 
@@ -51,7 +50,13 @@ impl SurfaceMesh {
                 .with_data(self.params.iter().map(|p| p[1]).collect::<Vec<f64>>()),
             Attribute::scalars("blade", 1).with_data(self.blade.clone()),
         ];
-        write_grid(path.as_ref(), &self.vertices, &cells, CellType::Triangle, data)
+        write_grid(
+            path.as_ref(),
+            &self.vertices,
+            &cells,
+            CellType::Triangle,
+            data,
+        )
     }
 }
 
@@ -91,7 +96,12 @@ fn write_grid(
         byte_order: ByteOrder::LittleEndian,
         file_path: None,
         data: DataSet::inline(UnstructuredGridPiece {
-            points: points.iter().flatten().copied().collect::<Vec<f64>>().into(),
+            points: points
+                .iter()
+                .flatten()
+                .copied()
+                .collect::<Vec<f64>>()
+                .into(),
             cells: Cells {
                 cell_verts: VertexNumbers::XML {
                     connectivity,

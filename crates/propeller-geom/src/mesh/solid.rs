@@ -2,7 +2,9 @@
 //! each split into six tetrahedra (Kuhn), linear or quadratic.
 
 use crate::error::GeomError;
-use crate::mesh::{BoundaryTag, Patch, chord_stations, check_count, cross, dot, span_stations, sub};
+use crate::mesh::{
+    BoundaryTag, Patch, check_count, chord_stations, cross, dot, span_stations, sub,
+};
 use crate::propeller::Propeller;
 use serde::{Deserialize, Serialize};
 use std::collections::HashMap;
@@ -129,8 +131,8 @@ impl SolidMesh {
         // dX/dL_i, then columns dX/dxi_m = dX/dL_m - dX/dL_0 (L_0 = 1 - xi - eta - zeta).
         let mut dl = [[0.0; 3]; 4];
         let mut add = |li: usize, w: f64, node: usize| {
-            for c in 0..3 {
-                dl[li][c] += w * self.points[node][c];
+            for (d, x) in dl[li].iter_mut().zip(self.points[node]) {
+                *d += w * x;
             }
         };
         match self.order {
@@ -212,7 +214,11 @@ fn straighten_inverted(mesh: &mut SolidMesh) -> usize {
     for boundary_too in [false, true] {
         loop {
             let bad: Vec<usize> = (0..mesh.tets.len())
-                .filter(|&e| JACOBIAN_CHECK_POINTS.iter().any(|&l| mesh.jacobian(e, l) <= 0.0))
+                .filter(|&e| {
+                    JACOBIAN_CHECK_POINTS
+                        .iter()
+                        .any(|&l| mesh.jacobian(e, l) <= 0.0)
+                })
                 .collect();
             let mut changed = false;
             for e in bad {
@@ -281,7 +287,8 @@ impl Propeller {
         // midpoints of the computational grid and follow its clustering.
         let grid_point = |g2: [usize; 3]| {
             let x = grid_fraction(self, g2[0], o.span);
-            let u = 0.5 * (1.0 - (std::f64::consts::PI * g2[1] as f64 / (2 * o.chord) as f64).cos());
+            let u =
+                0.5 * (1.0 - (std::f64::consts::PI * g2[1] as f64 / (2 * o.chord) as f64).cos());
             let xi = g2[2] as f64 / (2 * o.thickness) as f64;
             let st = self.station(x);
             let (yf, yb) = st.offsets(u);
@@ -339,7 +346,9 @@ impl Propeller {
         for (t, g) in tets.iter().zip(&grid_of) {
             for f in TET_FACES {
                 let c = f.map(|n| g[n]);
-                let Some(tag) = boundary_tag(c, last) else { continue };
+                let Some(tag) = boundary_tag(c, last) else {
+                    continue;
+                };
                 let mut nodes: Vec<usize> = f.iter().map(|&n| t[n]).collect();
                 if o.order == TetOrder::Quadratic {
                     for e in 0..3 {
@@ -367,7 +376,7 @@ impl Propeller {
             mesh.straightened_edges = straighten_inverted(&mut mesh);
         }
         let jmin = mesh.min_jacobian();
-        if !(jmin > 0.0) {
+        if jmin.is_nan() || jmin <= 0.0 {
             return Err(GeomError::Mesh(format!(
                 "an element is inverted or degenerate (min Jacobian {jmin:e}): refine the \
                  span/chord counts or raise edge_thickness_ratio"

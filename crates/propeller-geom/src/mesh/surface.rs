@@ -2,7 +2,7 @@
 
 use crate::error::GeomError;
 use crate::mesh::{
-    BoundaryTag, Patch, chord_stations, check_count, cross, dot, span_stations, sub,
+    BoundaryTag, Patch, check_count, chord_stations, cross, dot, span_stations, sub,
 };
 use crate::propeller::{Propeller, Station};
 use serde::{Deserialize, Serialize};
@@ -69,7 +69,11 @@ fn ring(st: &Station, us: &[f64], edge: usize) -> Vec<RingPoint> {
     let mut out = Vec::with_capacity(2 * nc + 2 * edge);
     let offsets: Vec<(f64, f64)> = us.iter().map(|&u| st.offsets(u)).collect();
     for (j, &u) in us.iter().enumerate() {
-        out.push(RingPoint { u, s: st.s(u), y: offsets[j].0 });
+        out.push(RingPoint {
+            u,
+            s: st.s(u),
+            y: offsets[j].0,
+        });
     }
     let strip = |out: &mut Vec<RingPoint>, u: f64, from: f64, to: f64| {
         for m in 1..edge {
@@ -79,7 +83,11 @@ fn ring(st: &Station, us: &[f64], edge: usize) -> Vec<RingPoint> {
     };
     strip(&mut out, 1.0, offsets[nc].0, offsets[nc].1);
     for j in (0..=nc).rev() {
-        out.push(RingPoint { u: us[j], s: st.s(us[j]), y: offsets[j].1 });
+        out.push(RingPoint {
+            u: us[j],
+            s: st.s(us[j]),
+            y: offsets[j].1,
+        });
     }
     strip(&mut out, 0.0, offsets[0].1, offsets[0].0);
     out
@@ -119,7 +127,8 @@ impl SurfaceMesh {
             })
             .sum();
         for (t, tag, param) in piece {
-            self.triangles.push(if score < 0.0 { [t[0], t[2], t[1]] } else { t });
+            self.triangles
+                .push(if score < 0.0 { [t[0], t[2], t[1]] } else { t });
             self.tags.push(tag);
             self.params.push(param);
             self.blade.push(blade);
@@ -198,7 +207,10 @@ impl SurfaceMesh {
 
     /// Area of the triangles inside `patch`, m^2.
     pub fn patch_area(&self, patch: &Patch) -> f64 {
-        self.select(patch).into_iter().map(|i| self.triangle_area(i)).sum()
+        self.select(patch)
+            .into_iter()
+            .map(|i| self.triangle_area(i))
+            .sum()
     }
 
     /// The mesh as a parry3d-f64 `TriMesh` (for contact queries).
@@ -336,10 +348,7 @@ impl Propeller {
     /// cylindrical hub with flat ends. The hub between two blades is one strip of
     /// triangles from the root outline to a helical line halfway to the next blade, so
     /// neighbouring blades share their hub vertices.
-    pub fn propeller_surface_mesh(
-        &self,
-        o: &SurfaceMeshOptions,
-    ) -> Result<SurfaceMesh, GeomError> {
+    pub fn propeller_surface_mesh(&self, o: &SurfaceMeshOptions) -> Result<SurfaceMesh, GeomError> {
         o.validate()?;
         let br = blade_rings(self, o);
         let mut mesh = SurfaceMesh::default();
@@ -359,7 +368,8 @@ fn zip(a: &[u32], b: &[u32]) -> Vec<[u32; 3]> {
     let (mut i, mut j) = (0, 0);
     let mut out = Vec::with_capacity(na + nb);
     while i < na || j < nb {
-        let advance_a = j == nb || (i < na && (i + 1) as f64 / na as f64 <= (j + 1) as f64 / nb as f64);
+        let advance_a =
+            j == nb || (i < na && (i + 1) as f64 / na as f64 <= (j + 1) as f64 / nb as f64);
         if advance_a {
             out.push([a[i], a[i + 1], b[j]]);
             i += 1;
@@ -477,8 +487,12 @@ fn add_hub(
         let first = &rings[k][0];
         let te_in: Vec<u32> = (nc..=nc + e).map(|q| root[q]).collect();
         let te_out: Vec<u32> = (nc..=nc + ends).map(|q| first[q]).collect();
-        let le_in: Vec<u32> = (2 * nc + e..=2 * nc + 2 * e).map(|q| root[q % root.len()]).collect();
-        let le_out: Vec<u32> = (2 * nc + ends..=2 * nc + 2 * ends).map(|q| first[q % n_loop]).collect();
+        let le_in: Vec<u32> = (2 * nc + e..=2 * nc + 2 * e)
+            .map(|q| root[q % root.len()])
+            .collect();
+        let le_out: Vec<u32> = (2 * nc + ends..=2 * nc + 2 * ends)
+            .map(|q| first[q % n_loop])
+            .collect();
         for j in 0..nc {
             tris.extend(quad(root[j], root[j + 1], first[j + 1], first[j]));
             let (bi, bo) = (nc + e + j, nc + ends + j);
@@ -493,7 +507,10 @@ fn add_hub(
                 tris.extend(quad(a[q], a[q1], b[q1], b[q]));
             }
         }
-        let piece: Piece = tris.into_iter().map(|t| (t, BoundaryTag::Hub, hub_param)).collect();
+        let piece: Piece = tris
+            .into_iter()
+            .map(|t| (t, BoundaryTag::Hub, hub_param))
+            .collect();
         mesh.push_piece(piece, z as u32, |c| [0.0, c[1], c[2]]);
     }
     // End discs: downstream (TE side, sigma_a) and upstream (LE side, sigma_b).
@@ -511,7 +528,13 @@ fn add_hub(
         let centre = mesh.push_vertex([x, 0.0, 0.0]);
         let n = ringv.len();
         let piece: Piece = (0..n)
-            .map(|m| ([centre, ringv[m], ringv[(m + 1) % n]], BoundaryTag::Hub, hub_param))
+            .map(|m| {
+                (
+                    [centre, ringv[m], ringv[(m + 1) % n]],
+                    BoundaryTag::Hub,
+                    hub_param,
+                )
+            })
             .collect();
         mesh.push_piece(piece, z as u32, move |_| [sign, 0.0, 0.0]);
     }
