@@ -54,6 +54,7 @@ pub mod fv;
 pub mod bem;
 pub mod bseries;
 pub mod potential;
+pub mod rotor;
 
 pub use fv::{
     BoundaryCondition, Boundaries, ConvectionScheme, FlowConfig, FlowError, FlowSolver, Grid,

@@ -18,14 +18,20 @@ fn read_terms(name: &str) -> Vec<(f64, i32, i32, i32, i32)> {
 
 #[test]
 fn coefficients_match_reference_csv_term_by_term() {
-    for (thrust, file, count) in [(true, "wageningen-b-kt.csv", 39), (false, "wageningen-b-kq.csv", 47)] {
+    for (thrust, file, count) in [
+        (true, "wageningen-b-kt.csv", 39),
+        (false, "wageningen-b-kq.csv", 47),
+    ] {
         let csv = read_terms(file);
         let code = BSeries::terms(thrust);
         assert_eq!(csv.len(), count);
         assert_eq!(code.len(), count);
         for (a, b) in csv.iter().zip(&code) {
             assert_eq!((a.1, a.2, a.3, a.4), (b.1, b.2, b.3, b.4));
-            assert!((a.0 - b.0).abs() <= 1e-12 * a.0.abs().max(1e-12), "{a:?} vs {b:?}");
+            assert!(
+                (a.0 - b.0).abs() <= 1e-12 * a.0.abs().max(1e-12),
+                "{a:?} vs {b:?}"
+            );
         }
     }
 }
@@ -42,16 +48,46 @@ fn reynolds_correction_matches_the_reference_table() {
     // wageningen-b.md, B4-60 P/D 0.9 (dKT, d10KQ), quoted to 5 decimals: tolerance 6e-6.
     let b = BSeries::new(4, 0.6, 0.9).unwrap();
     let table = [
-        (2e6, [(0.0, 0.00035, 0.00017), (0.3, 0.00010, 0.00003), (0.5, 0.00004, 0.00002), (0.7, 0.00008, 0.00006)]),
-        (1e7, [(0.0, 0.00035, -0.00650), (0.3, 0.00021, -0.00668), (0.5, 0.00031, -0.00672), (0.7, 0.00056, -0.00669)]),
-        (1e8, [(0.0, 0.00035, -0.01368), (0.3, 0.00039, -0.01393), (0.5, 0.00073, -0.01401), (0.7, 0.00132, -0.01400)]),
+        (
+            2e6,
+            [
+                (0.0, 0.00035, 0.00017),
+                (0.3, 0.00010, 0.00003),
+                (0.5, 0.00004, 0.00002),
+                (0.7, 0.00008, 0.00006),
+            ],
+        ),
+        (
+            1e7,
+            [
+                (0.0, 0.00035, -0.00650),
+                (0.3, 0.00021, -0.00668),
+                (0.5, 0.00031, -0.00672),
+                (0.7, 0.00056, -0.00669),
+            ],
+        ),
+        (
+            1e8,
+            [
+                (0.0, 0.00035, -0.01368),
+                (0.3, 0.00039, -0.01393),
+                (0.5, 0.00073, -0.01401),
+                (0.7, 0.00132, -0.01400),
+            ],
+        ),
     ];
     for (rn, rows) in table {
         for (j, dkt, d10kq) in rows {
             let got_kt = b.delta_kt(j, rn).unwrap();
             let got_kq = 10.0 * b.delta_kq(j, rn).unwrap();
-            assert!((got_kt - dkt).abs() < 6e-6, "Rn {rn} J {j}: dKT {got_kt} vs {dkt}");
-            assert!((got_kq - d10kq).abs() < 6e-6, "Rn {rn} J {j}: d10KQ {got_kq} vs {d10kq}");
+            assert!(
+                (got_kt - dkt).abs() < 6e-6,
+                "Rn {rn} J {j}: dKT {got_kt} vs {dkt}"
+            );
+            assert!(
+                (got_kq - d10kq).abs() < 6e-6,
+                "Rn {rn} J {j}: d10KQ {got_kq} vs {d10kq}"
+            );
         }
     }
 }

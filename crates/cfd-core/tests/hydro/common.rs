@@ -12,5 +12,7 @@ pub fn bseries_blade(z: u32, ear: f64, p_over_d: f64) -> BladeDescription {
 /// Advance coefficients from 0.1 to 0.9 J(KT = 0), `count` points.
 pub fn j_range(j_zero: f64, count: usize) -> Vec<f64> {
     let (lo, hi) = (0.1, 0.9 * j_zero);
-    (0..count).map(|k| lo + (hi - lo) * k as f64 / (count - 1) as f64).collect()
+    (0..count)
+        .map(|k| lo + (hi - lo) * k as f64 / (count - 1) as f64)
+        .collect()
 }

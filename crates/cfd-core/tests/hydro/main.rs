@@ -4,5 +4,6 @@
 mod bseries;
 mod common;
 mod failure;
+mod rotor;
 mod tier0;
 mod tier1;

@@ -10,7 +10,19 @@ fn strip_refinement_converges_at_second_order() {
     // Midpoint strips on cosine spacing: the integral converges at about second order.
     let blade = bseries_blade(4, 0.55, 1.0);
     let cond = Conditions::new(0.5, 10.0).unwrap();
-    let kt = |n| bem::solve(&blade, &cond, &bem::BemSettings { strips: n, ..Default::default() }).unwrap().point.kt;
+    let kt = |n| {
+        bem::solve(
+            &blade,
+            &cond,
+            &bem::BemSettings {
+                strips: n,
+                ..Default::default()
+            },
+        )
+        .unwrap()
+        .point
+        .kt
+    };
     let (a, b, c) = (kt(10), kt(20), kt(40));
     let order = ((a - b) / (b - c)).abs().log2();
     eprintln!("BEM KT {a:.5} {b:.5} {c:.5}: order {order:.2}");

@@ -7,7 +7,13 @@ use crate::common::{bseries_blade, j_range};
 
 /// Coarse lattice so the 48-point sweep stays within a few seconds.
 fn coarse() -> vlm::VlmSettings {
-    vlm::VlmSettings { spanwise: 10, chordwise: 6, wake_turns: 6.0, wake_steps_per_turn: 24, ..Default::default() }
+    vlm::VlmSettings {
+        spanwise: 10,
+        chordwise: 6,
+        wake_turns: 6.0,
+        wake_steps_per_turn: 24,
+        ..Default::default()
+    }
 }
 
 #[test]
@@ -30,7 +36,12 @@ fn b4_40_55_70_against_the_regression() {
                 let b = reference.point(j);
                 let (ekt, ekq) = (r.point.kt / b.kt - 1.0, r.point.kq / b.kq - 1.0);
                 let (dkt, dkq) = (r.point.kt - b.kt, 10.0 * (r.point.kq - b.kq));
-                let line = format!("B4-{:.0} P/D {pd} J {j:.3}: KT {:+.1} % ({dkt:+.4}), 10KQ {:+.1} % ({dkq:+.4})", ear * 100.0, 100.0 * ekt, 100.0 * ekq);
+                let line = format!(
+                    "B4-{:.0} P/D {pd} J {j:.3}: KT {:+.1} % ({dkt:+.4}), 10KQ {:+.1} % ({dkq:+.4})",
+                    ear * 100.0,
+                    100.0 * ekt,
+                    100.0 * ekq
+                );
                 eprintln!("{line}");
                 let ok = if j <= 0.5 * j0 {
                     ekt.abs() < 0.15 && ekq.abs() < 0.25
@@ -53,7 +64,20 @@ fn lattice_refinement_converges() {
     // pinned: the finest change is below 3 % of KT (measured about 1 %), order printed.
     let blade = bseries_blade(4, 0.55, 1.0);
     let cond = Conditions::new(0.5, 10.0).unwrap();
-    let kt = |m, n| vlm::solve(&blade, &cond, &vlm::VlmSettings { spanwise: m, chordwise: n, ..coarse() }).unwrap().point.kt;
+    let kt = |m, n| {
+        vlm::solve(
+            &blade,
+            &cond,
+            &vlm::VlmSettings {
+                spanwise: m,
+                chordwise: n,
+                ..coarse()
+            },
+        )
+        .unwrap()
+        .point
+        .kt
+    };
     let (a, b, c) = (kt(7, 4), kt(14, 8), kt(28, 16));
     let order = ((a - b) / (b - c)).abs().log2();
     eprintln!("KT {a:.5} {b:.5} {c:.5}: observed order {order:.2}");
@@ -70,7 +94,11 @@ fn pressure_field_has_suction_on_the_back_and_integrates_to_thrust_sign() {
     let (face, back) = (p.at(0.7, 0.5, Side::Face), p.at(0.7, 0.5, Side::Back));
     assert!(back < 0.0 && face > back, "face {face} back {back}");
     // Radial loads: circulation positive over the blade, thrust per length positive.
-    assert!(r.radial.iter().all(|l| l.circulation > 0.0 && l.thrust_per_length > 0.0));
+    assert!(
+        r.radial
+            .iter()
+            .all(|l| l.circulation > 0.0 && l.thrust_per_length > 0.0)
+    );
 }
 
 #[test]
@@ -79,10 +107,18 @@ fn seed_surrogate_against_table_6_is_reported() {
     // regression matches Table 6 best). No pass mark (issue 7); this pins only that the
     // comparison runs and stays within a factor 1.5 of the seed's KT at J 0.3..0.5.
     let blade = bseries_blade(4, 0.60, 0.8);
-    let table6 = [(0.3, 0.2586, 0.3451), (0.4, 0.212, 0.2928), (0.5, 0.1658, 0.2404)];
+    let table6 = [
+        (0.3, 0.2586, 0.3451),
+        (0.4, 0.212, 0.2928),
+        (0.5, 0.1658, 0.2404),
+    ];
     for (j, kt, kq10) in table6 {
         let r = vlm::solve(&blade, &Conditions::new(j, 10.0).unwrap(), &coarse()).unwrap();
-        eprintln!("J {j}: KT {:.4} (seed {kt}), 10KQ {:.4} (seed {kq10})", r.point.kt, 10.0 * r.point.kq);
+        eprintln!(
+            "J {j}: KT {:.4} (seed {kt}), 10KQ {:.4} (seed {kq10})",
+            r.point.kt,
+            10.0 * r.point.kq
+        );
         assert!((r.point.kt / kt - 1.0).abs() < 0.5);
     }
 }

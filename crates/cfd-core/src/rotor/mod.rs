@@ -1,0 +1,321 @@
+//! Tier 2: the rotating blades as actuator lines, body forces for the flow solver.
+//!
+//! Each blade is a line of force points at the strip radii, rotating with the shaft
+//! (omega = -2 pi n e_x, blade b at angle psi + 2 pi b / Z from +z toward +y). At every point
+//! the local fluid velocity u (sampled from the flow solver) gives the relative velocity
+//! W = u - omega r e_theta, the inflow angle beta = atan2(W_x, -W . e_theta) and the angle
+//! of attack alpha = phi - beta. Section forces per unit span (Sorensen & Shen 2002,
+//! "Numerical modeling of wind turbine wakes", J. Fluids Eng. 124):
+//!
+//! ```text
+//! L = 0.5 rho |W|^2 c k 2 pi (alpha - alpha_0),   D = 0.5 rho |W|^2 c C_D(ITTC-57)
+//! ```
+//!
+//! Calibration against tier 1: the effective zero-lift angle alpha_0 of every strip is chosen
+//! so that, at the calibration point and seeing tier 1's hydrodynamic inflow angle beta_i and
+//! speed omega r / cos(beta_i), the strip carries tier 1's circulation
+//! ([`ActuatorLine::calibrated`]); the lift slope stays 2 pi k with k = 1. (A fitted lift
+//! factor instead is ill-posed near the tip, where phi - beta_i - alpha_0 passes zero.) The force on the fluid is
+//! spread by the Gaussian eta = exp(-d^2 / eps^2) / (eps^3 pi^1.5), eps = max(2 dx, c / 4)
+//! (grid and chord, Shives & Crawford 2013, Wind Energy 16), normalised on the grid so the
+//! discrete total equals the point force exactly.
+
+use std::f64::consts::PI;
+
+use serde::{Deserialize, Serialize};
+
+use crate::fv::FlowSolver;
+use crate::potential::section::{section_drag, zero_lift_angle};
+use crate::potential::vlm::VlmResult;
+use crate::potential::{BladeDescription, Conditions, HydroError};
+
+/// One radial strip of an actuator line.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct LineStrip {
+    /// Radius r/R of the force point.
+    pub r_over_r: f64,
+    /// Strip width, m.
+    pub width: f64,
+    /// Chord, m.
+    pub chord: f64,
+    /// Pitch angle phi, rad.
+    pub pitch_angle: f64,
+    /// Zero-lift angle alpha_0 (thin-aerofoil), rad.
+    pub alpha0: f64,
+    /// Lift factor k on the 2 pi lift slope (1 before calibration).
+    pub lift_factor: f64,
+    /// Maximum thickness over chord (form factor of the drag).
+    pub t_over_c: f64,
+}
+
+/// A rotor of Z identical actuator lines.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct ActuatorLine {
+    /// Number of blades Z.
+    pub blades: usize,
+    /// Diameter D, m.
+    pub diameter: f64,
+    /// Hub centre (the rotor axis is the x axis through it), m.
+    pub centre: [f64; 3],
+    /// Strips, hub to tip.
+    pub strips: Vec<LineStrip>,
+}
+
+/// Force on one blade strip at one instant.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StripForce {
+    /// Blade index.
+    pub blade: usize,
+    /// Strip index.
+    pub strip: usize,
+    /// Force-point position, m.
+    pub position: [f64; 3],
+    /// Hydrodynamic force on the blade strip, N.
+    pub force: [f64; 3],
+    /// Thrust of the strip (-F_x), N.
+    pub thrust: f64,
+    /// Torque of the strip about the shaft, opposing the rotation positive, N m.
+    pub torque: f64,
+}
+
+/// Forces of the rotor at one instant: totals, per blade and per strip.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RotorForces {
+    /// Total thrust, N.
+    pub thrust: f64,
+    /// Total torque, N m.
+    pub torque: f64,
+    /// (thrust, torque) per blade.
+    pub per_blade: Vec<[f64; 2]>,
+    /// Every strip of every blade.
+    pub strips: Vec<StripForce>,
+}
+
+impl ActuatorLine {
+    /// Uncalibrated lines (k = 1) with `strips` equal strips from the hub to the tip.
+    pub fn new(
+        blade: &BladeDescription,
+        strips: usize,
+        centre: [f64; 3],
+    ) -> Result<Self, HydroError> {
+        blade.validate()?;
+        if !(3..=200).contains(&strips) {
+            return Err(HydroError::OutOfRange {
+                field: "strips",
+                value: strips as f64,
+                limit: "3..=200",
+            });
+        }
+        let x_h = blade.hub_ratio.max(blade.sections[0].r_over_r);
+        let width = (1.0 - x_h) * blade.radius() / strips as f64;
+        let strips = (0..strips)
+            .map(|k| {
+                let x = x_h + (k as f64 + 0.5) * (1.0 - x_h) / strips as f64;
+                let rv = blade.at(x);
+                let camber: Vec<f64> = blade
+                    .chord_fractions
+                    .iter()
+                    .map(|&s| blade.shape_at(x, s).0)
+                    .collect();
+                LineStrip {
+                    r_over_r: x,
+                    width,
+                    chord: rv.chord_over_d * blade.diameter,
+                    pitch_angle: (rv.pitch_over_d / (PI * x)).atan(),
+                    alpha0: zero_lift_angle(&blade.chord_fractions, &camber),
+                    lift_factor: 1.0,
+                    t_over_c: rv.max_thickness,
+                }
+            })
+            .collect();
+        Ok(Self {
+            blades: blade.blades,
+            diameter: blade.diameter,
+            centre,
+            strips,
+        })
+    }
+
+    /// Lines calibrated on a tier-1 solution at `cond`: each strip's effective zero-lift angle
+    /// makes it carry tier 1's circulation Gamma = 0.5 W c C_L at tier 1's inflow angle beta_i.
+    pub fn calibrated(
+        blade: &BladeDescription,
+        strips: usize,
+        centre: [f64; 3],
+        tier1: &VlmResult,
+        cond: &Conditions,
+    ) -> Result<Self, HydroError> {
+        let mut line = Self::new(blade, strips, centre)?;
+        let radii: Vec<f64> = tier1.radial.iter().map(|l| l.r_over_r).collect();
+        let gammas: Vec<f64> = tier1.radial.iter().map(|l| l.circulation).collect();
+        let betas: Vec<f64> = tier1.radial.iter().map(|l| l.beta_i).collect();
+        let omega = 2.0 * PI * cond.rps;
+        for s in &mut line.strips {
+            let gamma = crate::potential::blade::interp(&radii, &gammas, s.r_over_r);
+            let beta_i = crate::potential::blade::interp(&radii, &betas, s.r_over_r);
+            let r = s.r_over_r * 0.5 * blade.diameter;
+            // Speed along the hydrodynamic pitch line, swirl neglected.
+            let w = omega * r / beta_i.cos();
+            let cl_needed = 2.0 * gamma / (w * s.chord);
+            // Effective zero-lift angle: 2 pi (phi - beta_i - alpha_0) = C_L needed.
+            s.alpha0 = s.pitch_angle - beta_i - cl_needed / (2.0 * PI * s.lift_factor);
+        }
+        Ok(line)
+    }
+
+    /// Smoothing width eps for a grid of spacing `dx` and chord `c`: max(2 dx, c / 4).
+    pub fn smoothing_width(dx: f64, chord: f64) -> f64 {
+        (2.0 * dx).max(0.25 * chord)
+    }
+
+    /// Position of the force point of `strip` on `blade` at shaft angle `psi`.
+    pub fn point(&self, blade: usize, strip: usize, psi: f64) -> [f64; 3] {
+        let theta = psi + 2.0 * PI * blade as f64 / self.blades as f64;
+        let r = self.strips[strip].r_over_r * 0.5 * self.diameter;
+        [
+            self.centre[0],
+            self.centre[1] + r * theta.sin(),
+            self.centre[2] + r * theta.cos(),
+        ]
+    }
+
+    /// Strip forces at shaft angle `psi`, shaft speed `rps`, with the fluid velocity from
+    /// `velocity` at every force point.
+    pub fn forces<F>(
+        &self,
+        psi: f64,
+        rps: f64,
+        density: f64,
+        viscosity: f64,
+        mut velocity: F,
+    ) -> Result<RotorForces, HydroError>
+    where
+        F: FnMut([f64; 3]) -> Result<[f64; 3], HydroError>,
+    {
+        let omega = 2.0 * PI * rps;
+        let mut out = RotorForces {
+            thrust: 0.0,
+            torque: 0.0,
+            per_blade: vec![[0.0; 2]; self.blades],
+            strips: Vec::new(),
+        };
+        for b in 0..self.blades {
+            let theta = psi + 2.0 * PI * b as f64 / self.blades as f64;
+            let e_theta = [0.0, theta.cos(), -theta.sin()];
+            for (k, s) in self.strips.iter().enumerate() {
+                let p = self.point(b, k, psi);
+                let u = velocity(p)?;
+                let r = s.r_over_r * 0.5 * self.diameter;
+                let w_t = omega * r - (u[1] * e_theta[1] + u[2] * e_theta[2]);
+                let w_a = u[0];
+                let w2 = w_a * w_a + w_t * w_t;
+                let beta = w_a.atan2(w_t);
+                let cl = s.lift_factor * 2.0 * PI * (s.pitch_angle - beta - s.alpha0);
+                let cd = section_drag(w2.sqrt() * s.chord / viscosity, s.t_over_c);
+                let q = 0.5 * density * w2 * s.chord * s.width;
+                let thrust = q * (cl * beta.cos() - cd * beta.sin());
+                let tangential = q * (cl * beta.sin() + cd * beta.cos());
+                let force = [-thrust, -tangential * e_theta[1], -tangential * e_theta[2]];
+                if force.iter().any(|f| !f.is_finite()) {
+                    return Err(HydroError::Breakdown {
+                        stage: "actuator line",
+                        reason: format!("non-finite force at blade {b} strip {k}"),
+                    });
+                }
+                let torque = tangential * r;
+                out.thrust += thrust;
+                out.torque += torque;
+                out.per_blade[b][0] += thrust;
+                out.per_blade[b][1] += torque;
+                out.strips.push(StripForce {
+                    blade: b,
+                    strip: k,
+                    position: p,
+                    force,
+                    thrust,
+                    torque,
+                });
+            }
+        }
+        Ok(out)
+    }
+
+    /// Samples the solver's velocity, computes the strip forces and adds minus them (the
+    /// force on the fluid) to the solver's momentum sources, Gaussian-spread (module doc).
+    /// Call after `clear_sources` and before the step.
+    pub fn apply(
+        &self,
+        solver: &mut FlowSolver,
+        psi: f64,
+        rps: f64,
+    ) -> Result<RotorForces, HydroError> {
+        let (density, viscosity) = (solver.config().density, solver.config().viscosity);
+        let forces = self.forces(psi, rps, density, viscosity, |p| {
+            solver.velocity_at(p).map_err(|e| HydroError::Breakdown {
+                stage: "velocity sampling",
+                reason: e.to_string(),
+            })
+        })?;
+        for sf in &forces.strips {
+            let chord = self.strips[sf.strip].chord;
+            spread(
+                solver,
+                sf.position,
+                [-sf.force[0], -sf.force[1], -sf.force[2]],
+                chord,
+            )?;
+        }
+        Ok(forces)
+    }
+}
+
+/// Adds `force` (N, on the fluid) at `x` as a normalised Gaussian of width
+/// [`ActuatorLine::smoothing_width`] to the solver's sources.
+fn spread(
+    solver: &mut FlowSolver,
+    x: [f64; 3],
+    force: [f64; 3],
+    chord: f64,
+) -> Result<(), HydroError> {
+    let grid = *solver.grid();
+    let h = grid.spacing();
+    let eps = ActuatorLine::smoothing_width(h[0].max(h[1]).max(h[2]), chord);
+    let n = grid.cells();
+    let o = grid.origin();
+    let range = |a: usize| {
+        let lo = ((x[a] - 3.0 * eps - o[a]) / h[a]).floor().max(0.0) as usize;
+        let hi = (((x[a] + 3.0 * eps - o[a]) / h[a]).ceil() as usize).min(n[a]);
+        lo..hi
+    };
+    let mut cells = Vec::new();
+    let mut total = 0.0;
+    for k in range(2) {
+        for j in range(1) {
+            for i in range(0) {
+                let c = grid.cell_centre([i, j, k]);
+                let d2 = (0..3).map(|a| (c[a] - x[a]).powi(2)).sum::<f64>();
+                let w = (-d2 / (eps * eps)).exp();
+                total += w;
+                cells.push(([i, j, k], w));
+            }
+        }
+    }
+    if total <= 0.0 {
+        return Err(HydroError::OutsideModel {
+            reason: format!("force point {x:?} lies outside the flow grid"),
+        });
+    }
+    let scale = 1.0 / (total * grid.cell_volume());
+    for (c, w) in cells {
+        let f = [
+            force[0] * w * scale,
+            force[1] * w * scale,
+            force[2] * w * scale,
+        ];
+        solver.add_source(c, f).map_err(|e| HydroError::Breakdown {
+            stage: "source",
+            reason: e.to_string(),
+        })?;
+    }
+    Ok(())
+}
