@@ -222,7 +222,7 @@ fn cost_chart(md: &mut String, docs: &str) -> Res<()> {
     }
     writeln!(
         md,
-        "\nChart: docs/openwater-cost.svg (data docs/openwater-cost.csv). Tier 2 (actuator line in the FV solver) is not built yet."
+        "\nChart: docs/openwater-cost.svg (data docs/openwater-cost.csv). Tier 2 (actuator line, `cfd_core::rotor`) has not been run in the FV solver yet, so it has no point here."
     )?;
     std::fs::write(format!("{docs}/openwater-cost.csv"), csv)?;
     draw(&rows, &format!("{docs}/openwater-cost.svg"))
