@@ -29,21 +29,40 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("tet10_cantilever");
     group.sample_size(10);
     for n in sizes {
-        let mesh = generate::box_mesh([1.0, 0.1, 0.1], [11 * n, n, n], ElementOrder::Quadratic).unwrap();
+        let mesh =
+            generate::box_mesh([1.0, 0.1, 0.1], [11 * n, n, n], ElementOrder::Quadratic).unwrap();
         let dofs = 3 * mesh.num_nodes();
         let mut analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
         let st = analysis.stats();
         eprintln!(
             "{dofs} DOF: pattern {:.3} s, assembly {:.3} s, symbolic {:.3} s, numeric factor {:.3} s; K nnz {} ({:.1} MiB), L nnz {} ({:.1} MiB); peak RSS {:.0} MiB",
-            st.pattern_s, st.assembly_s, st.symbolic_s, st.factor_s, st.matrix_nnz, st.matrix_nnz as f64 * 12.0 / 1048576.0,
-            st.factor_nnz, st.factor_bytes as f64 / 1048576.0, peak_rss_mib()
+            st.pattern_s,
+            st.assembly_s,
+            st.symbolic_s,
+            st.factor_s,
+            st.matrix_nnz,
+            st.matrix_nnz as f64 * 12.0 / 1048576.0,
+            st.factor_nnz,
+            st.factor_bytes as f64 / 1048576.0,
+            peak_rss_mib()
         );
-        group.bench_with_input(BenchmarkId::new("assemble_and_factor", dofs), &mesh, |b, mesh| {
-            b.iter(|| StaticAnalysis::new(mesh, nab, &bcs).unwrap().stats().factor_nnz)
-        });
-        group.bench_with_input(BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs), &(), |b, _| {
-            b.iter(|| analysis.update_material(stiffer).unwrap())
-        });
+        group.bench_with_input(
+            BenchmarkId::new("assemble_and_factor", dofs),
+            &mesh,
+            |b, mesh| {
+                b.iter(|| {
+                    StaticAnalysis::new(mesh, nab, &bcs)
+                        .unwrap()
+                        .stats()
+                        .factor_nnz
+                })
+            },
+        );
+        group.bench_with_input(
+            BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs),
+            &(),
+            |b, _| b.iter(|| analysis.update_material(stiffer).unwrap()),
+        );
     }
     group.finish();
 }

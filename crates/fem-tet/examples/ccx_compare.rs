@@ -27,14 +27,23 @@ fn peak_rss_mib() -> f64 {
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let args: Vec<String> = std::env::args().collect();
-    let msh = args.get(1).ok_or("usage: ccx_compare MESH.msh [--inp OUT.inp]")?;
-    let inp = args.iter().position(|a| a == "--inp").and_then(|i| args.get(i + 1));
+    let msh = args
+        .get(1)
+        .ok_or("usage: ccx_compare MESH.msh [--inp OUT.inp]")?;
+    let inp = args
+        .iter()
+        .position(|a| a == "--inp")
+        .and_then(|i| args.get(i + 1));
     let t0 = Instant::now();
     let mut mesh = match msh.strip_prefix("box:") {
         // Structured TET10 box mesh "box:NXxNYxNZ" of the same beam.
         Some(dims) => {
             let n: Vec<usize> = dims.split('x').map(str::parse).collect::<Result<_, _>>()?;
-            fem_tet::generate::box_mesh([1.0, 0.1, 0.1], [n[0], n[1], n[2]], fem_tet::ElementOrder::Quadratic)?
+            fem_tet::generate::box_mesh(
+                [1.0, 0.1, 0.1],
+                [n[0], n[1], n[2]],
+                fem_tet::ElementOrder::Quadratic,
+            )?
         }
         None => read_msh(msh)?,
     };
@@ -46,7 +55,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let t_read = t0.elapsed().as_secs_f64();
     let nab = Material::new(117.6e9, 0.34, 7600.0)?;
     let bcs = [Dirichlet::fixed("root")];
-    let loads = [Load::Traction { group: "tip".into(), traction: [0.0, 0.0, -1000.0 / (b * h)] }];
+    let loads = [Load::Traction {
+        group: "tip".into(),
+        traction: [0.0, 0.0, -1000.0 / (b * h)],
+    }];
     let analysis = StaticAnalysis::new(&mesh, nab, &bcs)?;
     let s = analysis.solve(&loads)?;
     let w = -probe(&mesh, &s, [hi[0], lo[1] + b / 2.0, lo[2] + h / 2.0])?.displacement[2];
@@ -55,11 +67,31 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let st = analysis.stats();
     println!(
         "{{\"dofs\": {}, \"free_dofs\": {}, \"elements\": {}, \"root_faces\": {root}, \"tip_faces\": {tip}, \"tip_w_m\": {w:.7e}, \"sigma_xx_probe_pa\": {:.6e}, \"von_mises_probe_pa\": {:.6e}, \"wall_s\": {wall:.3}, \"read_s\": {t_read:.3}, \"pattern_s\": {:.3}, \"assembly_s\": {:.3}, \"symbolic_s\": {:.3}, \"factor_s\": {:.3}, \"matrix_nnz\": {}, \"factor_nnz\": {}, \"factor_mib\": {:.1}, \"peak_rss_mib\": {:.1}, \"equilibrium_error\": {:.2e}}}",
-        st.dofs, st.free_dofs, mesh.num_cells(), sigma.stress[0], sigma.von_mises, st.pattern_s, st.assembly_s, st.symbolic_s, st.factor_s,
-        st.matrix_nnz, st.factor_nnz, st.factor_bytes as f64 / 1048576.0, peak_rss_mib(), s.equilibrium_error
+        st.dofs,
+        st.free_dofs,
+        mesh.num_cells(),
+        sigma.stress[0],
+        sigma.von_mises,
+        st.pattern_s,
+        st.assembly_s,
+        st.symbolic_s,
+        st.factor_s,
+        st.matrix_nnz,
+        st.factor_nnz,
+        st.factor_bytes as f64 / 1048576.0,
+        peak_rss_mib(),
+        s.equilibrium_error
     );
     if let Some(path) = inp {
-        write_inp(path, &InpModel { mesh: &mesh, material: &nab, constraints: &bcs, loads: &loads })?;
+        write_inp(
+            path,
+            &InpModel {
+                mesh: &mesh,
+                material: &nab,
+                constraints: &bcs,
+                loads: &loads,
+            },
+        )?;
     }
     Ok(())
 }

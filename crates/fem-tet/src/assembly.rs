@@ -41,14 +41,20 @@ pub struct Dirichlet {
 impl Dirichlet {
     /// All three components held at zero on the face group or node set `group`.
     pub fn fixed(group: &str) -> Self {
-        Self { target: Target::Group(group.to_owned()), components: [Some(0.0); 3] }
+        Self {
+            target: Target::Group(group.to_owned()),
+            components: [Some(0.0); 3],
+        }
     }
 
     /// Component `component` (0 = x, 1 = y, 2 = z) held at `value` on `group`.
     pub fn component(group: &str, component: usize, value: f64) -> Self {
         let mut components = [None; 3];
         components[component.min(2)] = Some(value);
-        Self { target: Target::Group(group.to_owned()), components }
+        Self {
+            target: Target::Group(group.to_owned()),
+            components,
+        }
     }
 }
 
@@ -76,7 +82,9 @@ impl DofMap {
                 Target::Nodes(v) => v.clone(),
             };
             if let Some(&bad) = nodes.iter().find(|&&i| i >= n) {
-                return Err(FemError::InvalidMesh(format!("constraint {k}: node {bad} out of range")));
+                return Err(FemError::InvalidMesh(format!(
+                    "constraint {k}: node {bad} out of range"
+                )));
             }
             for (c, value) in bc.components.iter().enumerate() {
                 let Some(v) = value else { continue };
@@ -97,9 +105,16 @@ impl DofMap {
             }
         }
         if free_to_global.len() >= NOT_FREE as usize {
-            return Err(FemError::InvalidMesh("more than 2^32 - 1 free degrees of freedom".into()));
+            return Err(FemError::InvalidMesh(
+                "more than 2^32 - 1 free degrees of freedom".into(),
+            ));
         }
-        Ok(Self { free_index, free_to_global, prescribed, constrained })
+        Ok(Self {
+            free_index,
+            free_to_global,
+            prescribed,
+            constrained,
+        })
     }
 
     pub fn num_free(&self) -> usize {
@@ -135,11 +150,17 @@ impl Pattern {
                 }
             }
             if row_idx.len() >= u32::MAX as usize {
-                return Err(FemError::Factorisation("matrix has more than 2^32 - 1 entries".into()));
+                return Err(FemError::Factorisation(
+                    "matrix has more than 2^32 - 1 entries".into(),
+                ));
             }
             col_ptr.push(row_idx.len() as u32);
         }
-        Ok(Self { n, col_ptr, row_idx })
+        Ok(Self {
+            n,
+            col_ptr,
+            row_idx,
+        })
     }
 
     /// Number of stored entries.
@@ -150,8 +171,13 @@ impl Pattern {
     /// Position of entry (row, col), row >= col, in the value array.
     #[inline]
     fn position(&self, row: u32, col: u32) -> usize {
-        let (a, b) = (self.col_ptr[col as usize] as usize, self.col_ptr[col as usize + 1] as usize);
-        a + self.row_idx[a..b].binary_search(&row).expect("entry outside the sparsity pattern")
+        let (a, b) = (
+            self.col_ptr[col as usize] as usize,
+            self.col_ptr[col as usize + 1] as usize,
+        );
+        a + self.row_idx[a..b]
+            .binary_search(&row)
+            .expect("entry outside the sparsity pattern")
     }
 
     /// y = A x for the symmetric matrix whose lower triangle is `values`.
@@ -233,13 +259,23 @@ impl Tabulated {
             shape.push(n);
             grad.push(d);
         }
-        Self { weights: rule.weights.clone(), shape, grad, npc }
+        Self {
+            weights: rule.weights.clone(),
+            shape,
+            grad,
+            npc,
+        }
     }
 }
 
 /// Element stiffness K_ab,ij = ∫ λ g_ai g_bj + μ g_aj g_bi + μ δ_ij g_a·g_b dV, written
 /// row-major into `ke` (3·npc square).
-pub(crate) fn element_stiffness(x: &[[f64; 3]], tab: &Tabulated, material: &Material, ke: &mut [f64]) {
+pub(crate) fn element_stiffness(
+    x: &[[f64; 3]],
+    tab: &Tabulated,
+    material: &Material,
+    ke: &mut [f64],
+) {
     let npc = tab.npc;
     let nd = 3 * npc;
     let (lambda, mu) = (material.lambda(), material.shear_modulus());
@@ -317,22 +353,42 @@ pub(crate) fn assemble(
     let ne = mesh.num_cells();
     for first in (0..ne).step_by(CHUNK) {
         let count = CHUNK.min(ne - first);
-        buffer[..count * nd * nd].par_chunks_mut(nd * nd).enumerate().for_each(|(k, ke)| {
-            let mut x = [[0.0; 3]; 10];
-            mesh.cell_coords(first + k, &mut x[..npc]);
-            kernel(&x[..npc], ke);
-        });
+        buffer[..count * nd * nd]
+            .par_chunks_mut(nd * nd)
+            .enumerate()
+            .for_each(|(k, ke)| {
+                let mut x = [[0.0; 3]; 10];
+                mesh.cell_coords(first + k, &mut x[..npc]);
+                kernel(&x[..npc], ke);
+            });
         let mut gd = [0usize; 30];
         for k in 0..count {
             let ke = &buffer[k * nd * nd..(k + 1) * nd * nd];
             element_dofs(mesh.cell(first + k), &mut gd[..nd]);
-            scatter(ke, &gd[..nd], dofs, pattern, &mut values, &mut prescribed_rhs);
+            scatter(
+                ke,
+                &gd[..nd],
+                dofs,
+                pattern,
+                &mut values,
+                &mut prescribed_rhs,
+            );
         }
     }
-    Assembled { values, prescribed_rhs }
+    Assembled {
+        values,
+        prescribed_rhs,
+    }
 }
 
-fn scatter(ke: &[f64], gd: &[usize], dofs: &DofMap, pattern: &Pattern, values: &mut [f64], rhs: &mut [f64]) {
+fn scatter(
+    ke: &[f64],
+    gd: &[usize],
+    dofs: &DofMap,
+    pattern: &Pattern,
+    values: &mut [f64],
+    rhs: &mut [f64],
+) {
     let nd = gd.len();
     for a in 0..nd {
         let ra = dofs.free_index[gd[a]];
@@ -357,7 +413,11 @@ fn scatter(ke: &[f64], gd: &[usize], dofs: &DofMap, pattern: &Pattern, values: &
 /// The dense element stiffness matrix (row-major, 3·npc square, dof order node-major)
 /// of one element with node coordinates `x` (4 or 10 nodes).
 pub fn element_stiffness_matrix(x: &[[f64; 3]], material: &Material) -> Vec<f64> {
-    let order = if x.len() == 10 { ElementOrder::Quadratic } else { ElementOrder::Linear };
+    let order = if x.len() == 10 {
+        ElementOrder::Quadratic
+    } else {
+        ElementOrder::Linear
+    };
     let tab = Tabulated::new(&rules(order).0, x.len());
     let mut ke = vec![0.0; 9 * x.len() * x.len()];
     element_stiffness(x, &tab, material, &mut ke);

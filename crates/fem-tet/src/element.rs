@@ -61,8 +61,12 @@ pub const TET_NODE_COORDS: [[f64; 3]; 10] = [
 ];
 
 /// Derivatives of the barycentric coordinates (L0..L3) with respect to (ξ, η, ζ).
-const DL_TET: [[f64; 3]; 4] =
-    [[-1.0, -1.0, -1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+const DL_TET: [[f64; 3]; 4] = [
+    [-1.0, -1.0, -1.0],
+    [1.0, 0.0, 0.0],
+    [0.0, 1.0, 0.0],
+    [0.0, 0.0, 1.0],
+];
 
 /// Tetrahedron shape functions at reference point `x`; writes `n.len()` (4 or 10) values.
 pub fn tet_shape(x: [f64; 3], n: &mut [f64]) {
@@ -150,7 +154,8 @@ pub fn jacobian(x: &[[f64; 3]], d: &[[f64; 3]]) -> [[f64; 3]; 3] {
 
 /// Determinant of a 3×3 matrix.
 pub fn det3(m: &[[f64; 3]; 3]) -> f64 {
-    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
         + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
 }
 
@@ -194,7 +199,11 @@ pub fn physical_gradients(x: &[[f64; 3]], d: &[[f64; 3]], g: &mut [[f64; 3]]) ->
 
 /// Cross product.
 pub fn cross(a: [f64; 3], b: [f64; 3]) -> [f64; 3] {
-    [a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]]
+    [
+        a[1] * b[2] - a[2] * b[1],
+        a[2] * b[0] - a[0] * b[2],
+        a[0] * b[1] - a[1] * b[0],
+    ]
 }
 
 /// Difference a - b.

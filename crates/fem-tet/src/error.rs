@@ -61,7 +61,9 @@ pub enum FemError {
         detail: String,
     },
     /// The Cholesky factorisation met a non-positive pivot.
-    #[error("stiffness is not positive definite: non-positive pivot at node {node}, component {component} (mechanism or missing constraint)")]
+    #[error(
+        "stiffness is not positive definite: non-positive pivot at node {node}, component {component} (mechanism or missing constraint)"
+    )]
     NotPositiveDefinite {
         /// Node of the pivot.
         node: usize,
@@ -75,7 +77,9 @@ pub enum FemError {
     #[error("unstable time integration: {0}")]
     Unstable(String),
     /// An eigen iteration did not converge.
-    #[error("eigen iteration did not converge after {iterations} iterations (residual {residual:.3e}, tolerance {tolerance:.1e})")]
+    #[error(
+        "eigen iteration did not converge after {iterations} iterations (residual {residual:.3e}, tolerance {tolerance:.1e})"
+    )]
     NotConverged {
         /// Iterations done.
         iterations: usize,
@@ -116,7 +120,11 @@ pub(crate) fn positive(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value > 0.0 {
         Ok(value)
     } else {
-        Err(FemError::InvalidParameter { field, value, limit: "finite and > 0" })
+        Err(FemError::InvalidParameter {
+            field,
+            value,
+            limit: "finite and > 0",
+        })
     }
 }
 
@@ -125,7 +133,11 @@ pub(crate) fn non_negative(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() && value >= 0.0 {
         Ok(value)
     } else {
-        Err(FemError::InvalidParameter { field, value, limit: "finite and >= 0" })
+        Err(FemError::InvalidParameter {
+            field,
+            value,
+            limit: "finite and >= 0",
+        })
     }
 }
 
@@ -134,6 +146,10 @@ pub(crate) fn finite(field: &'static str, value: f64) -> Result<f64> {
     if value.is_finite() {
         Ok(value)
     } else {
-        Err(FemError::InvalidParameter { field, value, limit: "finite" })
+        Err(FemError::InvalidParameter {
+            field,
+            value,
+            limit: "finite",
+        })
     }
 }

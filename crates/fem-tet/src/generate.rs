@@ -13,10 +13,15 @@ const SIDES: [&str; 6] = ["x0", "x1", "y0", "y1", "z0", "z1"];
 /// split into 6 tetrahedra (Kuhn split, conforming between cells). Face groups `x0`, `x1`,
 /// `y0`, `y1`, `z0`, `z1` hold the six sides.
 pub fn box_mesh(lengths: [f64; 3], divisions: [usize; 3], order: ElementOrder) -> Result<TetMesh> {
-    for (field, l) in ["lengths[0]", "lengths[1]", "lengths[2]"].into_iter().zip(lengths) {
+    for (field, l) in ["lengths[0]", "lengths[1]", "lengths[2]"]
+        .into_iter()
+        .zip(lengths)
+    {
         crate::error::positive(field, l)?;
     }
-    mapped_box(divisions, order, |u| [u[0] * lengths[0], u[1] * lengths[1], u[2] * lengths[2]])
+    mapped_box(divisions, order, |u| {
+        [u[0] * lengths[0], u[1] * lengths[1], u[2] * lengths[2]]
+    })
 }
 
 /// An annular sector r ∈ [r_in, r_out], θ ∈ [0, angle] about the z axis, z ∈ [0,
@@ -34,17 +39,28 @@ pub fn annulus_sector(
     crate::error::positive("r_in", r_in)?;
     crate::error::positive("thickness", thickness)?;
     if r_out.is_nan() || r_out <= r_in {
-        return Err(FemError::InvalidParameter { field: "r_out", value: r_out, limit: "> r_in" });
+        return Err(FemError::InvalidParameter {
+            field: "r_out",
+            value: r_out,
+            limit: "> r_in",
+        });
     }
     if !(angle > 0.0 && angle <= std::f64::consts::PI) {
-        return Err(FemError::InvalidParameter { field: "angle", value: angle, limit: "in (0, pi]" });
+        return Err(FemError::InvalidParameter {
+            field: "angle",
+            value: angle,
+            limit: "in (0, pi]",
+        });
     }
     let mut mesh = mapped_box(divisions, order, |u| {
         let r = r_in + (r_out - r_in) * u[0];
         let t = angle * u[1];
         [r * t.cos(), r * t.sin(), thickness * u[2]]
     })?;
-    for (old, new) in SIDES.iter().zip(["inner", "outer", "theta0", "theta1", "bottom", "top"]) {
+    for (old, new) in SIDES
+        .iter()
+        .zip(["inner", "outer", "theta0", "theta1", "bottom", "top"])
+    {
         let faces = mesh.face_group(old)?.to_vec();
         mesh.add_face_group(new, &faces)?;
     }
@@ -71,13 +87,24 @@ pub fn mapped_box(
     for k in 0..=nz {
         for j in 0..=ny {
             for i in 0..=nx {
-                points.push([i as f64 / nx as f64, j as f64 / ny as f64, k as f64 / nz as f64]);
+                points.push([
+                    i as f64 / nx as f64,
+                    j as f64 / ny as f64,
+                    k as f64 / nz as f64,
+                ]);
             }
         }
     }
     let mut cells = Vec::with_capacity(24 * nx * ny * nz);
     // Kuhn split: the 6 monotone lattice paths from (0,0,0) to (1,1,1).
-    const PATHS: [[usize; 3]; 6] = [[0, 1, 2], [0, 2, 1], [1, 0, 2], [1, 2, 0], [2, 0, 1], [2, 1, 0]];
+    const PATHS: [[usize; 3]; 6] = [
+        [0, 1, 2],
+        [0, 2, 1],
+        [1, 0, 2],
+        [1, 2, 0],
+        [2, 0, 1],
+        [2, 1, 0],
+    ];
     for k in 0..nz {
         for j in 0..ny {
             for i in 0..nx {

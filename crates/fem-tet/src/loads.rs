@@ -5,7 +5,9 @@ use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use crate::assembly::{Tabulated, rules};
-use crate::element::{ElementOrder, cross, dot, physical_gradients, tri_shape, tri_shape_gradients};
+use crate::element::{
+    ElementOrder, cross, dot, physical_gradients, tri_shape, tri_shape_gradients,
+};
 use crate::error::{FemError, Result, finite};
 use crate::material::Material;
 use crate::mesh::TetMesh;
@@ -66,7 +68,12 @@ pub fn load_vector(mesh: &TetMesh, material: &Material, loads: &[Load]) -> Resul
         match load {
             Load::Pressure { group, pressure } => {
                 let p = finite("pressure", *pressure)?;
-                surface_load(mesh, mesh.face_group(group)?, |_, n| n.map(|v| -p * v), &mut f);
+                surface_load(
+                    mesh,
+                    mesh.face_group(group)?,
+                    |_, n| n.map(|v| -p * v),
+                    &mut f,
+                );
             }
             Load::FacePressures { group, pressures } => {
                 let faces = mesh.face_group(group)?;
@@ -87,7 +94,12 @@ pub fn load_vector(mesh: &TetMesh, material: &Material, loads: &[Load]) -> Resul
                 for &t in traction {
                     finite("traction", t)?;
                 }
-                surface_load(mesh, mesh.face_group(group)?, |_, n| traction.map(|t| t * dot(n, n).sqrt()), &mut f);
+                surface_load(
+                    mesh,
+                    mesh.face_group(group)?,
+                    |_, n| traction.map(|t| t * dot(n, n).sqrt()),
+                    &mut f,
+                );
             }
             Load::Gravity { acceleration } => {
                 for &a in acceleration {
@@ -96,7 +108,11 @@ pub fn load_vector(mesh: &TetMesh, material: &Material, loads: &[Load]) -> Resul
                 let rho = material.density();
                 body_load(mesh, |_| acceleration.map(|a| rho * a), &mut f);
             }
-            Load::Centrifugal { omega, axis_point, axis_direction } => {
+            Load::Centrifugal {
+                omega,
+                axis_point,
+                axis_direction,
+            } => {
                 let w2 = finite("omega", *omega)?.powi(2) * material.density();
                 let len = dot(*axis_direction, *axis_direction).sqrt();
                 if !(len.is_finite() && len > 0.0) {
@@ -137,7 +153,12 @@ pub fn load_vector(mesh: &TetMesh, material: &Material, loads: &[Load]) -> Resul
 
 /// Adds ∫ N_a t dA over outward faces; `traction(face, n)` gets the area-scaled outward
 /// normal n = ∂x/∂s × ∂x/∂t and returns the traction times the area scale.
-fn surface_load(mesh: &TetMesh, faces: &[usize], traction: impl Fn(usize, [f64; 3]) -> [f64; 3], f: &mut [f64]) {
+fn surface_load(
+    mesh: &TetMesh,
+    faces: &[usize],
+    traction: impl Fn(usize, [f64; 3]) -> [f64; 3],
+    f: &mut [f64],
+) {
     let npf = mesh.order().nodes_per_face();
     let rule = match mesh.order() {
         ElementOrder::Linear => quadrature::tri3(),

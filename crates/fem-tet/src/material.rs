@@ -28,7 +28,11 @@ impl Material {
             });
         }
         non_negative("density", density)?;
-        Ok(Self { young, poisson, density })
+        Ok(Self {
+            young,
+            poisson,
+            density,
+        })
     }
 
     /// Young's modulus [Pa].

@@ -44,8 +44,14 @@ impl TetMesh {
                 cells.len()
             )));
         }
-        if let Some((i, p)) = points.iter().enumerate().find(|(_, p)| p.iter().any(|c| !c.is_finite())) {
-            return Err(FemError::InvalidMesh(format!("point {i} has a non-finite coordinate {p:?}")));
+        if let Some((i, p)) = points
+            .iter()
+            .enumerate()
+            .find(|(_, p)| p.iter().any(|c| !c.is_finite()))
+        {
+            return Err(FemError::InvalidMesh(format!(
+                "point {i} has a non-finite coordinate {p:?}"
+            )));
         }
         if let Some((k, &n)) = cells.iter().enumerate().find(|&(_, &n)| n >= points.len()) {
             return Err(FemError::InvalidMesh(format!(
@@ -54,7 +60,13 @@ impl TetMesh {
                 points.len()
             )));
         }
-        let mesh = Self { points, order, cells, face_groups: BTreeMap::new(), node_sets: BTreeMap::new() };
+        let mesh = Self {
+            points,
+            order,
+            cells,
+            face_groups: BTreeMap::new(),
+            node_sets: BTreeMap::new(),
+        };
         mesh.check_quality()?;
         Ok(mesh)
     }
@@ -109,20 +121,26 @@ impl TetMesh {
 
     /// Flat node lists (3 or 6 per face, outward-oriented) of the face group `name`.
     pub fn face_group(&self, name: &str) -> Result<&[usize]> {
-        self.face_groups.get(name).map(Vec::as_slice).ok_or_else(|| FemError::UnknownName {
-            kind: "face group",
-            name: name.to_owned(),
-            known: join_names(self.face_groups.keys()),
-        })
+        self.face_groups
+            .get(name)
+            .map(Vec::as_slice)
+            .ok_or_else(|| FemError::UnknownName {
+                kind: "face group",
+                name: name.to_owned(),
+                known: join_names(self.face_groups.keys()),
+            })
     }
 
     /// Nodes of the node set `name`.
     pub fn node_set(&self, name: &str) -> Result<&[usize]> {
-        self.node_sets.get(name).map(Vec::as_slice).ok_or_else(|| FemError::UnknownName {
-            kind: "node set",
-            name: name.to_owned(),
-            known: join_names(self.node_sets.keys()),
-        })
+        self.node_sets
+            .get(name)
+            .map(Vec::as_slice)
+            .ok_or_else(|| FemError::UnknownName {
+                kind: "node set",
+                name: name.to_owned(),
+                known: join_names(self.node_sets.keys()),
+            })
     }
 
     /// Nodes of a face group or, failing that, of a node set called `name` (sorted, unique).
@@ -173,7 +191,9 @@ impl TetMesh {
     /// Adds (or replaces) the node set `name`.
     pub fn add_node_set(&mut self, name: &str, nodes: &[usize]) -> Result<()> {
         if let Some(&n) = nodes.iter().find(|&&n| n >= self.points.len()) {
-            return Err(FemError::InvalidMesh(format!("node set `{name}`: node {n} out of range")));
+            return Err(FemError::InvalidMesh(format!(
+                "node set `{name}`: node {n} out of range"
+            )));
         }
         let mut v = nodes.to_vec();
         v.sort_unstable();
@@ -189,12 +209,17 @@ impl TetMesh {
         for e in 0..self.num_cells() {
             let c = self.cell(e);
             for (lf, f) in TET_FACES.iter().enumerate() {
-                let entry = count.entry(sorted3([c[f[0]], c[f[1]], c[f[2]]])).or_insert((0, e, lf));
+                let entry = count
+                    .entry(sorted3([c[f[0]], c[f[1]], c[f[2]]]))
+                    .or_insert((0, e, lf));
                 entry.0 += 1;
             }
         }
-        let mut faces: Vec<(usize, usize)> =
-            count.values().filter(|v| v.0 == 1).map(|v| (v.1, v.2)).collect();
+        let mut faces: Vec<(usize, usize)> = count
+            .values()
+            .filter(|v| v.0 == 1)
+            .map(|v| (v.1, v.2))
+            .collect();
         faces.sort_unstable();
         faces
             .iter()
@@ -231,7 +256,11 @@ impl TetMesh {
 
     /// Centroid of the corners and unit right-hand normal of a face.
     pub fn face_centroid_normal(&self, face: &[usize]) -> ([f64; 3], [f64; 3]) {
-        let p = [self.points[face[0]], self.points[face[1]], self.points[face[2]]];
+        let p = [
+            self.points[face[0]],
+            self.points[face[1]],
+            self.points[face[2]],
+        ];
         let c = [0, 1, 2].map(|i| (p[0][i] + p[1][i] + p[2][i]) / 3.0);
         let n = cross(sub(p[1], p[0]), sub(p[2], p[0]));
         let len = dot(n, n).sqrt();
@@ -283,7 +312,11 @@ impl TetMesh {
             let volume = det3(&[sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0])]) / 6.0;
             let limit = ZERO_VOLUME_RATIO * h2 * h2.sqrt();
             if volume.abs() <= limit {
-                return Err(FemError::ZeroVolumeElement { element: e, volume, limit });
+                return Err(FemError::ZeroVolumeElement {
+                    element: e,
+                    volume,
+                    limit,
+                });
             }
             let mut min_det = volume * 6.0;
             if npc == 10 {
@@ -294,7 +327,10 @@ impl TetMesh {
                 }
             }
             if min_det <= 0.0 {
-                return Err(FemError::InvertedElement { element: e, det_j: min_det });
+                return Err(FemError::InvertedElement {
+                    element: e,
+                    det_j: min_det,
+                });
             }
         }
         Ok(())
@@ -334,7 +370,13 @@ impl TetMesh {
             }
             face_groups.insert(name.clone(), out);
         }
-        TetMesh { points, order: ElementOrder::Quadratic, cells, face_groups, node_sets: self.node_sets.clone() }
+        TetMesh {
+            points,
+            order: ElementOrder::Quadratic,
+            cells,
+            face_groups,
+            node_sets: self.node_sets.clone(),
+        }
     }
 
     /// Nodes referenced by at least one element.
@@ -354,7 +396,11 @@ fn sorted3(mut a: [usize; 3]) -> [usize; 3] {
 
 fn join_names<'a>(names: impl Iterator<Item = &'a String>) -> String {
     let v: Vec<&str> = names.map(String::as_str).collect();
-    if v.is_empty() { "none".to_owned() } else { v.join(", ") }
+    if v.is_empty() {
+        "none".to_owned()
+    } else {
+        v.join(", ")
+    }
 }
 
 impl TetMesh {

@@ -5,7 +5,9 @@
 use faer::{Mat, MatMut, Side};
 use serde::{Deserialize, Serialize};
 
-use crate::assembly::{Dirichlet, DofMap, Pattern, Tabulated, assemble, element_mass, element_stiffness, rules};
+use crate::assembly::{
+    Dirichlet, DofMap, Pattern, Tabulated, assemble, element_mass, element_stiffness, rules,
+};
 use crate::error::{FemError, Result, positive};
 use crate::material::Material;
 use crate::mesh::TetMesh;
@@ -28,7 +30,12 @@ pub struct ModalOptions {
 
 impl Default for ModalOptions {
     fn default() -> Self {
-        Self { modes: 6, shift: 0.0, tolerance: 1e-10, max_iterations: 100 }
+        Self {
+            modes: 6,
+            shift: 0.0,
+            tolerance: 1e-10,
+            max_iterations: 100,
+        }
     }
 }
 
@@ -55,7 +62,12 @@ pub(crate) struct MassStiffness {
 }
 
 impl MassStiffness {
-    pub fn new(mesh: &TetMesh, material: &Material, constraints: &[Dirichlet], check_rigid: bool) -> Result<Self> {
+    pub fn new(
+        mesh: &TetMesh,
+        material: &Material,
+        constraints: &[Dirichlet],
+        check_rigid: bool,
+    ) -> Result<Self> {
         positive("density", material.density())?;
         let dofs = DofMap::new(mesh, constraints)?;
         if check_rigid {
@@ -65,15 +77,32 @@ impl MassStiffness {
         let npc = mesh.order().nodes_per_cell();
         let (k_rule, m_rule) = rules(mesh.order());
         let (kt, mt) = (Tabulated::new(&k_rule, npc), Tabulated::new(&m_rule, npc));
-        let k = assemble(mesh, &dofs, &pattern, |x, ke| element_stiffness(x, &kt, material, ke)).values;
-        let m = assemble(mesh, &dofs, &pattern, |x, me| element_mass(x, &mt, material.density(), me)).values;
+        let k = assemble(mesh, &dofs, &pattern, |x, ke| {
+            element_stiffness(x, &kt, material, ke)
+        })
+        .values;
+        let m = assemble(mesh, &dofs, &pattern, |x, me| {
+            element_mass(x, &mt, material.density(), me)
+        })
+        .values;
         let symbolic = Symbolic::new(&pattern)?;
-        Ok(Self { dofs, pattern, k, m, symbolic })
+        Ok(Self {
+            dofs,
+            pattern,
+            k,
+            m,
+            symbolic,
+        })
     }
 
     /// Factor of a K + b M.
     pub fn factor_combination(&self, a: f64, b: f64) -> Result<Cholesky> {
-        let values: Vec<f64> = self.k.iter().zip(&self.m).map(|(k, m)| a * k + b * m).collect();
+        let values: Vec<f64> = self
+            .k
+            .iter()
+            .zip(&self.m)
+            .map(|(k, m)| a * k + b * m)
+            .collect();
         Cholesky::new(&self.symbolic, &self.pattern, &values, &self.dofs)
     }
 
@@ -90,9 +119,18 @@ impl MassStiffness {
 /// The lowest `options.modes` natural modes of the constrained structure. Errors: density
 /// not > 0, a shift at or above the lowest eigenvalue (the shifted matrix is then not
 /// positive definite), no convergence within the iteration limit.
-pub fn natural_frequencies(mesh: &TetMesh, material: &Material, constraints: &[Dirichlet], options: ModalOptions) -> Result<Modes> {
+pub fn natural_frequencies(
+    mesh: &TetMesh,
+    material: &Material,
+    constraints: &[Dirichlet],
+    options: ModalOptions,
+) -> Result<Modes> {
     if options.modes == 0 {
-        return Err(FemError::InvalidParameter { field: "modes", value: 0.0, limit: ">= 1" });
+        return Err(FemError::InvalidParameter {
+            field: "modes",
+            value: 0.0,
+            limit: ">= 1",
+        });
     }
     positive("tolerance", options.tolerance)?;
     crate::error::finite("shift", options.shift)?;
@@ -116,13 +154,19 @@ pub fn natural_frequencies(mesh: &TetMesh, material: &Material, constraints: &[D
         let (mu, q) = generalized_eigen(&kr, &mr)?;
         x = &xb * &q;
         let lambda: Vec<f64> = mu.iter().map(|m| m + options.shift).collect();
-        let change = (0..wanted).map(|i| ((lambda[i] - previous[i]) / lambda[i]).abs()).fold(0.0, f64::max);
+        let change = (0..wanted)
+            .map(|i| ((lambda[i] - previous[i]) / lambda[i]).abs())
+            .fold(0.0, f64::max);
         previous.copy_from_slice(&lambda[..wanted]);
         if change < options.tolerance {
             return Ok(finish(&ms, &x, &lambda[..wanted], iteration));
         }
         if iteration == options.max_iterations {
-            return Err(FemError::NotConverged { iterations: iteration, residual: change, tolerance: options.tolerance });
+            return Err(FemError::NotConverged {
+                iterations: iteration,
+                residual: change,
+                tolerance: options.tolerance,
+            });
         }
     }
     unreachable!("the loop returns on its last iteration")
@@ -136,7 +180,10 @@ fn finish(ms: &MassStiffness, x: &Mat<f64>, lambda: &[f64], iterations: usize) -
         })
         .collect();
     Modes {
-        frequencies_hz: lambda.iter().map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI)).collect(),
+        frequencies_hz: lambda
+            .iter()
+            .map(|l| l.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+            .collect(),
         eigenvalues: lambda.to_vec(),
         shapes,
         iterations,
@@ -183,9 +230,11 @@ fn mul_columns(pattern: &Pattern, values: &[f64], x: &Mat<f64>, y: &mut Mat<f64>
 /// ascending and M-orthonormal eigenvectors, via M = L Lᵀ and L⁻¹ K L⁻ᵀ.
 fn generalized_eigen(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)> {
     let p = k.nrows();
-    let llt = m
-        .llt(Side::Lower)
-        .map_err(|_| FemError::SolveFailed("subspace mass matrix lost positive definiteness (dependent vectors)".into()))?;
+    let llt = m.llt(Side::Lower).map_err(|_| {
+        FemError::SolveFailed(
+            "subspace mass matrix lost positive definiteness (dependent vectors)".into(),
+        )
+    })?;
     let l = llt.L().to_owned();
     // C = L⁻¹ K L⁻ᵀ, built by two triangular solves.
     let mut c = k.clone();
@@ -193,7 +242,9 @@ fn generalized_eigen(k: &Mat<f64>, m: &Mat<f64>) -> Result<(Vec<f64>, Mat<f64>)>
     let mut ct = c.transpose().to_owned();
     solve_lower(&l, ct.as_mut());
     let sym = Mat::from_fn(p, p, |i, j| 0.5 * (ct[(i, j)] + ct[(j, i)]));
-    let eig = sym.self_adjoint_eigen(Side::Lower).map_err(|e| FemError::SolveFailed(format!("{e:?}")))?;
+    let eig = sym
+        .self_adjoint_eigen(Side::Lower)
+        .map_err(|e| FemError::SolveFailed(format!("{e:?}")))?;
     let mu: Vec<f64> = (0..p).map(|i| eig.S()[i]).collect();
     // Q = L⁻ᵀ V.
     let mut q = eig.U().to_owned();

@@ -32,7 +32,8 @@ pub struct Probe {
 
 /// Evaluates `solution` at `point` by interpolation in the element that contains it.
 pub fn probe(mesh: &TetMesh, solution: &StaticSolution, point: [f64; 3]) -> Result<Probe> {
-    let (element, local) = locate(mesh, point).ok_or(FemError::ProbeOutside(point[0], point[1], point[2]))?;
+    let (element, local) =
+        locate(mesh, point).ok_or(FemError::ProbeOutside(point[0], point[1], point[2]))?;
     let npc = mesh.order().nodes_per_cell();
     let mut n = [0.0; 10];
     tet_shape(local, &mut n[..npc]);
@@ -46,7 +47,14 @@ pub fn probe(mesh: &TetMesh, solution: &StaticSolution, point: [f64; 3]) -> Resu
             stress[k] += n[a] * solution.nodal_stress[node][k];
         }
     }
-    Ok(Probe { point, element, local, displacement, stress, von_mises: von_mises(&stress) })
+    Ok(Probe {
+        point,
+        element,
+        local,
+        displacement,
+        stress,
+        von_mises: von_mises(&stress),
+    })
 }
 
 /// The element containing `p` and the reference coordinates of `p` in it; among several
@@ -60,8 +68,12 @@ pub fn locate(mesh: &TetMesh, p: [f64; 3]) -> Option<(usize, [f64; 3])> {
         if !in_box(&x[..npc], p) {
             continue;
         }
-        let Some(xi) = inverse_map(&x[..npc], p) else { continue };
-        let depth = [1.0 - xi[0] - xi[1] - xi[2], xi[0], xi[1], xi[2]].into_iter().fold(f64::INFINITY, f64::min);
+        let Some(xi) = inverse_map(&x[..npc], p) else {
+            continue;
+        };
+        let depth = [1.0 - xi[0] - xi[1] - xi[2], xi[0], xi[1], xi[2]]
+            .into_iter()
+            .fold(f64::INFINITY, f64::min);
         if depth >= -INSIDE_TOL && best.is_none_or(|b| depth > b.0) {
             best = Some((depth, e, xi));
         }
@@ -82,7 +94,11 @@ fn in_box(x: &[[f64; 3]], p: [f64; 3]) -> bool {
 /// iterations on the isoparametric map for TET10.
 fn inverse_map(x: &[[f64; 3]], p: [f64; 3]) -> Option<[f64; 3]> {
     let j = [sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0])];
-    let jt = [[j[0][0], j[1][0], j[2][0]], [j[0][1], j[1][1], j[2][1]], [j[0][2], j[1][2], j[2][2]]];
+    let jt = [
+        [j[0][0], j[1][0], j[2][0]],
+        [j[0][1], j[1][1], j[2][1]],
+        [j[0][2], j[1][2], j[2][2]],
+    ];
     let det = det3(&jt);
     if det == 0.0 {
         return None;

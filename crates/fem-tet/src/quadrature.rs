@@ -33,7 +33,11 @@ fn tet_from_orbits(orbits: &[(f64, [f64; 4])], degree: usize) -> Rule<3> {
             weights.push(w);
         }
     }
-    Rule { points, weights, degree }
+    Rule {
+        points,
+        weights,
+        degree,
+    }
 }
 
 fn permutations4() -> Vec<[usize; 4]> {
@@ -54,7 +58,11 @@ fn permutations4() -> Vec<[usize; 4]> {
 
 /// Centroid rule, degree 1.
 pub fn tet1() -> Rule<3> {
-    Rule { points: vec![[0.25; 3]], weights: vec![1.0 / 6.0], degree: 1 }
+    Rule {
+        points: vec![[0.25; 3]],
+        weights: vec![1.0 / 6.0],
+        degree: 1,
+    }
 }
 
 /// Four-point rule, degree 2: a = (5 - √5)/20, w = 1/24 (femorph TET10 docs; the rule
@@ -83,7 +91,11 @@ pub fn tet11() -> Rule<3> {
 pub fn tri3() -> Rule<2> {
     let w = 1.0 / 6.0;
     Rule {
-        points: vec![[1.0 / 6.0, 1.0 / 6.0], [2.0 / 3.0, 1.0 / 6.0], [1.0 / 6.0, 2.0 / 3.0]],
+        points: vec![
+            [1.0 / 6.0, 1.0 / 6.0],
+            [2.0 / 3.0, 1.0 / 6.0],
+            [1.0 / 6.0, 2.0 / 3.0],
+        ],
         weights: vec![w, w, w],
         degree: 2,
     }

@@ -52,19 +52,32 @@ fn par() -> Par {
 impl Cholesky {
     /// Factorises the matrix with lower-triangle `values` on `pattern`. A non-positive pivot
     /// is reported with the node and component of the offending dof.
-    pub fn new(symbolic: &Symbolic, pattern: &Pattern, values: &[f64], dofs: &DofMap) -> Result<Self> {
+    pub fn new(
+        symbolic: &Symbolic,
+        pattern: &Pattern,
+        values: &[f64],
+        dofs: &DofMap,
+    ) -> Result<Self> {
         let sym = &symbolic.0;
         let a = SparseColMatRef::new(
-            SymbolicSparseColMatRef::new_checked(pattern.n, pattern.n, &pattern.col_ptr, None, &pattern.row_idx),
+            SymbolicSparseColMatRef::new_checked(
+                pattern.n,
+                pattern.n,
+                &pattern.col_ptr,
+                None,
+                &pattern.row_idx,
+            ),
             values,
         );
         let mut l = Vec::new();
-        l.try_reserve_exact(sym.len_val())
-            .map_err(|_| FemError::Factorisation(format!("cannot allocate {} factor values", sym.len_val())))?;
+        l.try_reserve_exact(sym.len_val()).map_err(|_| {
+            FemError::Factorisation(format!("cannot allocate {} factor values", sym.len_val()))
+        })?;
         l.resize(sym.len_val(), 0.0);
         let req = sym.factorize_numeric_llt_scratch::<f64>(par(), Default::default());
-        let mut mem = MemBuffer::try_new(req)
-            .map_err(|_| FemError::Factorisation("cannot allocate factorisation workspace".into()))?;
+        let mut mem = MemBuffer::try_new(req).map_err(|_| {
+            FemError::Factorisation("cannot allocate factorisation workspace".into())
+        })?;
         let result = sym.factorize_numeric_llt::<f64>(
             &mut l,
             a,
@@ -75,11 +88,17 @@ impl Cholesky {
             Default::default(),
         );
         match result {
-            Ok(_) => Ok(Self { symbolic: symbolic.clone(), values: l }),
+            Ok(_) => Ok(Self {
+                symbolic: symbolic.clone(),
+                values: l,
+            }),
             Err(LltError::NonPositivePivot { index }) => {
                 let dof = sym.perm().map_or(index, |p| p.arrays().0[index] as usize);
                 let g = dofs.free_to_global[dof];
-                Err(FemError::NotPositiveDefinite { node: g / 3, component: g % 3 })
+                Err(FemError::NotPositiveDefinite {
+                    node: g / 3,
+                    component: g % 3,
+                })
             }
         }
     }
@@ -89,7 +108,12 @@ impl Cholesky {
         let sym = &self.symbolic.0;
         let req = sym.solve_in_place_scratch::<f64>(rhs.ncols(), par());
         let mut mem = MemBuffer::new(req);
-        LltRef::new(sym, &self.values).solve_in_place_with_conj(Conj::No, rhs, par(), MemStack::new(&mut mem));
+        LltRef::new(sym, &self.values).solve_in_place_with_conj(
+            Conj::No,
+            rhs,
+            par(),
+            MemStack::new(&mut mem),
+        );
     }
 
     /// Solves A x = b in place.

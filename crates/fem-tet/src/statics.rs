@@ -7,7 +7,9 @@ use faer::{Mat, Side};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
-use crate::assembly::{Assembled, Dirichlet, DofMap, NOT_FREE, Pattern, Tabulated, assemble, element_stiffness, rules};
+use crate::assembly::{
+    Assembled, Dirichlet, DofMap, NOT_FREE, Pattern, Tabulated, assemble, element_stiffness, rules,
+};
 use crate::element::{TET_NODE_COORDS, physical_gradients, tet_shape_gradients};
 use crate::error::{FemError, Result};
 use crate::loads::{Load, load_vector};
@@ -64,7 +66,9 @@ impl<'m> StaticAnalysis<'m> {
         let pattern = Pattern::new(mesh, &dofs)?;
         let t1 = Instant::now();
         let tab = Tabulated::new(&rules(mesh.order()).0, mesh.order().nodes_per_cell());
-        let stiffness = assemble(mesh, &dofs, &pattern, |x, ke| element_stiffness(x, &tab, &material, ke));
+        let stiffness = assemble(mesh, &dofs, &pattern, |x, ke| {
+            element_stiffness(x, &tab, &material, ke)
+        });
         let t2 = Instant::now();
         let symbolic = Symbolic::new(&pattern)?;
         let t3 = Instant::now();
@@ -81,17 +85,36 @@ impl<'m> StaticAnalysis<'m> {
             symbolic_s: (t3 - t2).as_secs_f64(),
             factor_s: (t4 - t3).as_secs_f64(),
         };
-        Ok(Self { mesh, material, dofs, pattern, stiffness, symbolic, factor, stats })
+        Ok(Self {
+            mesh,
+            material,
+            dofs,
+            pattern,
+            stiffness,
+            symbolic,
+            factor,
+            stats,
+        })
     }
 
     /// Re-assembles and re-factors K for another material on the same mesh and
     /// constraints, reusing the sparsity pattern and the symbolic analysis.
     pub fn update_material(&mut self, material: Material) -> Result<()> {
         let t0 = Instant::now();
-        let tab = Tabulated::new(&rules(self.mesh.order()).0, self.mesh.order().nodes_per_cell());
-        self.stiffness = assemble(self.mesh, &self.dofs, &self.pattern, |x, ke| element_stiffness(x, &tab, &material, ke));
+        let tab = Tabulated::new(
+            &rules(self.mesh.order()).0,
+            self.mesh.order().nodes_per_cell(),
+        );
+        self.stiffness = assemble(self.mesh, &self.dofs, &self.pattern, |x, ke| {
+            element_stiffness(x, &tab, &material, ke)
+        });
         let t1 = Instant::now();
-        self.factor = Cholesky::new(&self.symbolic, &self.pattern, &self.stiffness.values, &self.dofs)?;
+        self.factor = Cholesky::new(
+            &self.symbolic,
+            &self.pattern,
+            &self.stiffness.values,
+            &self.dofs,
+        )?;
         self.material = material;
         self.stats.assembly_s = (t1 - t0).as_secs_f64();
         self.stats.factor_s = t1.elapsed().as_secs_f64();
@@ -128,14 +151,20 @@ impl<'m> StaticAnalysis<'m> {
 
     fn check_residual(&self, u: &[f64], rhs: &[f64]) -> Result<()> {
         if u.iter().any(|v| !v.is_finite()) {
-            return Err(FemError::SolveFailed("displacement has non-finite values".into()));
+            return Err(FemError::SolveFailed(
+                "displacement has non-finite values".into(),
+            ));
         }
         let mut ku = vec![0.0; u.len()];
         self.pattern.sym_mul(&self.stiffness.values, u, &mut ku);
         let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
         let r: Vec<f64> = ku.iter().zip(rhs).map(|(a, b)| a - b).collect();
         let scale = norm(rhs);
-        let rel = if scale > 0.0 { norm(&r) / scale } else { norm(&r) };
+        let rel = if scale > 0.0 {
+            norm(&r) / scale
+        } else {
+            norm(&r)
+        };
         if rel > RESIDUAL_LIMIT {
             return Err(FemError::SolveFailed(format!(
                 "relative residual {rel:.3e} exceeds {RESIDUAL_LIMIT:.0e}: the stiffness is near-singular (mechanism)"
@@ -193,12 +222,20 @@ impl StaticSolution {
 
     /// Largest displacement magnitude [m] and its node.
     pub fn max_displacement(&self) -> (f64, usize) {
-        argmax(self.displacement.iter().map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()))
+        argmax(
+            self.displacement
+                .iter()
+                .map(|u| (u[0] * u[0] + u[1] * u[1] + u[2] * u[2]).sqrt()),
+        )
     }
 }
 
 fn argmax(values: impl Iterator<Item = f64>) -> (f64, usize) {
-    values.enumerate().fold((f64::NEG_INFINITY, 0), |best, (i, v)| if v > best.0 { (v, i) } else { best })
+    values
+        .enumerate()
+        .fold((f64::NEG_INFINITY, 0), |best, (i, v)| {
+            if v > best.0 { (v, i) } else { best }
+        })
 }
 
 /// Per-element post-processing output.
@@ -223,7 +260,13 @@ fn gradient(ue: &[[f64; 3]], g: &[[f64; 3]]) -> [[f64; 3]; 3] {
     h
 }
 
-fn element_result(mesh: &TetMesh, material: &Material, tab: &Tabulated, u: &[f64], e: usize) -> ElementResult {
+fn element_result(
+    mesh: &TetMesh,
+    material: &Material,
+    tab: &Tabulated,
+    u: &[f64],
+    e: usize,
+) -> ElementResult {
     let npc = tab.npc;
     let mut x = [[0.0; 3]; 10];
     let mut ue = [[0.0; 3]; 10];
@@ -246,7 +289,12 @@ fn element_result(mesh: &TetMesh, material: &Material, tab: &Tabulated, u: &[f64
         let s = material.stress_from_gradient(&h);
         let eps = strain_from_gradient(&h);
         let wd = w * det;
-        out.energy += 0.5 * wd * (s[0] * eps[0] + s[1] * eps[1] + s[2] * eps[2] + 2.0 * (s[3] * eps[3] + s[4] * eps[4] + s[5] * eps[5]));
+        out.energy += 0.5
+            * wd
+            * (s[0] * eps[0]
+                + s[1] * eps[1]
+                + s[2] * eps[2]
+                + 2.0 * (s[3] * eps[3] + s[4] * eps[4] + s[5] * eps[5]));
         for a in 0..npc {
             let ga = g[a];
             out.internal_force[3 * a] += wd * (s[0] * ga[0] + s[3] * ga[1] + s[5] * ga[2]);
@@ -270,12 +318,20 @@ fn element_result(mesh: &TetMesh, material: &Material, tab: &Tabulated, u: &[f64
 }
 
 /// Stress recovery, internal forces, reactions and energy from a full displacement vector.
-pub(crate) fn recover(mesh: &TetMesh, material: &Material, dofs: &DofMap, u: &[f64], f_ext: &[f64]) -> StaticSolution {
+pub(crate) fn recover(
+    mesh: &TetMesh,
+    material: &Material,
+    dofs: &DofMap,
+    u: &[f64],
+    f_ext: &[f64],
+) -> StaticSolution {
     let npc = mesh.order().nodes_per_cell();
     let n = mesh.num_nodes();
     let tab = Tabulated::new(&rules(mesh.order()).0, npc);
-    let results: Vec<ElementResult> =
-        (0..mesh.num_cells()).into_par_iter().map(|e| element_result(mesh, material, &tab, u, e)).collect();
+    let results: Vec<ElementResult> = (0..mesh.num_cells())
+        .into_par_iter()
+        .map(|e| element_result(mesh, material, &tab, u, e))
+        .collect();
     let mut stress_sum = vec![[0.0; 6]; n];
     let mut strain_sum = vec![[0.0; 6]; n];
     let mut count = vec![0u32; n];
@@ -312,7 +368,11 @@ pub(crate) fn recover(mesh: &TetMesh, material: &Material, dofs: &DofMap, u: &[f
     }
     let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let scale = norm(applied).max(norm(reaction));
-    let imbalance = norm([applied[0] + reaction[0], applied[1] + reaction[1], applied[2] + reaction[2]]);
+    let imbalance = norm([
+        applied[0] + reaction[0],
+        applied[1] + reaction[1],
+        applied[2] + reaction[2],
+    ]);
     StaticSolution {
         displacement: u.chunks(3).map(|c| [c[0], c[1], c[2]]).collect(),
         nodal_stress: stress_sum,
@@ -330,9 +390,16 @@ pub(crate) fn recover(mesh: &TetMesh, material: &Material, dofs: &DofMap, u: &[f
 /// rigid-body modes (rank of the 6×6 Gram matrix of the modes restricted to them).
 pub(crate) fn check_rigid_modes(mesh: &TetMesh, dofs: &DofMap) -> Result<()> {
     let parts = connected_parts(mesh);
-    let n_parts = parts.iter().filter(|&&p| p != usize::MAX).max().map_or(0, |m| m + 1);
+    let n_parts = parts
+        .iter()
+        .filter(|&&p| p != usize::MAX)
+        .max()
+        .map_or(0, |m| m + 1);
     let (lo, hi) = mesh.bounding_box();
-    let size = (0..3).map(|i| hi[i] - lo[i]).fold(0.0, f64::max).max(f64::MIN_POSITIVE);
+    let size = (0..3)
+        .map(|i| hi[i] - lo[i])
+        .fold(0.0, f64::max)
+        .max(f64::MIN_POSITIVE);
     let centre = [0, 1, 2].map(|i| 0.5 * (lo[i] + hi[i]));
     let mut gram = vec![[[0.0; 6]; 6]; n_parts];
     let mut any_node = vec![usize::MAX; n_parts];
@@ -360,10 +427,19 @@ pub(crate) fn check_rigid_modes(mesh: &TetMesh, dofs: &DofMap) -> Result<()> {
             }
         }
     }
-    const NAMES: [&str; 6] = ["translation x", "translation y", "translation z", "rotation x", "rotation y", "rotation z"];
+    const NAMES: [&str; 6] = [
+        "translation x",
+        "translation y",
+        "translation z",
+        "rotation x",
+        "rotation y",
+        "rotation z",
+    ];
     for (part, g) in gram.iter().enumerate() {
         let m = Mat::from_fn(6, 6, |i, j| g[i][j]);
-        let eig = m.self_adjoint_eigen(Side::Lower).map_err(|e| FemError::SolveFailed(format!("{e:?}")))?;
+        let eig = m
+            .self_adjoint_eigen(Side::Lower)
+            .map_err(|e| FemError::SolveFailed(format!("{e:?}")))?;
         let s = eig.S();
         let max = (0..6).map(|i| s[i]).fold(0.0, f64::max);
         let free: Vec<usize> = (0..6).filter(|&i| s[i] <= 1e-10 * max.max(1.0)).collect();
@@ -372,11 +448,17 @@ pub(crate) fn check_rigid_modes(mesh: &TetMesh, dofs: &DofMap) -> Result<()> {
             let detail: Vec<&str> = free
                 .iter()
                 .map(|&k| {
-                    let dominant = (0..6).max_by(|&a, &b| u[(a, k)].abs().total_cmp(&u[(b, k)].abs())).unwrap_or(0);
+                    let dominant = (0..6)
+                        .max_by(|&a, &b| u[(a, k)].abs().total_cmp(&u[(b, k)].abs()))
+                        .unwrap_or(0);
                     NAMES[dominant]
                 })
                 .collect();
-            return Err(FemError::Unconstrained { free_modes: free.len(), node: any_node[part], detail: detail.join(", ") });
+            return Err(FemError::Unconstrained {
+                free_modes: free.len(),
+                node: any_node[part],
+                detail: detail.join(", "),
+            });
         }
     }
     Ok(())

@@ -33,7 +33,14 @@ pub struct NewmarkOptions {
 impl NewmarkOptions {
     /// Average-acceleration (trapezoidal) rule without damping.
     pub fn trapezoidal(dt: f64, steps: usize) -> Self {
-        Self { dt, steps, beta: 0.25, gamma: 0.5, rayleigh_alpha: 0.0, rayleigh_beta: 0.0 }
+        Self {
+            dt,
+            steps,
+            beta: 0.25,
+            gamma: 0.5,
+            rayleigh_alpha: 0.0,
+            rayleigh_beta: 0.0,
+        }
     }
 
     /// Checks that the scheme is unconditionally stable: γ >= 1/2 and β >= (γ + 1/2)²/4.
@@ -44,7 +51,10 @@ impl NewmarkOptions {
         non_negative("rayleigh_alpha", self.rayleigh_alpha)?;
         non_negative("rayleigh_beta", self.rayleigh_beta)?;
         if !(self.gamma.is_finite() && self.gamma >= 0.5) {
-            return Err(FemError::Unstable(format!("Newmark gamma = {} must be >= 0.5", self.gamma)));
+            return Err(FemError::Unstable(format!(
+                "Newmark gamma = {} must be >= 0.5",
+                self.gamma
+            )));
         }
         let limit = 0.25 * (self.gamma + 0.5).powi(2);
         if !(self.beta.is_finite() && self.beta >= limit) {
@@ -54,7 +64,11 @@ impl NewmarkOptions {
             )));
         }
         if self.steps == 0 {
-            return Err(FemError::InvalidParameter { field: "steps", value: 0.0, limit: ">= 1" });
+            return Err(FemError::InvalidParameter {
+                field: "steps",
+                value: 0.0,
+                limit: ">= 1",
+            });
         }
         Ok(())
     }
@@ -98,7 +112,11 @@ pub fn newmark(
     options: NewmarkOptions,
 ) -> Result<TransientHistory> {
     options.validate()?;
-    if amplitude_table.is_empty() || amplitude_table.windows(2).any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater)) {
+    if amplitude_table.is_empty()
+        || amplitude_table
+            .windows(2)
+            .any(|w| w[1].0.partial_cmp(&w[0].0) != Some(std::cmp::Ordering::Greater))
+    {
         return Err(FemError::InvalidParameter {
             field: "amplitude_table",
             value: amplitude_table.len() as f64,
@@ -106,7 +124,11 @@ pub fn newmark(
         });
     }
     if let Some(&bad) = monitor.iter().find(|&&n| n >= mesh.num_nodes()) {
-        return Err(FemError::InvalidParameter { field: "monitor", value: bad as f64, limit: "< number of nodes" });
+        return Err(FemError::InvalidParameter {
+            field: "monitor",
+            value: bad as f64,
+            limit: "< number of nodes",
+        });
     }
     let ms = MassStiffness::new(mesh, material, constraints, true)?;
     if ms.dofs.prescribed.iter().any(|&v| v != 0.0) {
@@ -142,7 +164,8 @@ impl Integrator {
             dt * (1.0 - o.gamma),
             o.gamma * dt,
         ];
-        let effective = ms.factor_combination(1.0 + a1 * o.rayleigh_beta, a0 + a1 * o.rayleigh_alpha)?;
+        let effective =
+            ms.factor_combination(1.0 + a1 * o.rayleigh_beta, a0 + a1 * o.rayleigh_alpha)?;
         let mass = ms.factor_combination(0.0, 1.0)?;
         Ok(Self { c, effective, mass })
     }
@@ -161,13 +184,21 @@ impl Integrator {
         // Initial acceleration from M a = F(0) (the body starts at rest, undeformed).
         let mut acc: Vec<f64> = f.iter().map(|fi| amplitude(table, 0.0) * fi).collect();
         self.mass.solve_vec(&mut acc);
-        let mut history = TransientHistory { times: vec![0.0], monitored: vec![vec![[0.0; 3]]; monitor.len()], max_displacement: vec![0.0], final_displacement: Vec::new() };
+        let mut history = TransientHistory {
+            times: vec![0.0],
+            monitored: vec![vec![[0.0; 3]]; monitor.len()],
+            max_displacement: vec![0.0],
+            final_displacement: Vec::new(),
+        };
         let (mut tmp, mut mt, mut kt) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
         for step in 1..=o.steps {
             let t = step as f64 * o.dt;
             // R̂ = F(t) + M (a0 u + a2 v + a3 a) + C (a1 u + a4 v + a5 a), C = αM + βK.
             for i in 0..n {
-                tmp[i] = a0 * u[i] + a2 * v[i] + a3 * acc[i] + o.rayleigh_alpha * (a1 * u[i] + a4 * v[i] + a5 * acc[i]);
+                tmp[i] = a0 * u[i]
+                    + a2 * v[i]
+                    + a3 * acc[i]
+                    + o.rayleigh_alpha * (a1 * u[i] + a4 * v[i] + a5 * acc[i]);
             }
             ms.pattern.sym_mul(&ms.m, &tmp, &mut mt);
             for i in 0..n {
@@ -184,14 +215,20 @@ impl Integrator {
                 u[i] = rhs[i];
             }
             if u.iter().any(|x| !x.is_finite()) {
-                return Err(FemError::Unstable(format!("non-finite displacement at step {step} (t = {t:.3e} s)")));
+                return Err(FemError::Unstable(format!(
+                    "non-finite displacement at step {step} (t = {t:.3e} s)"
+                )));
             }
             let full = ms.expand(&u);
             history.times.push(t);
             for (k, &node) in monitor.iter().enumerate() {
                 history.monitored[k].push(full[node]);
             }
-            history.max_displacement.push(full.iter().map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()).fold(0.0, f64::max));
+            history.max_displacement.push(
+                full.iter()
+                    .map(|d| (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt())
+                    .fold(0.0, f64::max),
+            );
             if step == o.steps {
                 history.final_displacement = full;
             }

@@ -13,14 +13,24 @@ fn tet10_tip_deflection_matches_timoshenko() {
     let mesh = cantilever_mesh([20, 2, 2], ElementOrder::Quadratic);
     let s = cantilever(&mesh);
     let err = rel(tip_w(&mesh, &s), timoshenko_tip(0.1, 0.1));
-    assert!(err.abs() < 0.015 && err < 0.0, "tip error {:.3} %", 100.0 * err);
+    eprintln!("cantilever TET10 tip error vs Timoshenko {:+.3} %", 100.0 * err);
+    assert!(
+        err.abs() < 0.015 && err < 0.0,
+        "tip error {:.3} %",
+        100.0 * err
+    );
     // Equilibrium: reactions balance the 1 kN load.
     assert!(s.equilibrium_error < 1e-9, "{}", s.equilibrium_error);
     assert!((s.reaction_force[2] - P).abs() < 1e-6 * P);
     // Strain energy equals the external work ½ P w for a traction-loaded body (Clapeyron),
     // w the mean tip-face deflection; with the centre value the match is to 0.2 %.
     let w = tip_w(&mesh, &s);
-    assert!(rel(s.strain_energy, 0.5 * P * w).abs() < 2e-3, "{} vs {}", s.strain_energy, 0.5 * P * w);
+    assert!(
+        rel(s.strain_energy, 0.5 * P * w).abs() < 2e-3,
+        "{} vs {}",
+        s.strain_energy,
+        0.5 * P * w
+    );
 }
 
 /// Root bending stress at x = 0.1 (top fibre) against beam theory P(L−x)(H/2)/I =
@@ -32,7 +42,11 @@ fn tet10_bending_stress_at_probe() {
     let p = fem_tet::probe(&mesh, &s, [0.1, 0.05, 0.1]).unwrap();
     let beam = P * 0.9 * 0.05 / (0.1f64 * 0.1f64.powi(3) / 12.0);
     let err = rel(p.stress[0], beam);
-    assert!(err.abs() < 0.02, "sigma_xx {:.4e} vs {beam:.4e}", p.stress[0]);
+    assert!(
+        err.abs() < 0.02,
+        "sigma_xx {:.4e} vs {beam:.4e}",
+        p.stress[0]
+    );
 }
 
 /// Same mesh as CalculiX: the structured 20 × 2 × 2 TET10 beam exported with
@@ -46,7 +60,10 @@ fn tet10_matches_calculix_on_the_same_mesh() {
     let w = tip_w(&mesh, &s);
     assert!(rel(w, 3.3780e-4).abs() < 0.003, "w = {w:.6e}");
     let sigma = fem_tet::probe(&mesh, &s, [0.1, 0.05, 0.1]).unwrap().stress[0];
-    assert!(rel(sigma, 5.44729e6).abs() < 0.003, "sigma_xx = {sigma:.6e}");
+    assert!(
+        rel(sigma, 5.44729e6).abs() < 0.003,
+        "sigma_xx = {sigma:.6e}"
+    );
 }
 
 /// Converged 3-D tip deflection: CalculiX C3D10 at 197,568 DOF (peers/RESULTS.md, sq4).
@@ -64,8 +81,12 @@ fn cantilever_convergence_order_and_tet4_locking() {
         rel(tip_w(&mesh, &cantilever(&mesh)), W_3D).abs()
     };
     let (e4a, e4b) = (err(4, ElementOrder::Linear), err(8, ElementOrder::Linear));
-    let (e10a, e10b) = (err(2, ElementOrder::Quadratic), err(4, ElementOrder::Quadratic));
+    let (e10a, e10b) = (
+        err(2, ElementOrder::Quadratic),
+        err(4, ElementOrder::Quadratic),
+    );
     let (p4, p10) = ((e4a / e4b).log2(), (e10a / e10b).log2());
+    eprintln!("tip error TET4 {e4a:.3e} -> {e4b:.3e} (p = {p4:.2}); TET10 {e10a:.3e} -> {e10b:.3e} (p = {p10:.2})");
     assert!((1.3..2.6).contains(&p4), "TET4 observed order {p4}");
     assert!((1.5..3.5).contains(&p10), "TET10 observed order {p10}");
     // Equal DOF: TET4 n = 4 and TET10 n = 2 both have 41 × 5 × 5 nodes = 3,075 DOF.
@@ -81,6 +102,10 @@ fn energy_convergence_order_rotating_bar() {
         let e = |n: usize| crate::centrifugal::bar_energy_error(n, order);
         let (e1, e2) = (e(2), e(4));
         let p = (e1 / e2).log2();
-        assert!((p - expected).abs() < 0.35, "{order:?}: observed energy order {p}");
+        eprintln!("{order:?}: energy error {e1:.3e} -> {e2:.3e}, order {p:.2}");
+        assert!(
+            (p - expected).abs() < 0.35,
+            "{order:?}: observed energy order {p}"
+        );
     }
 }

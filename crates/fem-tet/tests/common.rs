@@ -1,6 +1,8 @@
 //! Shared cases: the cantilever of the peer runs (L = 1 m, 0.1 × 0.1 m, NAB).
 
-use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis, StaticSolution, TetMesh, generate};
+use fem_tet::{
+    Dirichlet, ElementOrder, Load, Material, StaticAnalysis, StaticSolution, TetMesh, generate,
+};
 
 pub const E_NAB: f64 = 117.6e9;
 pub const NU_NAB: f64 = 0.34;
@@ -22,12 +24,19 @@ pub fn cantilever_mesh(n: [usize; 3], order: ElementOrder) -> TetMesh {
 pub fn cantilever(mesh: &TetMesh) -> StaticSolution {
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
     let analysis = StaticAnalysis::new(mesh, nab, &[Dirichlet::fixed("x0")]).unwrap();
-    analysis.solve(&[Load::Traction { group: "x1".into(), traction: [0.0, 0.0, -P / 0.01] }]).unwrap()
+    analysis
+        .solve(&[Load::Traction {
+            group: "x1".into(),
+            traction: [0.0, 0.0, -P / 0.01],
+        }])
+        .unwrap()
 }
 
 /// Tip deflection −w at the centre of the tip face.
 pub fn tip_w(mesh: &TetMesh, s: &StaticSolution) -> f64 {
-    -fem_tet::probe(mesh, s, [1.0, 0.05, 0.05]).unwrap().displacement[2]
+    -fem_tet::probe(mesh, s, [1.0, 0.05, 0.05])
+        .unwrap()
+        .displacement[2]
 }
 
 pub fn rel(a: f64, b: f64) -> f64 {

@@ -22,12 +22,29 @@ fn euler_bernoulli_f1() -> f64 {
 fn cantilever_first_frequency_matches_euler_bernoulli() {
     let mesh = cantilever_mesh([20, 2, 2], ElementOrder::Quadratic);
     let mat = Material::new(E_NAB, NU_NAB, RHO).unwrap();
-    let modes = natural_frequencies(&mesh, &mat, &[Dirichlet::fixed("x0")], ModalOptions { modes: 2, ..Default::default() }).unwrap();
+    let modes = natural_frequencies(
+        &mesh,
+        &mat,
+        &[Dirichlet::fixed("x0")],
+        ModalOptions {
+            modes: 2,
+            ..Default::default()
+        },
+    )
+    .unwrap();
     let f1 = euler_bernoulli_f1();
+    eprintln!("f = {:?} Hz, Euler-Bernoulli {f1:.3} Hz", modes.frequencies_hz);
     for f in &modes.frequencies_hz {
-        assert!(((f - f1) / f1).abs() < 0.02, "f = {f:.3} Hz vs EB {f1:.3} Hz");
+        assert!(
+            ((f - f1) / f1).abs() < 0.02,
+            "f = {f:.3} Hz vs EB {f1:.3} Hz"
+        );
     }
-    assert!(modes.shapes[0].iter().all(|u| u.iter().all(|v| v.is_finite())));
+    assert!(
+        modes.shapes[0]
+            .iter()
+            .all(|u| u.iter().all(|v| v.is_finite()))
+    );
 }
 
 /// Undamped step load: the tip swings to about twice its static deflection (SDOF
@@ -37,26 +54,51 @@ fn cantilever_first_frequency_matches_euler_bernoulli() {
 fn newmark_step_response() {
     let mesh = cantilever_mesh([10, 2, 2], ElementOrder::Quadratic);
     let mat = Material::new(E_NAB, NU_NAB, RHO).unwrap();
-    let load = [Load::Traction { group: "x1".into(), traction: [0.0, 0.0, -P / 0.01] }];
+    let load = [Load::Traction {
+        group: "x1".into(),
+        traction: [0.0, 0.0, -P / 0.01],
+    }];
     let bc = [Dirichlet::fixed("x0")];
-    let tip = fem_tet::probe::locate(&mesh, [1.0, 0.05, 0.05]).map(|(e, _)| e).unwrap();
-    let tip_node = *mesh.cell(tip).iter().min_by(|&&a, &&b| {
-        let d = |n: usize| { let p = mesh.points()[n]; (p[0] - 1.0).powi(2) + (p[1] - 0.05).powi(2) + (p[2] - 0.05).powi(2) };
-        d(a).total_cmp(&d(b))
-    }).unwrap();
+    let tip = fem_tet::probe::locate(&mesh, [1.0, 0.05, 0.05])
+        .map(|(e, _)| e)
+        .unwrap();
+    let tip_node = *mesh
+        .cell(tip)
+        .iter()
+        .min_by(|&&a, &&b| {
+            let d = |n: usize| {
+                let p = mesh.points()[n];
+                (p[0] - 1.0).powi(2) + (p[1] - 0.05).powi(2) + (p[2] - 0.05).powi(2)
+            };
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap();
     let w_static = -cantilever(&mesh).displacement[tip_node][2];
     let period = 1.0 / euler_bernoulli_f1();
     let dt = period / 50.0;
     let opts = NewmarkOptions::trapezoidal(dt, 150);
     let h = newmark(&mesh, &mat, &bc, &load, &[(0.0, 1.0)], &[tip_node], opts).unwrap();
     let peak = h.monitored[0].iter().map(|u| -u[2]).fold(0.0, f64::max);
-    assert!((peak / w_static - 2.0).abs() < 0.05, "amplification {}", peak / w_static);
+    assert!(
+        (peak / w_static - 2.0).abs() < 0.05,
+        "amplification {}",
+        peak / w_static
+    );
     // 5 % damping at f1 by the mass term alone: α = 2 ζ ω1.
     let alpha = 2.0 * 0.05 * 2.0 * std::f64::consts::PI / period;
-    let damped = NewmarkOptions { rayleigh_alpha: alpha, steps: 1500, dt: period / 25.0, ..opts };
+    let damped = NewmarkOptions {
+        rayleigh_alpha: alpha,
+        steps: 1500,
+        dt: period / 25.0,
+        ..opts
+    };
     let h = newmark(&mesh, &mat, &bc, &load, &[(0.0, 1.0)], &[tip_node], damped).unwrap();
     let last = -h.monitored[0].last().unwrap()[2];
-    assert!(((last - w_static) / w_static).abs() < 0.01, "settled at {last} vs {w_static}");
+    eprintln!("Newmark amplification {:.4}, damped final/static {:.5}", peak / w_static, last / w_static);
+    assert!(
+        ((last - w_static) / w_static).abs() < 0.01,
+        "settled at {last} vs {w_static}"
+    );
 }
 
 /// Conditionally stable Newmark parameters are refused with the limit in the message.
@@ -64,7 +106,22 @@ fn newmark_step_response() {
 fn newmark_refuses_conditionally_stable_parameters() {
     let mesh = cantilever_mesh([2, 1, 1], ElementOrder::Linear);
     let mat = Material::new(E_NAB, NU_NAB, RHO).unwrap();
-    let opts = NewmarkOptions { beta: 0.0, ..NewmarkOptions::trapezoidal(1e-5, 10) };
-    let err = newmark(&mesh, &mat, &[Dirichlet::fixed("x0")], &[], &[(0.0, 1.0)], &[], opts).unwrap_err();
-    assert!(matches!(err, FemError::Unstable(ref m) if m.contains("beta")), "{err}");
+    let opts = NewmarkOptions {
+        beta: 0.0,
+        ..NewmarkOptions::trapezoidal(1e-5, 10)
+    };
+    let err = newmark(
+        &mesh,
+        &mat,
+        &[Dirichlet::fixed("x0")],
+        &[],
+        &[(0.0, 1.0)],
+        &[],
+        opts,
+    )
+    .unwrap_err();
+    assert!(
+        matches!(err, FemError::Unstable(ref m) if m.contains("beta")),
+        "{err}"
+    );
 }

@@ -1,9 +1,16 @@
 //! Failure modes: each is a clear error naming what is wrong, never NaN.
 
-use fem_tet::{Dirichlet, ElementOrder, FemError, Material, StaticAnalysis, TetMesh, Target, generate};
+use fem_tet::{
+    Dirichlet, ElementOrder, FemError, Material, StaticAnalysis, Target, TetMesh, generate,
+};
 
 fn unit_tet() -> Vec<[f64; 3]> {
-    vec![[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
+    vec![
+        [0.0, 0.0, 0.0],
+        [1.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0],
+        [0.0, 0.0, 1.0],
+    ]
 }
 
 #[test]
@@ -11,11 +18,20 @@ fn no_constraints_is_an_error() {
     let mesh = generate::box_mesh([1.0, 0.1, 0.1], [4, 1, 1], ElementOrder::Quadratic).unwrap();
     let mat = Material::new(1e9, 0.3, 1.0).unwrap();
     let err = StaticAnalysis::new(&mesh, mat, &[]).err().unwrap();
-    assert!(matches!(err, FemError::Unconstrained { free_modes: 6, .. }), "{err}");
+    assert!(
+        matches!(err, FemError::Unconstrained { free_modes: 6, .. }),
+        "{err}"
+    );
     // Fixing a single node leaves the three rotations free.
-    let one = [Dirichlet { target: Target::Nodes(vec![0]), components: [Some(0.0); 3] }];
+    let one = [Dirichlet {
+        target: Target::Nodes(vec![0]),
+        components: [Some(0.0); 3],
+    }];
     let err = StaticAnalysis::new(&mesh, mat, &one).err().unwrap();
-    assert!(matches!(err, FemError::Unconstrained { free_modes: 3, .. }), "{err}");
+    assert!(
+        matches!(err, FemError::Unconstrained { free_modes: 3, .. }),
+        "{err}"
+    );
     assert!(err.to_string().contains("rotation"), "{err}");
 }
 
@@ -26,8 +42,20 @@ fn unconstrained_second_part_is_an_error() {
     let mut mesh = TetMesh::new(pts, ElementOrder::Linear, vec![0, 1, 2, 3, 4, 5, 6, 7]).unwrap();
     mesh.add_node_set("first", &[0, 1, 2, 3]).unwrap();
     let mat = Material::new(1e9, 0.3, 1.0).unwrap();
-    let err = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("first")]).err().unwrap();
-    assert!(matches!(err, FemError::Unconstrained { free_modes: 6, node: 4, .. }), "{err}");
+    let err = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("first")])
+        .err()
+        .unwrap();
+    assert!(
+        matches!(
+            err,
+            FemError::Unconstrained {
+                free_modes: 6,
+                node: 4,
+                ..
+            }
+        ),
+        "{err}"
+    );
 }
 
 #[test]
@@ -38,7 +66,10 @@ fn inverted_element_is_named() {
     cells.extend_from_slice(&[1, 2, 3, 4]);
     cells.extend_from_slice(&[1, 3, 2, 4]); // inverted
     let err = TetMesh::new(pts, ElementOrder::Linear, cells).unwrap_err();
-    assert!(matches!(err, FemError::InvertedElement { element: 2, .. }), "{err}");
+    assert!(
+        matches!(err, FemError::InvertedElement { element: 2, .. }),
+        "{err}"
+    );
     assert!(err.to_string().contains("element 2"));
 }
 
@@ -60,7 +91,10 @@ fn zero_volume_element_is_named() {
     let mut pts = unit_tet();
     pts.push([0.5, 0.5, 0.0]); // coplanar with nodes 0, 1, 2
     let err = TetMesh::new(pts, ElementOrder::Linear, vec![0, 1, 2, 3, 0, 1, 2, 4]).unwrap_err();
-    assert!(matches!(err, FemError::ZeroVolumeElement { element: 1, .. }), "{err}");
+    assert!(
+        matches!(err, FemError::ZeroVolumeElement { element: 1, .. }),
+        "{err}"
+    );
 }
 
 #[test]
@@ -69,16 +103,37 @@ fn poisson_ratio_at_or_above_half_is_refused() {
         let err = Material::new(1e9, nu, 1.0).unwrap_err();
         assert!(err.to_string().contains("poisson"), "{err}");
     }
-    assert!(Material::new(0.0, 0.3, 1.0).unwrap_err().to_string().contains("young"));
-    assert!(Material::new(1e9, 0.3, -1.0).unwrap_err().to_string().contains("density"));
+    assert!(
+        Material::new(0.0, 0.3, 1.0)
+            .unwrap_err()
+            .to_string()
+            .contains("young")
+    );
+    assert!(
+        Material::new(1e9, 0.3, -1.0)
+            .unwrap_err()
+            .to_string()
+            .contains("density")
+    );
 }
 
 #[test]
 fn unknown_group_and_outside_probe() {
     let mesh = generate::box_mesh([1.0, 1.0, 1.0], [1, 1, 1], ElementOrder::Linear).unwrap();
     let mat = Material::new(1e9, 0.3, 1.0).unwrap();
-    let err = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("root")]).err().unwrap();
-    assert!(err.to_string().contains("root") && err.to_string().contains("x0"), "{err}");
-    let s = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("x0")]).unwrap().solve(&[]).unwrap();
-    assert!(matches!(fem_tet::probe(&mesh, &s, [2.0, 0.0, 0.0]), Err(FemError::ProbeOutside(..))));
+    let err = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("root")])
+        .err()
+        .unwrap();
+    assert!(
+        err.to_string().contains("root") && err.to_string().contains("x0"),
+        "{err}"
+    );
+    let s = StaticAnalysis::new(&mesh, mat, &[Dirichlet::fixed("x0")])
+        .unwrap()
+        .solve(&[])
+        .unwrap();
+    assert!(matches!(
+        fem_tet::probe(&mesh, &s, [2.0, 0.0, 0.0]),
+        Err(FemError::ProbeOutside(..))
+    ));
 }

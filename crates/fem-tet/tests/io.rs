@@ -7,7 +7,9 @@ use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis};
 use crate::common::*;
 
 fn data(name: &str) -> std::path::PathBuf {
-    std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data").join(name)
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name)
 }
 
 /// The imported mesh carries the physical surfaces as face groups, has positive TET10
@@ -23,15 +25,25 @@ fn gmsh_tet10_import_solves_the_cantilever() {
     for e in 0..mesh.num_cells() {
         let c = mesh.cell(e);
         for (k, [i, j]) in fem_tet::element::TET_EDGES.iter().enumerate() {
-            let (a, b, m) = (mesh.points()[c[*i]], mesh.points()[c[*j]], mesh.points()[c[4 + k]]);
-            let d: f64 = (0..3).map(|q| (0.5 * (a[q] + b[q]) - m[q]).powi(2)).sum::<f64>().sqrt();
+            let (a, b, m) = (
+                mesh.points()[c[*i]],
+                mesh.points()[c[*j]],
+                mesh.points()[c[4 + k]],
+            );
+            let d: f64 = (0..3)
+                .map(|q| (0.5 * (a[q] + b[q]) - m[q]).powi(2))
+                .sum::<f64>()
+                .sqrt();
             assert!(d < 1e-9, "element {e} edge {k} off by {d}");
         }
     }
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
     let s = StaticAnalysis::new(&mesh, nab, &[Dirichlet::fixed("root")])
         .unwrap()
-        .solve(&[Load::Traction { group: "tip".into(), traction: [0.0, 0.0, -P / 0.01] }])
+        .solve(&[Load::Traction {
+            group: "tip".into(),
+            traction: [0.0, 0.0, -P / 0.01],
+        }])
         .unwrap();
     let err = rel(tip_w(&mesh, &s), timoshenko_tip(0.1, 0.1));
     assert!(err.abs() < 0.015, "tip error {:.3} %", 100.0 * err);
@@ -47,18 +59,55 @@ fn vtu_and_inp_export() {
     let vtu = dir.join("beam.vtu");
     write_vtu(&vtu, &mesh, Some(&s)).unwrap();
     let text = std::fs::read_to_string(&vtu).unwrap();
-    for field in ["displacement", "von_mises", "principal_stress", "stress", "strain"] {
-        assert!(text.contains(&format!("Name=\"{field}\"")), "missing {field}");
+    for field in [
+        "displacement",
+        "von_mises",
+        "principal_stress",
+        "stress",
+        "strain",
+    ] {
+        assert!(
+            text.contains(&format!("Name=\"{field}\"")),
+            "missing {field}"
+        );
     }
     let inp = dir.join("beam.inp");
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
-    let loads = [Load::Traction { group: "x1".into(), traction: [0.0, 0.0, -P / 0.01] }, Load::Pressure { group: "z1".into(), pressure: 1e3 }];
-    write_inp(&inp, &InpModel { mesh: &mesh, material: &nab, constraints: &[Dirichlet::fixed("x0")], loads: &loads }).unwrap();
+    let loads = [
+        Load::Traction {
+            group: "x1".into(),
+            traction: [0.0, 0.0, -P / 0.01],
+        },
+        Load::Pressure {
+            group: "z1".into(),
+            pressure: 1e3,
+        },
+    ];
+    write_inp(
+        &inp,
+        &InpModel {
+            mesh: &mesh,
+            material: &nab,
+            constraints: &[Dirichlet::fixed("x0")],
+            loads: &loads,
+        },
+    )
+    .unwrap();
     let deck = std::fs::read_to_string(&inp).unwrap();
     assert!(deck.contains("TYPE=C3D10"));
-    assert_eq!(deck.lines().filter(|l| l.contains(", P")).count(), mesh.face_group("z1").unwrap().len() / 6);
+    assert_eq!(
+        deck.lines().filter(|l| l.contains(", P")).count(),
+        mesh.face_group("z1").unwrap().len() / 6
+    );
     // The CLOAD lines sum to the applied 1 kN.
-    let cload: f64 = deck.split("*CLOAD\n").nth(1).unwrap().lines().take_while(|l| !l.starts_with('*')).map(|l| l.split(", ").nth(2).unwrap().parse::<f64>().unwrap()).sum();
+    let cload: f64 = deck
+        .split("*CLOAD\n")
+        .nth(1)
+        .unwrap()
+        .lines()
+        .take_while(|l| !l.starts_with('*'))
+        .map(|l| l.split(", ").nth(2).unwrap().parse::<f64>().unwrap())
+        .sum();
     assert!((cload + P).abs() < 1e-9 * P, "{cload}");
     std::fs::remove_dir_all(&dir).ok();
 }

@@ -12,7 +12,11 @@ pub fn le10_mesh(n: [usize; 3], order: ElementOrder) -> TetMesh {
         let (c, s) = (t.cos(), t.sin());
         let inner = [2.0 * c, s];
         let outer = [3.25 * c, 2.75 * s];
-        [inner[0] + u[0] * (outer[0] - inner[0]), inner[1] + u[0] * (outer[1] - inner[1]), -0.3 + 0.6 * u[2]]
+        [
+            inner[0] + u[0] * (outer[0] - inner[0]),
+            inner[1] + u[0] * (outer[1] - inner[1]),
+            -0.3 + 0.6 * u[2],
+        ]
     })
     .unwrap()
 }
@@ -20,14 +24,30 @@ pub fn le10_mesh(n: [usize; 3], order: ElementOrder) -> TetMesh {
 pub fn le10_syy_d(mesh: &TetMesh) -> f64 {
     let steel = Material::new(210e9, 0.3, 7800.0).unwrap();
     let outer = mesh.group_nodes("x1").unwrap();
-    let mid: Vec<usize> = outer.iter().copied().filter(|&n| mesh.points()[n][2].abs() < 1e-9).collect();
+    let mid: Vec<usize> = outer
+        .iter()
+        .copied()
+        .filter(|&n| mesh.points()[n][2].abs() < 1e-9)
+        .collect();
     let bcs = [
         Dirichlet::component("y0", 1, 0.0),
         Dirichlet::component("y1", 0, 0.0),
-        Dirichlet { target: Target::Group("x1".into()), components: [Some(0.0), Some(0.0), None] },
-        Dirichlet { target: Target::Nodes(mid), components: [None, None, Some(0.0)] },
+        Dirichlet {
+            target: Target::Group("x1".into()),
+            components: [Some(0.0), Some(0.0), None],
+        },
+        Dirichlet {
+            target: Target::Nodes(mid),
+            components: [None, None, Some(0.0)],
+        },
     ];
-    let s = StaticAnalysis::new(mesh, steel, &bcs).unwrap().solve(&[Load::Pressure { group: "z1".into(), pressure: 1e6 }]).unwrap();
+    let s = StaticAnalysis::new(mesh, steel, &bcs)
+        .unwrap()
+        .solve(&[Load::Pressure {
+            group: "z1".into(),
+            pressure: 1e6,
+        }])
+        .unwrap();
     assert!(s.equilibrium_error < 1e-9);
     fem_tet::probe(mesh, &s, [2.0, 0.0, 0.3]).unwrap().stress[1]
 }
@@ -38,5 +58,10 @@ pub fn le10_syy_d(mesh: &TetMesh) -> f64 {
 fn le10_sigma_yy_at_d() {
     let syy = le10_syy_d(&le10_mesh([8, 16, 4], ElementOrder::Quadratic));
     let err = (syy - -5.38e6) / -5.38e6;
-    assert!(err.abs() < 0.03, "sigma_yy(D) = {syy:.4e} ({:+.2} %)", 100.0 * err);
+    eprintln!("LE10 sigma_yy(D) = {syy:.5e} Pa ({:+.2} %)", 100.0 * err);
+    assert!(
+        err.abs() < 0.03,
+        "sigma_yy(D) = {syy:.4e} ({:+.2} %)",
+        100.0 * err
+    );
 }

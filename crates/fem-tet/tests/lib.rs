@@ -1,9 +1,9 @@
 //! Verification of fem-tet against analytic solutions, NAFEMS LE10 and CalculiX.
 #![allow(clippy::needless_range_loop)]
 
-mod common;
 mod beam;
 mod centrifugal;
+mod common;
 mod dynamics;
 mod failure;
 mod io;

@@ -17,7 +17,12 @@ fn tet10(c: [[f64; 3]; 4]) -> Vec<[f64; 3]> {
 
 fn corners() -> impl Strategy<Value = [[f64; 3]; 4]> {
     proptest::array::uniform4(proptest::array::uniform3(-0.3f64..0.3)).prop_map(|d| {
-        let base = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]];
+        let base = [
+            [0.0, 0.0, 0.0],
+            [1.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0],
+            [0.0, 0.0, 1.0],
+        ];
         [0, 1, 2, 3].map(|a| [0, 1, 2].map(|q| base[a][q] + d[a][q]))
     })
 }
@@ -25,7 +30,8 @@ fn corners() -> impl Strategy<Value = [[f64; 3]; 4]> {
 fn volume(c: &[[f64; 3]; 4]) -> f64 {
     let v = |a: usize| [0, 1, 2].map(|q| c[a][q] - c[0][q]);
     let (a, b, d) = (v(1), v(2), v(3));
-    a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0]) + a[2] * (b[0] * d[1] - b[1] * d[0])
+    a[0] * (b[1] * d[2] - b[2] * d[1]) - a[1] * (b[0] * d[2] - b[2] * d[0])
+        + a[2] * (b[0] * d[1] - b[1] * d[0])
 }
 
 proptest! {
@@ -88,18 +94,45 @@ fn factorial(n: usize) -> f64 {
 #[test]
 fn quadrature_rules_are_exact_to_their_degree() {
     for rule in [quadrature::tet1(), quadrature::tet4(), quadrature::tet11()] {
-        for a in 0..=rule.degree { for b in 0..=rule.degree - a { for c in 0..=rule.degree - a - b {
-            let q: f64 = rule.points.iter().zip(&rule.weights).map(|(p, w)| w * p[0].powi(a as i32) * p[1].powi(b as i32) * p[2].powi(c as i32)).sum();
-            let exact = factorial(a) * factorial(b) * factorial(c) / factorial(a + b + c + 3);
-            assert!((q - exact).abs() < 1e-14, "tet degree {} monomial {a}{b}{c}: {q} vs {exact}", rule.degree);
-        }}}
+        for a in 0..=rule.degree {
+            for b in 0..=rule.degree - a {
+                for c in 0..=rule.degree - a - b {
+                    let q: f64 = rule
+                        .points
+                        .iter()
+                        .zip(&rule.weights)
+                        .map(|(p, w)| {
+                            w * p[0].powi(a as i32) * p[1].powi(b as i32) * p[2].powi(c as i32)
+                        })
+                        .sum();
+                    let exact =
+                        factorial(a) * factorial(b) * factorial(c) / factorial(a + b + c + 3);
+                    assert!(
+                        (q - exact).abs() < 1e-14,
+                        "tet degree {} monomial {a}{b}{c}: {q} vs {exact}",
+                        rule.degree
+                    );
+                }
+            }
+        }
     }
     for rule in [quadrature::tri3(), quadrature::tri6()] {
-        for a in 0..=rule.degree { for b in 0..=rule.degree - a {
-            let q: f64 = rule.points.iter().zip(&rule.weights).map(|(p, w)| w * p[0].powi(a as i32) * p[1].powi(b as i32)).sum();
-            let exact = factorial(a) * factorial(b) / factorial(a + b + 2);
-            assert!((q - exact).abs() < 1e-14, "tri degree {} monomial {a}{b}: {q} vs {exact}", rule.degree);
-        }}
+        for a in 0..=rule.degree {
+            for b in 0..=rule.degree - a {
+                let q: f64 = rule
+                    .points
+                    .iter()
+                    .zip(&rule.weights)
+                    .map(|(p, w)| w * p[0].powi(a as i32) * p[1].powi(b as i32))
+                    .sum();
+                let exact = factorial(a) * factorial(b) / factorial(a + b + 2);
+                assert!(
+                    (q - exact).abs() < 1e-14,
+                    "tri degree {} monomial {a}{b}: {q} vs {exact}",
+                    rule.degree
+                );
+            }
+        }
     }
 }
 

@@ -34,7 +34,10 @@ pub struct InpModel<'a> {
 pub fn write_inp(path: impl AsRef<std::path::Path>, model: &InpModel<'_>) -> Result<()> {
     let path = path.as_ref();
     let text = inp_text(model)?;
-    std::fs::write(path, text).map_err(|source| FemError::Io { path: path.display().to_string(), source })
+    std::fs::write(path, text).map_err(|source| FemError::Io {
+        path: path.display().to_string(),
+        source,
+    })
 }
 
 fn inp_text(m: &InpModel<'_>) -> Result<String> {
@@ -45,7 +48,10 @@ fn inp_text(m: &InpModel<'_>) -> Result<String> {
     };
     s.push_str("*HEADING\nfem-tet model\n*NODE, NSET=NALL\n");
     for (i, p) in mesh.points().iter().enumerate() {
-        w(&mut s, format_args!("{}, {:.12e}, {:.12e}, {:.12e}\n", i + 1, p[0], p[1], p[2]));
+        w(
+            &mut s,
+            format_args!("{}, {:.12e}, {:.12e}, {:.12e}\n", i + 1, p[0], p[1], p[2]),
+        );
     }
     let ty = match mesh.order() {
         ElementOrder::Linear => "C3D4",
@@ -67,7 +73,14 @@ fn inp_text(m: &InpModel<'_>) -> Result<String> {
         set_names.push(name);
     }
     let mat = m.material;
-    w(&mut s, format_args!("*MATERIAL, NAME=M1\n*ELASTIC\n{:.12e}, {:.12e}\n", mat.young(), mat.poisson()));
+    w(
+        &mut s,
+        format_args!(
+            "*MATERIAL, NAME=M1\n*ELASTIC\n{:.12e}, {:.12e}\n",
+            mat.young(),
+            mat.poisson()
+        ),
+    );
     if mat.density() > 0.0 {
         w(&mut s, format_args!("*DENSITY\n{:.12e}\n", mat.density()));
     }
@@ -96,19 +109,35 @@ fn write_loads(s: &mut String, m: &InpModel<'_>) -> Result<()> {
                 let n = mesh.face_group(group)?.len() / npf;
                 write_face_pressures(&mut dload, mesh, group, &vec![*pressure; n])?;
             }
-            Load::FacePressures { group, pressures } => write_face_pressures(&mut dload, mesh, group, pressures)?,
+            Load::FacePressures { group, pressures } => {
+                write_face_pressures(&mut dload, mesh, group, pressures)?
+            }
             Load::Gravity { acceleration } => {
                 let g = acceleration.iter().map(|a| a * a).sum::<f64>().sqrt();
                 if g > 0.0 {
                     let d = acceleration.map(|a| a / g);
-                    let _ = writeln!(dload, "EALL, GRAV, {g:.12e}, {:.12e}, {:.12e}, {:.12e}", d[0], d[1], d[2]);
+                    let _ = writeln!(
+                        dload,
+                        "EALL, GRAV, {g:.12e}, {:.12e}, {:.12e}, {:.12e}",
+                        d[0], d[1], d[2]
+                    );
                 }
             }
-            Load::Centrifugal { omega, axis_point: p, axis_direction: a } => {
+            Load::Centrifugal {
+                omega,
+                axis_point: p,
+                axis_direction: a,
+            } => {
                 let _ = writeln!(
                     dload,
                     "EALL, CENTRIF, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}, {:.12e}",
-                    omega * omega, p[0], p[1], p[2], a[0], a[1], a[2]
+                    omega * omega,
+                    p[0],
+                    p[1],
+                    p[2],
+                    a[0],
+                    a[1],
+                    a[2]
                 );
             }
             Load::Traction { .. } | Load::NodalForce { .. } => cload.push(load.clone()),
@@ -132,11 +161,20 @@ fn write_loads(s: &mut String, m: &InpModel<'_>) -> Result<()> {
     Ok(())
 }
 
-fn write_face_pressures(out: &mut String, mesh: &TetMesh, group: &str, pressures: &[f64]) -> Result<()> {
+fn write_face_pressures(
+    out: &mut String,
+    mesh: &TetMesh,
+    group: &str,
+    pressures: &[f64],
+) -> Result<()> {
     let npf = mesh.order().nodes_per_face();
     let faces = mesh.face_group(group)?;
     if pressures.len() != faces.len() / npf {
-        return Err(FemError::InvalidParameter { field: "pressures.len()", value: pressures.len() as f64, limit: "one per face" });
+        return Err(FemError::InvalidParameter {
+            field: "pressures.len()",
+            value: pressures.len() as f64,
+            limit: "one per face",
+        });
     }
     let lookup = mesh.face_lookup();
     for (f, p) in faces.chunks(npf).zip(pressures) {

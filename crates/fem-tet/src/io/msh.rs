@@ -16,33 +16,56 @@ use crate::mesh::TetMesh;
 /// Reads a Gmsh MSH 4.1 file.
 pub fn read_msh(path: impl AsRef<std::path::Path>) -> Result<TetMesh> {
     let path = path.as_ref();
-    let bytes = std::fs::read(path).map_err(|source| FemError::Io { path: path.display().to_string(), source })?;
+    let bytes = std::fs::read(path).map_err(|source| FemError::Io {
+        path: path.display().to_string(),
+        source,
+    })?;
     parse_msh(&bytes, &path.display().to_string())
 }
 
 /// Parses the bytes of a Gmsh MSH 4.1 file; `name` labels errors.
 pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
-    let format = |message: String| FemError::Format { path: name.to_owned(), message };
+    let format = |message: String| FemError::Format {
+        path: name.to_owned(),
+        message,
+    };
     if let Some(version) = header_version(bytes)
         && version != "4.1"
     {
-        return Err(format(format!("MSH version {version} is not supported: write MSH 4.1 (`gmsh -format msh41` or Mesh.MshFileVersion = 4.1)")));
+        return Err(format(format!(
+            "MSH version {version} is not supported: write MSH 4.1 (`gmsh -format msh41` or Mesh.MshFileVersion = 4.1)"
+        )));
     }
     let msh = mshio::parse_msh_bytes(bytes).map_err(|e| {
         // mshio's message ends with a hex dump of the rest of the file: keep the diagnosis only.
         let text = e.to_string();
-        let diagnosis = text.split("Hex dump").next().unwrap_or_default().trim().replace('\n', " ");
+        let diagnosis = text
+            .split("Hex dump")
+            .next()
+            .unwrap_or_default()
+            .trim()
+            .replace('\n', " ");
         format(format!("cannot parse as Gmsh MSH 4.1: {diagnosis}"))
     })?;
-    let nodes = msh.data.nodes.as_ref().ok_or_else(|| format("no $Nodes section".into()))?;
-    let elements = msh.data.elements.as_ref().ok_or_else(|| format("no $Elements section".into()))?;
+    let nodes = msh
+        .data
+        .nodes
+        .as_ref()
+        .ok_or_else(|| format("no $Nodes section".into()))?;
+    let elements = msh
+        .data
+        .elements
+        .as_ref()
+        .ok_or_else(|| format("no $Elements section".into()))?;
     let mut points = Vec::new();
     let mut index_of: HashMap<u64, usize> = HashMap::new();
     let mut next_tag = nodes.min_node_tag;
     for block in &nodes.node_blocks {
         let mut tags: Vec<(u64, usize)> = match &block.node_tags {
             Some(map) => map.iter().map(|(&t, &i)| (t, i)).collect(),
-            None => (0..block.nodes.len()).map(|i| (next_tag + i as u64, i)).collect(),
+            None => (0..block.nodes.len())
+                .map(|i| (next_tag + i as u64, i))
+                .collect(),
         };
         tags.sort_unstable_by_key(|&(_, i)| i);
         next_tag += block.nodes.len() as u64;
@@ -52,25 +75,43 @@ pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
             points.push([n.x, n.y, n.z]);
         }
     }
-    let node = |tag: u64| index_of.get(&tag).copied().ok_or_else(|| format(format!("element refers to unknown node tag {tag}")));
+    let node = |tag: u64| {
+        index_of
+            .get(&tag)
+            .copied()
+            .ok_or_else(|| format(format!("element refers to unknown node tag {tag}")))
+    };
     let physical = physical_tags(&msh);
     let names = physical_names(bytes);
-    let group_name = |dim: i32, tag: i32| names.get(&(dim, tag)).cloned().unwrap_or_else(|| tag.to_string());
+    let group_name = |dim: i32, tag: i32| {
+        names
+            .get(&(dim, tag))
+            .cloned()
+            .unwrap_or_else(|| tag.to_string())
+    };
     let mut order = None;
     let mut cells = Vec::new();
     let mut faces: BTreeMap<String, Vec<usize>> = BTreeMap::new();
     let mut node_sets: BTreeMap<String, Vec<usize>> = BTreeMap::new();
     for block in &elements.element_blocks {
-        let groups = physical.get(&(block.entity_dim, block.entity_tag)).cloned().unwrap_or_default();
+        let groups = physical
+            .get(&(block.entity_dim, block.entity_tag))
+            .cloned()
+            .unwrap_or_default();
         match block.element_type {
             ElementType::Tet4 | ElementType::Tet10 => {
-                let o = if block.element_type == ElementType::Tet4 { ElementOrder::Linear } else { ElementOrder::Quadratic };
+                let o = if block.element_type == ElementType::Tet4 {
+                    ElementOrder::Linear
+                } else {
+                    ElementOrder::Quadratic
+                };
                 if order.is_some_and(|prev| prev != o) {
                     return Err(format("mixed TET4 and TET10 elements".into()));
                 }
                 order = Some(o);
                 for el in &block.elements {
-                    let mut c: Vec<usize> = el.nodes.iter().map(|&t| node(t)).collect::<Result<_>>()?;
+                    let mut c: Vec<usize> =
+                        el.nodes.iter().map(|&t| node(t)).collect::<Result<_>>()?;
                     if c.len() == 10 {
                         c.swap(8, 9);
                     }
@@ -89,7 +130,9 @@ pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
             }
             _ if block.entity_dim <= 1 => {
                 for g in &groups {
-                    let list = node_sets.entry(group_name(block.entity_dim, *g)).or_default();
+                    let list = node_sets
+                        .entry(group_name(block.entity_dim, *g))
+                        .or_default();
                     for el in &block.elements {
                         for &t in &el.nodes {
                             list.push(node(t)?);
@@ -104,7 +147,9 @@ pub fn parse_msh(bytes: &[u8], name: &str) -> Result<TetMesh> {
     let mut mesh = TetMesh::new(points, order, cells)?;
     for (group, list) in &faces {
         if !list.len().is_multiple_of(order.nodes_per_face()) {
-            return Err(format(format!("physical surface `{group}` mixes triangle orders")));
+            return Err(format(format!(
+                "physical surface `{group}` mixes triangle orders"
+            )));
         }
         mesh.add_face_group(group, list)?;
     }
@@ -137,12 +182,18 @@ fn physical_tags(msh: &mshio::MshFile<u64, i32, f64>) -> HashMap<(i32, i32), Vec
 /// (dimension, physical tag) -> name, from the (always ASCII) `$PhysicalNames` section.
 fn physical_names(bytes: &[u8]) -> HashMap<(i32, i32), String> {
     let mut names = HashMap::new();
-    let Some(start) = find(bytes, b"$PhysicalNames") else { return names };
-    let Some(len) = find(&bytes[start..], b"$EndPhysicalNames") else { return names };
+    let Some(start) = find(bytes, b"$PhysicalNames") else {
+        return names;
+    };
+    let Some(len) = find(&bytes[start..], b"$EndPhysicalNames") else {
+        return names;
+    };
     let text = String::from_utf8_lossy(&bytes[start..start + len]);
     for line in text.lines().skip(2) {
         let mut it = line.splitn(3, char::is_whitespace);
-        let (Some(d), Some(t), Some(n)) = (it.next(), it.next(), it.next()) else { continue };
+        let (Some(d), Some(t), Some(n)) = (it.next(), it.next(), it.next()) else {
+            continue;
+        };
         if let (Ok(d), Ok(t)) = (d.parse(), t.parse()) {
             names.insert((d, t), n.trim().trim_matches('"').to_owned());
         }
@@ -154,7 +205,8 @@ fn physical_names(bytes: &[u8]) -> HashMap<(i32, i32), String> {
 fn header_version(bytes: &[u8]) -> Option<String> {
     let head = String::from_utf8_lossy(&bytes[..bytes.len().min(64)]).into_owned();
     let mut lines = head.lines().map(str::trim);
-    (lines.next()? == "$MeshFormat").then(|| lines.next()?.split_whitespace().next().map(str::to_owned))?
+    (lines.next()? == "$MeshFormat")
+        .then(|| lines.next()?.split_whitespace().next().map(str::to_owned))?
 }
 
 fn find(hay: &[u8], needle: &[u8]) -> Option<usize> {

@@ -1,6 +1,9 @@
 //! VTU (VTK XML unstructured grid) export of a mesh and, optionally, a static solution.
 
-use vtkio::model::{Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, UnstructuredGridPiece, Version, VertexNumbers, Vtk};
+use vtkio::model::{
+    Attribute, Attributes, ByteOrder, CellType, Cells, DataSet, UnstructuredGridPiece, Version,
+    VertexNumbers, Vtk,
+};
 
 use crate::element::ElementOrder;
 use crate::error::{FemError, Result};
@@ -12,7 +15,11 @@ use crate::statics::StaticSolution;
 /// and `strain` (6 components xx, yy, zz, xy, yz, zx), `von_mises`, `principal_stress`
 /// (σ1 ≥ σ2 ≥ σ3) and cell data `element_von_mises`. VTK's quadratic-tetra node order is
 /// this crate's.
-pub fn write_vtu(path: impl AsRef<std::path::Path>, mesh: &TetMesh, solution: Option<&StaticSolution>) -> Result<()> {
+pub fn write_vtu(
+    path: impl AsRef<std::path::Path>,
+    mesh: &TetMesh,
+    solution: Option<&StaticSolution>,
+) -> Result<()> {
     let path = path.as_ref();
     let npc = mesh.order().nodes_per_cell();
     let cell_type = match mesh.order() {
@@ -23,12 +30,21 @@ pub fn write_vtu(path: impl AsRef<std::path::Path>, mesh: &TetMesh, solution: Op
     if let Some(s) = solution {
         let flat = |rows: &[[f64; 3]]| rows.iter().flatten().copied().collect::<Vec<f64>>();
         let flat6 = |rows: &[[f64; 6]]| rows.iter().flatten().copied().collect::<Vec<f64>>();
-        data.point.push(Attribute::vectors("displacement").with_data(flat(&s.displacement)));
-        data.point.push(Attribute::generic("stress", 6).with_data(flat6(&s.nodal_stress)));
-        data.point.push(Attribute::generic("strain", 6).with_data(flat6(&s.nodal_strain)));
-        data.point.push(Attribute::scalars("von_mises", 1).with_data(s.von_mises()));
-        data.point.push(Attribute::generic("principal_stress", 3).with_data(flat(&s.principal_stresses())));
-        data.cell.push(Attribute::scalars("element_von_mises", 1).with_data(s.element_stress.iter().map(von_mises).collect::<Vec<f64>>()));
+        data.point
+            .push(Attribute::vectors("displacement").with_data(flat(&s.displacement)));
+        data.point
+            .push(Attribute::generic("stress", 6).with_data(flat6(&s.nodal_stress)));
+        data.point
+            .push(Attribute::generic("strain", 6).with_data(flat6(&s.nodal_strain)));
+        data.point
+            .push(Attribute::scalars("von_mises", 1).with_data(s.von_mises()));
+        data.point.push(
+            Attribute::generic("principal_stress", 3).with_data(flat(&s.principal_stresses())),
+        );
+        data.cell.push(
+            Attribute::scalars("element_von_mises", 1)
+                .with_data(s.element_stress.iter().map(von_mises).collect::<Vec<f64>>()),
+        );
     }
     let vtk = Vtk {
         version: Version::new_xml(1, 0),
@@ -36,7 +52,13 @@ pub fn write_vtu(path: impl AsRef<std::path::Path>, mesh: &TetMesh, solution: Op
         byte_order: ByteOrder::LittleEndian,
         file_path: None,
         data: DataSet::inline(UnstructuredGridPiece {
-            points: mesh.points().iter().flatten().copied().collect::<Vec<f64>>().into(),
+            points: mesh
+                .points()
+                .iter()
+                .flatten()
+                .copied()
+                .collect::<Vec<f64>>()
+                .into(),
             cells: Cells {
                 cell_verts: VertexNumbers::XML {
                     connectivity: mesh.cells().iter().map(|&n| n as u64).collect(),
@@ -47,5 +69,8 @@ pub fn write_vtu(path: impl AsRef<std::path::Path>, mesh: &TetMesh, solution: Op
             data,
         }),
     };
-    vtk.export(path).map_err(|e| FemError::Format { path: path.display().to_string(), message: format!("VTU export: {e}") })
+    vtk.export(path).map_err(|e| FemError::Format {
+        path: path.display().to_string(),
+        message: format!("VTU export: {e}"),
+    })
 }
