@@ -34,7 +34,7 @@ pub enum Target {
 pub struct Dirichlet {
     /// Where it applies.
     pub target: Target,
-    /// Prescribed value [m] per component x, y, z; `None` leaves the component free.
+    /// Prescribed value \[m\] per component x, y, z; `None` leaves the component free.
     pub components: [Option<f64>; 3],
 }
 

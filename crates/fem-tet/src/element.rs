@@ -138,7 +138,7 @@ pub fn tri_shape_gradients(x: [f64; 2], d: &mut [[f64; 2]]) {
     }
 }
 
-/// Jacobian J[i][j] = Σ_a x_a,i dN_a/dξ_j of an element with nodes `x` at a point with
+/// Jacobian J\[i\]\[j\] = Σ_a x_a,i dN_a/dξ_j of an element with nodes `x` at a point with
 /// reference gradients `d`.
 pub fn jacobian(x: &[[f64; 3]], d: &[[f64; 3]]) -> [[f64; 3]; 3] {
     let mut j = [[0.0; 3]; 3];

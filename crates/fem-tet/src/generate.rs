@@ -9,7 +9,7 @@ use crate::mesh::TetMesh;
 /// Face group names of the parameter box, in the order −u, +u, −v, +v, −w, +w.
 const SIDES: [&str; 6] = ["x0", "x1", "y0", "y1", "z0", "z1"];
 
-/// A box [0, lx] × [0, ly] × [0, lz] with `divisions` cells per direction, each cell
+/// A box \[0, lx\] × \[0, ly\] × \[0, lz\] with `divisions` cells per direction, each cell
 /// split into 6 tetrahedra (Kuhn split, conforming between cells). Face groups `x0`, `x1`,
 /// `y0`, `y1`, `z0`, `z1` hold the six sides.
 pub fn box_mesh(lengths: [f64; 3], divisions: [usize; 3], order: ElementOrder) -> Result<TetMesh> {
@@ -24,8 +24,8 @@ pub fn box_mesh(lengths: [f64; 3], divisions: [usize; 3], order: ElementOrder) -
     })
 }
 
-/// An annular sector r ∈ [r_in, r_out], θ ∈ [0, angle] about the z axis, z ∈ [0,
-/// thickness], with `divisions` = (radial, angular, through-thickness) cells. TET10 midside
+/// An annular sector r ∈ \[r_in, r_out\], θ ∈ \[0, angle\] about the z axis, z ∈ \[0,
+/// thickness\], with `divisions` = (radial, angular, through-thickness) cells. TET10 midside
 /// nodes lie on the true arcs (isoparametric curved edges). Face groups: `inner`, `outer`,
 /// `theta0` (the y = 0 side), `theta1`, `bottom`, `top`.
 pub fn annulus_sector(

@@ -10,7 +10,7 @@
 //!   face groups or node sets ([`Dirichlet`]);
 //! * results: displacement, element and recovered nodal stresses, von Mises and principal
 //!   stresses, reactions with an equilibrium check, strain energy, probes
-//!   ([`StaticSolution`], [`probe`]);
+//!   ([`StaticSolution`], [`probe()`]);
 //! * dynamics of M d̈ + C ḋ + K d = F (seed eq. 18): the consistent mass matrix, the lowest
 //!   natural frequencies by shift-invert subspace iteration ([`modal`]) and Newmark-β
 //!   transients with Rayleigh damping C = α M + β K ([`transient`]);

@@ -16,47 +16,47 @@ use crate::quadrature;
 /// An external load case component.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub enum Load {
-    /// Uniform pressure [Pa] on a face group; positive pushes into the solid (t = −p n).
+    /// Uniform pressure \[Pa\] on a face group; positive pushes into the solid (t = −p n).
     Pressure {
         /// Face group.
         group: String,
-        /// Pressure [Pa].
+        /// Pressure \[Pa\].
         pressure: f64,
     },
-    /// One pressure [Pa] per face of a face group (a sampled pressure field).
+    /// One pressure \[Pa\] per face of a face group (a sampled pressure field).
     FacePressures {
         /// Face group.
         group: String,
         /// Pressure per face, in the group's face order.
         pressures: Vec<f64>,
     },
-    /// Uniform traction vector [Pa] on a face group.
+    /// Uniform traction vector \[Pa\] on a face group.
     Traction {
         /// Face group.
         group: String,
-        /// Traction [Pa].
+        /// Traction \[Pa\].
         traction: [f64; 3],
     },
     /// Gravity: body force ρ g per volume.
     Gravity {
-        /// Acceleration of gravity [m/s²].
+        /// Acceleration of gravity \[m/s²\].
         acceleration: [f64; 3],
     },
     /// Steady rotation: centrifugal body force ρ ω² r⊥ per volume, r⊥ the position
     /// relative to the axis, perpendicular to it.
     Centrifugal {
-        /// Angular speed [rad/s].
+        /// Angular speed \[rad/s\].
         omega: f64,
-        /// A point on the axis [m].
+        /// A point on the axis \[m\].
         axis_point: [f64; 3],
         /// Axis direction (normalised internally).
         axis_direction: [f64; 3],
     },
-    /// A force [N] on one node.
+    /// A force \[N\] on one node.
     NodalForce {
         /// Node index.
         node: usize,
-        /// Force [N].
+        /// Force \[N\].
         force: [f64; 3],
     },
 }
@@ -188,7 +188,7 @@ fn surface_load(
     }
 }
 
-/// Adds ∫ N_a b(x) dV over all elements for a body force density b [N/m³].
+/// Adds ∫ N_a b(x) dV over all elements for a body force density b \[N/m³\].
 fn body_load(mesh: &TetMesh, b: impl Fn([f64; 3]) -> [f64; 3] + Sync, f: &mut [f64]) {
     let npc = mesh.order().nodes_per_cell();
     let tab = Tabulated::new(&rules(mesh.order()).1, npc);

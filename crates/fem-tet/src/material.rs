@@ -13,8 +13,8 @@ pub struct Material {
 }
 
 impl Material {
-    /// A material with Young's modulus `young` [Pa], Poisson ratio `poisson` [-] and
-    /// `density` [kg/m^3].
+    /// A material with Young's modulus `young` \[Pa\], Poisson ratio `poisson` \[-\] and
+    /// `density` \[kg/m^3\].
     ///
     /// Errors name the field: `young` must be > 0, `poisson` in [0, 0.5) (0.5 is the
     /// incompressible limit, where the displacement formulation breaks down), `density` >= 0.
@@ -35,33 +35,33 @@ impl Material {
         })
     }
 
-    /// Young's modulus [Pa].
+    /// Young's modulus \[Pa\].
     pub fn young(&self) -> f64 {
         self.young
     }
 
-    /// Poisson ratio [-].
+    /// Poisson ratio \[-\].
     pub fn poisson(&self) -> f64 {
         self.poisson
     }
 
-    /// Density [kg/m^3].
+    /// Density \[kg/m^3\].
     pub fn density(&self) -> f64 {
         self.density
     }
 
-    /// Lamé's first parameter λ = Eν / ((1+ν)(1-2ν)) [Pa].
+    /// Lamé's first parameter λ = Eν / ((1+ν)(1-2ν)) \[Pa\].
     pub fn lambda(&self) -> f64 {
         self.young * self.poisson / ((1.0 + self.poisson) * (1.0 - 2.0 * self.poisson))
     }
 
-    /// Shear modulus μ = G = E / (2(1+ν)) [Pa].
+    /// Shear modulus μ = G = E / (2(1+ν)) \[Pa\].
     pub fn shear_modulus(&self) -> f64 {
         self.young / (2.0 * (1.0 + self.poisson))
     }
 
     /// Stress (Voigt order xx, yy, zz, xy, yz, zx) from a displacement gradient
-    /// `grad[i][j] = du_i/dx_j`: σ = λ tr(ε) I + 2 μ ε.
+    /// `grad\[i\]\[j\] = du_i/dx_j`: σ = λ tr(ε) I + 2 μ ε.
     pub fn stress_from_gradient(&self, grad: &[[f64; 3]; 3]) -> [f64; 6] {
         let (lambda, mu) = (self.lambda(), self.shear_modulus());
         let tr = grad[0][0] + grad[1][1] + grad[2][2];

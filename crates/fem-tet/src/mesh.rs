@@ -71,7 +71,7 @@ impl TetMesh {
         Ok(mesh)
     }
 
-    /// Node coordinates [m].
+    /// Node coordinates \[m\].
     pub fn points(&self) -> &[[f64; 3]] {
         &self.points
     }

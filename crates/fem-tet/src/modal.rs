@@ -19,7 +19,7 @@ use crate::statics::check_rigid_modes;
 pub struct ModalOptions {
     /// Number of modes wanted.
     pub modes: usize,
-    /// Shift σ [rad²/s²]: the factor is of K − σ M, so σ must lie below the lowest
+    /// Shift σ \[rad²/s²\]: the factor is of K − σ M, so σ must lie below the lowest
     /// eigenvalue (σ < 0 allows unconstrained, free-free structures).
     pub shift: f64,
     /// Convergence tolerance on the relative change of the wanted eigenvalues.
@@ -42,9 +42,9 @@ impl Default for ModalOptions {
 /// Natural modes, lowest first.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Modes {
-    /// Natural frequencies [Hz].
+    /// Natural frequencies \[Hz\].
     pub frequencies_hz: Vec<f64>,
-    /// Eigenvalues ω² [rad²/s²].
+    /// Eigenvalues ω² \[rad²/s²\].
     pub eigenvalues: Vec<f64>,
     /// Mass-normalised mode shapes, per node.
     pub shapes: Vec<Vec<[f64; 3]>>,

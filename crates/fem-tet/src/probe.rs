@@ -15,18 +15,18 @@ const INSIDE_TOL: f64 = 1e-8;
 /// Result of a probe.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Probe {
-    /// The probed point [m].
+    /// The probed point \[m\].
     pub point: [f64; 3],
     /// Element that contains it.
     pub element: usize,
     /// Reference coordinates (ξ, η, ζ) in that element.
     pub local: [f64; 3],
-    /// Interpolated displacement [m].
+    /// Interpolated displacement \[m\].
     pub displacement: [f64; 3],
-    /// Recovered nodal stress interpolated with the element's shape functions [Pa],
+    /// Recovered nodal stress interpolated with the element's shape functions \[Pa\],
     /// order xx, yy, zz, xy, yz, zx.
     pub stress: [f64; 6],
-    /// Von Mises stress of `stress` [Pa].
+    /// Von Mises stress of `stress` \[Pa\].
     pub von_mises: f64,
 }
 

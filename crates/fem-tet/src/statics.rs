@@ -33,13 +33,13 @@ pub struct SetupStats {
     pub factor_nnz: usize,
     /// Bytes of the factor values.
     pub factor_bytes: usize,
-    /// Pattern construction [s].
+    /// Pattern construction \[s\].
     pub pattern_s: f64,
-    /// Numeric assembly of K [s].
+    /// Numeric assembly of K \[s\].
     pub assembly_s: f64,
-    /// Symbolic analysis (ordering) [s].
+    /// Symbolic analysis (ordering) \[s\].
     pub symbolic_s: f64,
-    /// Numeric factorisation [s].
+    /// Numeric factorisation \[s\].
     pub factor_s: f64,
 }
 
@@ -179,48 +179,48 @@ impl<'m> StaticAnalysis<'m> {
 /// is the element's linear stress field at the node, as CalculiX extrapolates it).
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct StaticSolution {
-    /// Displacement per node [m].
+    /// Displacement per node \[m\].
     pub displacement: Vec<[f64; 3]>,
-    /// Recovered (averaged) stress per node [Pa], Voigt order xx, yy, zz, xy, yz, zx.
+    /// Recovered (averaged) stress per node \[Pa\], Voigt order xx, yy, zz, xy, yz, zx.
     pub nodal_stress: Vec<[f64; 6]>,
     /// Recovered strain per node (tensor components, same order).
     pub nodal_strain: Vec<[f64; 6]>,
-    /// Stress at each element centroid [Pa].
+    /// Stress at each element centroid \[Pa\].
     pub element_stress: Vec<[f64; 6]>,
-    /// Reaction force per node [N] (zero where no Dirichlet condition acts).
+    /// Reaction force per node \[N\] (zero where no Dirichlet condition acts).
     pub reactions: Vec<[f64; 3]>,
-    /// Sum of the applied forces [N].
+    /// Sum of the applied forces \[N\].
     pub applied_force: [f64; 3],
-    /// Sum of the reactions [N].
+    /// Sum of the reactions \[N\].
     pub reaction_force: [f64; 3],
     /// |applied + reactions| / max(|applied|, |reactions|): 0 in exact equilibrium.
     pub equilibrium_error: f64,
-    /// Strain energy ½ ∫ σ:ε dV [J].
+    /// Strain energy ½ ∫ σ:ε dV \[J\].
     pub strain_energy: f64,
 }
 
 impl StaticSolution {
-    /// Von Mises stress per node [Pa].
+    /// Von Mises stress per node \[Pa\].
     pub fn von_mises(&self) -> Vec<f64> {
         self.nodal_stress.iter().map(von_mises).collect()
     }
 
-    /// Principal stresses per node, descending [Pa].
+    /// Principal stresses per node, descending \[Pa\].
     pub fn principal_stresses(&self) -> Vec<[f64; 3]> {
         self.nodal_stress.iter().map(principal_stresses).collect()
     }
 
-    /// Largest nodal von Mises stress [Pa] and its node.
+    /// Largest nodal von Mises stress \[Pa\] and its node.
     pub fn max_von_mises(&self) -> (f64, usize) {
         argmax(self.nodal_stress.iter().map(von_mises))
     }
 
-    /// Largest nodal maximum principal stress [Pa] and its node.
+    /// Largest nodal maximum principal stress \[Pa\] and its node.
     pub fn max_principal(&self) -> (f64, usize) {
         argmax(self.nodal_stress.iter().map(|s| principal_stresses(s)[0]))
     }
 
-    /// Largest displacement magnitude [m] and its node.
+    /// Largest displacement magnitude \[m\] and its node.
     pub fn max_displacement(&self) -> (f64, usize) {
         argmax(
             self.displacement

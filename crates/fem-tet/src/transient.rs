@@ -16,7 +16,7 @@ use crate::modal::MassStiffness;
 /// Newmark and damping parameters.
 #[derive(Clone, Copy, Debug, Serialize, Deserialize)]
 pub struct NewmarkOptions {
-    /// Time step [s].
+    /// Time step \[s\].
     pub dt: f64,
     /// Number of steps.
     pub steps: usize,
@@ -24,9 +24,9 @@ pub struct NewmarkOptions {
     pub beta: f64,
     /// Newmark γ (1/2: no numerical damping).
     pub gamma: f64,
-    /// Rayleigh mass coefficient α [1/s].
+    /// Rayleigh mass coefficient α \[1/s\].
     pub rayleigh_alpha: f64,
-    /// Rayleigh stiffness coefficient β [s].
+    /// Rayleigh stiffness coefficient β \[s\].
     pub rayleigh_beta: f64,
 }
 
@@ -77,11 +77,11 @@ impl NewmarkOptions {
 /// Time history of a transient run.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct TransientHistory {
-    /// Times t_0 = 0 … t_steps [s].
+    /// Times t_0 = 0 … t_steps \[s\].
     pub times: Vec<f64>,
-    /// Displacement of each monitored node at each time: `monitored[k][step]`.
+    /// Displacement of each monitored node at each time: `monitored\[k\]\[step\]`.
     pub monitored: Vec<Vec<[f64; 3]>>,
-    /// Largest nodal displacement magnitude at each time [m].
+    /// Largest nodal displacement magnitude at each time \[m\].
     pub max_displacement: Vec<f64>,
     /// Displacement field at the last step.
     pub final_displacement: Vec<[f64; 3]>,

@@ -13,7 +13,10 @@ fn tet10_tip_deflection_matches_timoshenko() {
     let mesh = cantilever_mesh([20, 2, 2], ElementOrder::Quadratic);
     let s = cantilever(&mesh);
     let err = rel(tip_w(&mesh, &s), timoshenko_tip(0.1, 0.1));
-    eprintln!("cantilever TET10 tip error vs Timoshenko {:+.3} %", 100.0 * err);
+    eprintln!(
+        "cantilever TET10 tip error vs Timoshenko {:+.3} %",
+        100.0 * err
+    );
     assert!(
         err.abs() < 0.015 && err < 0.0,
         "tip error {:.3} %",
@@ -86,7 +89,9 @@ fn cantilever_convergence_order_and_tet4_locking() {
         err(4, ElementOrder::Quadratic),
     );
     let (p4, p10) = ((e4a / e4b).log2(), (e10a / e10b).log2());
-    eprintln!("tip error TET4 {e4a:.3e} -> {e4b:.3e} (p = {p4:.2}); TET10 {e10a:.3e} -> {e10b:.3e} (p = {p10:.2})");
+    eprintln!(
+        "tip error TET4 {e4a:.3e} -> {e4b:.3e} (p = {p4:.2}); TET10 {e10a:.3e} -> {e10b:.3e} (p = {p10:.2})"
+    );
     assert!((1.3..2.6).contains(&p4), "TET4 observed order {p4}");
     assert!((1.5..3.5).contains(&p10), "TET10 observed order {p10}");
     // Equal DOF: TET4 n = 4 and TET10 n = 2 both have 41 × 5 × 5 nodes = 3,075 DOF.

@@ -53,7 +53,9 @@ fn rotating_disc_matches_plane_stress_theory() {
     let e1 = (inner.stress[1] - sigma_t(a)) / sigma_t(a);
     let e2 = (mid.stress[0] - sigma_r(0.05)) / sigma_r(0.05);
     let e3 = (mid.stress[1] - sigma_t(0.05)) / sigma_t(0.05);
-    eprintln!("disc: sigma_theta(a) {e1:+.2e}, sigma_r(0.05) {e2:+.2e}, sigma_theta(0.05) {e3:+.2e}");
+    eprintln!(
+        "disc: sigma_theta(a) {e1:+.2e}, sigma_r(0.05) {e2:+.2e}, sigma_theta(0.05) {e3:+.2e}"
+    );
     assert!(e1.abs() < 0.02, "sigma_theta(a) error {e1}");
     assert!(e2.abs() < 0.02, "sigma_r(0.05) error {e2}");
     assert!(e3.abs() < 0.02, "sigma_theta(0.05) error {e3}");

@@ -33,7 +33,10 @@ fn cantilever_first_frequency_matches_euler_bernoulli() {
     )
     .unwrap();
     let f1 = euler_bernoulli_f1();
-    eprintln!("f = {:?} Hz, Euler-Bernoulli {f1:.3} Hz", modes.frequencies_hz);
+    eprintln!(
+        "f = {:?} Hz, Euler-Bernoulli {f1:.3} Hz",
+        modes.frequencies_hz
+    );
     for f in &modes.frequencies_hz {
         assert!(
             ((f - f1) / f1).abs() < 0.02,
@@ -94,7 +97,11 @@ fn newmark_step_response() {
     };
     let h = newmark(&mesh, &mat, &bc, &load, &[(0.0, 1.0)], &[tip_node], damped).unwrap();
     let last = -h.monitored[0].last().unwrap()[2];
-    eprintln!("Newmark amplification {:.4}, damped final/static {:.5}", peak / w_static, last / w_static);
+    eprintln!(
+        "Newmark amplification {:.4}, damped final/static {:.5}",
+        peak / w_static,
+        last / w_static
+    );
     assert!(
         ((last - w_static) / w_static).abs() < 0.01,
         "settled at {last} vs {w_static}"
