@@ -13,8 +13,13 @@ use std::f64::consts::PI;
 /// A 3D Taylor-Green vortex in a periodic box.
 fn tg3d(n: usize) -> FlowSolver {
     let grid = Grid::new([n; 3], [0.0; 3], [2.0 * PI; 3]).unwrap();
-    let cfg = FlowConfig { density: 1.0, viscosity: 1e-3, ..FlowConfig::default() };
-    let mut flow = FlowSolver::new(grid, Boundaries::all(BoundaryCondition::Periodic), cfg).unwrap();
+    let cfg = FlowConfig {
+        density: 1.0,
+        viscosity: 1e-3,
+        ..FlowConfig::default()
+    };
+    let mut flow =
+        FlowSolver::new(grid, Boundaries::all(BoundaryCondition::Periodic), cfg).unwrap();
     flow.set_velocity_with(|x| {
         [
             x[0].sin() * x[1].cos() * x[2].cos(),
@@ -46,10 +51,11 @@ fn poisson(c: &mut Criterion) {
     g.sample_size(10);
     for n in [16, 32, 64, 128] {
         let grid = Grid::new([n; 3], [0.0; 3], [1.0; 3]).unwrap();
-        let faces = [[PoissonBoundary::Neumann; 2], [PoissonBoundary::Neumann; 2], [
-            PoissonBoundary::Neumann,
-            PoissonBoundary::Dirichlet,
-        ]];
+        let faces = [
+            [PoissonBoundary::Neumann; 2],
+            [PoissonBoundary::Neumann; 2],
+            [PoissonBoundary::Neumann, PoissonBoundary::Dirichlet],
+        ];
         let mut solver = PoissonSolver::new(&grid, faces).unwrap();
         let f: Vec<f64> = grid
             .whole()
@@ -59,7 +65,11 @@ fn poisson(c: &mut Criterion) {
                 (PI * x[0]).cos() * (PI * x[1]).cos() * (PI * x[2]).sin()
             })
             .collect();
-        let cfg = PoissonConfig { tolerance: 1e-8, relative_tolerance: 0.0, ..PoissonConfig::default() };
+        let cfg = PoissonConfig {
+            tolerance: 1e-8,
+            relative_tolerance: 0.0,
+            ..PoissonConfig::default()
+        };
         let mut phi = vec![0.0; f.len()];
         g.throughput(Throughput::Elements((n * n * n) as u64));
         g.bench_with_input(BenchmarkId::new("mgpcg_from_zero_1e-8", n), &n, |b, _| {

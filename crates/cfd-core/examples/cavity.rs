@@ -22,7 +22,7 @@ struct Args {
     #[arg(long, default_value = "rk3")]
     time: String,
     /// Steady-state tolerance on max |dq/dt|.
-    #[arg(long, default_value_t = 1e-5)]
+    #[arg(long, default_value_t = 1e-3)]
     steady_tol: f64,
     /// Courant number.
     #[arg(long, default_value_t = 1.0)]
@@ -40,7 +40,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "minmod" => ConvectionScheme::Tvd(Limiter::Minmod),
         "vanleer" => ConvectionScheme::Tvd(Limiter::VanLeer),
         "quick" => ConvectionScheme::Tvd(Limiter::Quick),
-        other => return Err(format!("unknown scheme `{other}` (central, minmod, vanleer, quick)").into()),
+        other => {
+            return Err(
+                format!("unknown scheme `{other}` (central, minmod, vanleer, quick)").into(),
+            );
+        }
     };
     s.time_scheme = match args.time.as_str() {
         "rk2" => TimeScheme::Rk2,

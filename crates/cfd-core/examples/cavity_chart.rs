@@ -34,13 +34,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             if re == 1000 && name == "van Leer" {
                 continue;
             }
-            let mut s = Series { name: format!("Re {re}, {name}"), re, points: vec![] };
+            let mut s = Series {
+                name: format!("Re {re}, {name}"),
+                re,
+                points: vec![],
+            };
             for &n in grids {
                 let mut cfg = CavitySettings::new(re as f64, n);
                 cfg.convection = scheme;
                 let r = run_cavity(&cfg)?;
                 let e = r.max_error(&reference);
-                eprintln!("{}: n {n}, {:.3} s, error {e:.4}, {} steps", s.name, r.wall_time_s, r.steps);
+                eprintln!(
+                    "{}: n {n}, {:.3} s, error {e:.4}, {} steps",
+                    s.name, r.wall_time_s, r.steps
+                );
                 s.points.push((n, r.wall_time_s, e, r.steps));
             }
             series.push(s);
@@ -65,7 +72,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 fn draw(series: &[Series], path: &str) -> Result<(), Box<dyn std::error::Error>> {
     let root = SVGBackend::new(path, (900, 600)).into_drawing_area();
     root.fill(&WHITE)?;
-    let all = series.iter().flat_map(|s| s.points.iter().map(|p| (p.1, p.2)));
+    let all = series
+        .iter()
+        .flat_map(|s| s.points.iter().map(|p| (p.1, p.2)));
     let (mut tmin, mut tmax, mut emin, mut emax) = (f64::MAX, 100.0f64, f64::MAX, 0.0f64);
     for (t, e) in all.chain(ICOFOAM.iter().map(|p| (p.1, p.2))) {
         tmin = tmin.min(t);
@@ -74,7 +83,10 @@ fn draw(series: &[Series], path: &str) -> Result<(), Box<dyn std::error::Error>>
         emax = emax.max(e);
     }
     let mut chart = ChartBuilder::on(&root)
-        .caption("Lid-driven cavity: max centreline error vs Ghia et al. (1982) against wall time", ("sans-serif", 18))
+        .caption(
+            "Lid-driven cavity: max centreline error vs Ghia et al. (1982) against wall time",
+            ("sans-serif", 18),
+        )
         .margin(15)
         .x_label_area_size(45)
         .y_label_area_size(60)
@@ -97,15 +109,26 @@ fn draw(series: &[Series], path: &str) -> Result<(), Box<dyn std::error::Error>>
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], c.stroke_width(2)));
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, 4, c.filled())))?;
         chart.draw_series(s.points.iter().map(|p| {
-            Text::new(format!("{}²", p.0), (p.1, p.2), ("sans-serif", 12).into_font())
+            Text::new(
+                format!("{}²", p.0),
+                (p.1, p.2),
+                ("sans-serif", 12).into_font(),
+            )
         }))?;
     }
     let ico: Vec<(f64, f64)> = ICOFOAM.iter().map(|p| (p.1, p.2)).collect();
     chart
-        .draw_series(ico.iter().map(|&p| TriangleMarker::new(p, 7, BLACK.filled())))?
+        .draw_series(
+            ico.iter()
+                .map(|&p| TriangleMarker::new(p, 7, BLACK.filled())),
+        )?
         .label("icoFoam Re 100 (peer, t = 20)")
         .legend(|(x, y)| TriangleMarker::new((x + 10, y), 6, BLACK.filled()));
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE.mix(0.8)).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE.mix(0.8))
+        .draw()?;
     root.present()?;
     Ok(())
 }

@@ -84,7 +84,12 @@ impl Boundaries {
     }
 
     /// Sets both faces normal to `axis`.
-    pub fn with_axis(mut self, axis: usize, low: BoundaryCondition, high: BoundaryCondition) -> Self {
+    pub fn with_axis(
+        mut self,
+        axis: usize,
+        low: BoundaryCondition,
+        high: BoundaryCondition,
+    ) -> Self {
         self.faces[axis] = [low, high];
         self
     }
@@ -92,7 +97,9 @@ impl Boundaries {
     /// Checks pairing of periodic faces, wall velocities and outlet speeds.
     pub fn validate(&self) -> Result<(), FlowError> {
         for a in 0..3 {
-            let periodic = self.faces[a].each_ref().map(|f| matches!(f, BoundaryCondition::Periodic));
+            let periodic = self.faces[a]
+                .each_ref()
+                .map(|f| matches!(f, BoundaryCondition::Periodic));
             if periodic[0] != periodic[1] {
                 return Err(FlowError::InvalidBoundary {
                     face: FACE_NAMES[a][if periodic[0] { 1 } else { 0 }],
@@ -125,7 +132,9 @@ impl Boundaries {
                     {
                         return Err(FlowError::InvalidBoundary {
                             face,
-                            reason: format!("convective outlet speed {speed} must be finite and > 0"),
+                            reason: format!(
+                                "convective outlet speed {speed} must be finite and > 0"
+                            ),
                         });
                     }
                     _ => {}
@@ -163,6 +172,9 @@ impl BoundaryCondition {
 
     /// Whether tangential velocity mirrors to a zero-stress ghost (free slip, outlets).
     pub(crate) fn zero_tangential_gradient(&self) -> bool {
-        matches!(self, BoundaryCondition::FreeSlip | BoundaryCondition::Outlet(_))
+        matches!(
+            self,
+            BoundaryCondition::FreeSlip | BoundaryCondition::Outlet(_)
+        )
     }
 }

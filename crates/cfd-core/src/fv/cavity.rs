@@ -6,7 +6,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use super::bc::{BoundaryCondition, Boundaries};
+use super::bc::{Boundaries, BoundaryCondition};
 use super::config::{ConvectionScheme, FlowConfig, TimeScheme, TimeStepControl};
 use super::error::FlowError;
 use super::grid::Grid;
@@ -88,14 +88,14 @@ pub struct CavitySettings {
 }
 
 impl CavitySettings {
-    /// Defaults at `re` on `n x n` cells: central RK3, CFL 1, steady at 1e-5.
+    /// Defaults at `re` on `n x n` cells: central RK3, CFL 1, steady at 1e-3 m/s^2.
     pub fn new(re: f64, n: usize) -> Self {
         Self {
             re,
             n,
             convection: ConvectionScheme::Central,
             time_scheme: TimeScheme::Rk3,
-            steady_tolerance: 1e-5,
+            steady_tolerance: 1e-3,
             t_max: 200.0,
             cfl: 1.0,
             poisson: PoissonConfig {

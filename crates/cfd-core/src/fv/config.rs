@@ -177,7 +177,13 @@ impl FlowConfig {
         let ts = &self.time_step;
         positive("time_step.cfl", ts.cfl)?;
         positive("time_step.viscous_number", ts.viscous_number)?;
-        positive("time_step.dt_max", ts.dt_max)?;
+        if !(ts.dt_max > 0.0) {
+            return Err(FlowError::InvalidParameter {
+                name: "time_step.dt_max",
+                value: ts.dt_max,
+                requirement: "must be > 0 (infinity allowed)",
+            });
+        }
         let limit = self.time_scheme.courant_limit();
         if ts.cfl > limit {
             return Err(FlowError::InvalidParameter {

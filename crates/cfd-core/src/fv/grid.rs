@@ -168,8 +168,9 @@ impl SubBox {
     /// Every cell, x fastest.
     pub fn iter(&self) -> impl Iterator<Item = [usize; 3]> + '_ {
         let [lo, hi] = [self.lo, self.hi];
-        (lo[2]..hi[2])
-            .flat_map(move |k| (lo[1]..hi[1]).flat_map(move |j| (lo[0]..hi[0]).map(move |i| [i, j, k])))
+        (lo[2]..hi[2]).flat_map(move |k| {
+            (lo[1]..hi[1]).flat_map(move |j| (lo[0]..hi[0]).map(move |i| [i, j, k]))
+        })
     }
 
     /// Splits along `axis` into `parts` slabs whose sizes differ by at most one cell.

@@ -60,7 +60,10 @@ impl Layout {
     #[inline(always)]
     pub fn row_jk(&self, r: usize) -> (isize, isize) {
         let g = self.g as isize;
-        ((r % self.dims[1]) as isize - g, (r / self.dims[1]) as isize - g)
+        (
+            (r % self.dims[1]) as isize - g,
+            (r / self.dims[1]) as isize - g,
+        )
     }
 
     /// A zeroed array of this layout.
@@ -120,14 +123,18 @@ pub(crate) fn sum_rows<F>(l: &Layout, range: &Range3, partials: &mut [f64], f: F
 where
     F: Fn(usize) -> f64 + Sync,
 {
-    partials.par_iter_mut().with_min_len(4).enumerate().for_each(|(r, p)| {
-        let (j, k) = l.row_jk(r);
-        *p = if j >= range[1].0 && j < range[1].1 && k >= range[2].0 && k < range[2].1 {
-            f(r * l.dims[0])
-        } else {
-            0.0
-        };
-    });
+    partials
+        .par_iter_mut()
+        .with_min_len(4)
+        .enumerate()
+        .for_each(|(r, p)| {
+            let (j, k) = l.row_jk(r);
+            *p = if j >= range[1].0 && j < range[1].1 && k >= range[2].0 && k < range[2].1 {
+                f(r * l.dims[0])
+            } else {
+                0.0
+            };
+        });
     partials.iter().sum()
 }
 

@@ -16,8 +16,10 @@ pub mod output;
 pub mod poisson;
 pub mod solver;
 
-pub use bc::{BoundaryCondition, Boundaries, InletProfile, OutletKind};
-pub use config::{ConvectionScheme, FlowConfig, Limiter, StepReport, TimeScheme, TimeStepControl, Turbulence};
+pub use bc::{Boundaries, BoundaryCondition, InletProfile, OutletKind};
+pub use config::{
+    ConvectionScheme, FlowConfig, Limiter, StepReport, TimeScheme, TimeStepControl, Turbulence,
+};
 pub use error::FlowError;
 pub use grid::{Grid, SubBox};
 pub use output::{ProbeSample, Probes};

@@ -5,8 +5,8 @@ use std::path::Path;
 
 use serde::{Deserialize, Serialize};
 use vtkio::model::{
-    Attribute, Attributes, ByteOrder, Coordinates, DataArray, DataSet, Extent, RectilinearGridPiece,
-    Version, Vtk,
+    Attribute, Attributes, ByteOrder, Coordinates, DataArray, DataSet, Extent,
+    RectilinearGridPiece, Version, Vtk,
 };
 
 use super::error::FlowError;
@@ -85,18 +85,27 @@ impl Probes {
 
 /// Writes the cells of `region` as a VTK XML rectilinear grid (`.vtr`) with cell data
 /// `pressure`, `velocity` (cell-centred), `fluid_fraction`, `source` and `eddy_viscosity`.
-pub fn write_vtk(solver: &FlowSolver, region: SubBox, path: impl AsRef<Path>) -> Result<(), FlowError> {
+pub fn write_vtk(
+    solver: &FlowSolver,
+    region: SubBox,
+    path: impl AsRef<Path>,
+) -> Result<(), FlowError> {
     let path = path.as_ref();
     let grid = solver.grid();
     let n = grid.cells();
     if (0..3).any(|a| region.lo[a] >= region.hi[a] || region.hi[a] > n[a]) {
-        return Err(FlowError::InvalidGrid(format!("output region {region:?} outside {n:?}")));
+        return Err(FlowError::InvalidGrid(format!(
+            "output region {region:?} outside {n:?}"
+        )));
     }
-    let coords: [Vec<f64>; 3] = std::array::from_fn(|a| {
-        grid.face_coordinates(a)[region.lo[a]..=region.hi[a]].to_vec()
-    });
+    let coords: [Vec<f64>; 3] =
+        std::array::from_fn(|a| grid.face_coordinates(a)[region.lo[a]..=region.hi[a]].to_vec());
     let cells = region.num_cells();
-    let (mut p, mut eps, mut nut) = (Vec::with_capacity(cells), Vec::with_capacity(cells), Vec::with_capacity(cells));
+    let (mut p, mut eps, mut nut) = (
+        Vec::with_capacity(cells),
+        Vec::with_capacity(cells),
+        Vec::with_capacity(cells),
+    );
     let (mut vel, mut src) = (Vec::with_capacity(3 * cells), Vec::with_capacity(3 * cells));
     for c in region.iter() {
         p.push(solver.pressure(c));
@@ -105,8 +114,11 @@ pub fn write_vtk(solver: &FlowSolver, region: SubBox, path: impl AsRef<Path>) ->
         vel.extend(solver.cell_velocity(c));
         src.extend(solver.source(c));
     }
-    let scalar = |name: &str, data: Vec<f64>| Attribute::DataArray(DataArray::scalars(name, 1).with_data(data));
-    let vector = |name: &str, data: Vec<f64>| Attribute::DataArray(DataArray::vectors(name).with_data(data));
+    let scalar = |name: &str, data: Vec<f64>| {
+        Attribute::DataArray(DataArray::scalars(name, 1).with_data(data))
+    };
+    let vector =
+        |name: &str, data: Vec<f64>| Attribute::DataArray(DataArray::vectors(name).with_data(data));
     let extent = Extent::Ranges(std::array::from_fn(|a| {
         region.lo[a] as i32..=region.hi[a] as i32
     }));
@@ -151,7 +163,9 @@ pub fn write_vtk_plane(
 ) -> Result<(), FlowError> {
     let mut region = solver.grid().whole();
     if axis > 2 || index >= region.hi[axis.min(2)] {
-        return Err(FlowError::InvalidGrid(format!("plane {index} along axis {axis} outside the grid")));
+        return Err(FlowError::InvalidGrid(format!(
+            "plane {index} along axis {axis} outside the grid"
+        )));
     }
     region.lo[axis] = index;
     region.hi[axis] = index + 1;

@@ -95,7 +95,12 @@ struct Level {
 }
 
 impl Level {
-    fn new(n: [usize; 3], ratio: [usize; 3], kinds: [[PoissonBoundary; 2]; 3], active: [bool; 3]) -> Self {
+    fn new(
+        n: [usize; 3],
+        ratio: [usize; 3],
+        kinds: [[PoissonBoundary; 2]; 3],
+        active: [bool; 3],
+    ) -> Self {
         let l = Layout::new(n, 1, 0);
         Self {
             c: std::array::from_fn(|_| l.zeros()),
@@ -203,6 +208,7 @@ fn apply_at(l: &Layout, c: &[Vec<f64>; 3], diag: &[f64], x: &[f64], p: usize) ->
 
 /// Fills one ghost layer of a cell-centred scalar: periodic wrap, `-x` (Dirichlet on the
 /// face) or `x` (Neumann). Inactive axes are left alone.
+/// Ghost entries along an inactive axis must stay finite (they are multiplied by 0).
 pub(crate) fn fill_scalar_ghosts(
     l: &Layout,
     kinds: &[[PoissonBoundary; 2]; 3],
@@ -215,8 +221,10 @@ pub(crate) fn fill_scalar_ghosts(
         }
         let (b, c) = ((a + 1) % 3, (a + 2) % 3);
         let n = l.n[a] as isize;
-        for kk in 0..l.n[c] as isize {
-            for jj in 0..l.n[b] as isize {
+        // Whole padded extent of the other axes, so edges and corners are filled too.
+        let g = l.g as isize;
+        for kk in -g..l.n[c] as isize + g {
+            for jj in -g..l.n[b] as isize + g {
                 let at = |ia: isize| {
                     let mut q = [0isize; 3];
                     q[a] = ia;
@@ -266,12 +274,22 @@ impl Multigrid {
         let mut levels = vec![Level::new(grid.cells(), [1; 3], kinds, active)];
         loop {
             let n = levels.last().map(|lv| lv.l.n).unwrap_or([1; 3]);
-            let ratio: [usize; 3] =
-                std::array::from_fn(|a| if active[a] && n[a] % 2 == 0 && n[a] >= 4 { 2 } else { 1 });
+            let ratio: [usize; 3] = std::array::from_fn(|a| {
+                if active[a] && n[a] % 2 == 0 && n[a] >= 4 {
+                    2
+                } else {
+                    1
+                }
+            });
             if ratio == [1; 3] {
                 break;
             }
-            levels.push(Level::new(std::array::from_fn(|a| n[a] / ratio[a]), ratio, kinds, active));
+            levels.push(Level::new(
+                std::array::from_fn(|a| n[a] / ratio[a]),
+                ratio,
+                kinds,
+                active,
+            ));
         }
         let l0 = levels[0].l;
         let singular = !kinds
@@ -543,7 +561,9 @@ fn coarsen_coefficients(fine: &Level, coarse: &mut Level) {
 
 fn max_abs(l: &Layout, x: &[f64]) -> f64 {
     max_rows(l, &cell_range(l), |start| {
-        x[start + 1..start + 1 + l.n[0]].iter().fold(0.0, |m: f64, v| m.max(v.abs()))
+        x[start + 1..start + 1 + l.n[0]]
+            .iter()
+            .fold(0.0, |m: f64, v| m.max(v.abs()))
     })
 }
 
@@ -569,7 +589,9 @@ fn copy_interior(l: &Layout, from: &[f64], to: &mut [f64]) {
 
 fn remove_mean(l: &Layout, x: &mut [f64], partials: &mut [f64]) {
     let range = cell_range(l);
-    let total = sum_rows(l, &range, partials, |start| x[start + 1..=start + l.n[0]].iter().sum());
+    let total = sum_rows(l, &range, partials, |start| {
+        x[start + 1..=start + l.n[0]].iter().sum()
+    });
     let mean = total / l.n.iter().product::<usize>() as f64;
     for_rows(l, x, &range, |_, row| {
         for v in &mut row[1..=l.n[0]] {

@@ -16,7 +16,7 @@
 
 use rayon::prelude::*;
 
-use super::bc::{BoundaryCondition, Boundaries, OutletKind};
+use super::bc::{Boundaries, BoundaryCondition, OutletKind};
 use super::config::{ConvectionScheme, FlowConfig, StepReport, Turbulence};
 use super::error::{FlowError, positive};
 use super::grid::Grid;
@@ -68,8 +68,9 @@ impl FlowSolver {
         bcs.validate()?;
         let n = grid.cells();
         let l = Layout::new(n, GHOSTS, 1);
-        let active: [bool; 3] =
-            std::array::from_fn(|a| !(n[a] == 1 && matches!(bcs.faces[a][0], BoundaryCondition::Periodic)));
+        let active: [bool; 3] = std::array::from_fn(|a| {
+            !(n[a] == 1 && matches!(bcs.faces[a][0], BoundaryCondition::Periodic))
+        });
         let pkinds = bcs.poisson_kinds();
         let ones = vec![1.0; l.len()];
         let mut s = Self {
@@ -270,7 +271,8 @@ impl FlowSolver {
 
     // ----- coupling inputs ----------------------------------------------------------
 
-    /// Sets the fluid fraction per cell (linear cell index) that the next step ends at.
+    /// Sets the fluid fraction per cell (linear cell index) that the next step ends at
+    /// (before the first step: the initial fluid fraction).
     pub fn set_fluid_fraction(&mut self, eps: &[f64]) -> Result<(), FlowError> {
         let n = self.grid.num_cells();
         if eps.len() != n {
@@ -297,12 +299,19 @@ impl FlowSolver {
             let base = grid.cell_index([0, j as usize, k as usize]);
             row[l.g..l.g + l.n[0]].copy_from_slice(&eps[base..base + l.n[0]]);
         });
+        if self.steps == 0 {
+            // Before the first step this is the initial condition, not a change in time.
+            self.eps_old.copy_from_slice(&self.eps_new);
+        }
         self.eps_dirty = true;
         Ok(())
     }
 
     /// Sets the fluid fraction from `f(cell centre)`.
-    pub fn set_fluid_fraction_with<F: Fn([f64; 3]) -> f64>(&mut self, f: F) -> Result<(), FlowError> {
+    pub fn set_fluid_fraction_with<F: Fn([f64; 3]) -> f64>(
+        &mut self,
+        f: F,
+    ) -> Result<(), FlowError> {
         let eps: Vec<f64> = (0..self.grid.num_cells())
             .map(|idx| f(self.grid.cell_centre(self.grid.cell_of_index(idx))))
             .collect();
@@ -471,7 +480,10 @@ impl FlowSolver {
         let l = self.l;
         for a in 0..3 {
             let (u, ef) = (&self.u[a], &self.eps_face_new[a]);
-            self.qs[a].par_iter_mut().enumerate().for_each(|(p, q)| *q = ef[p] * u[p]);
+            self.qs[a]
+                .par_iter_mut()
+                .enumerate()
+                .for_each(|(p, q)| *q = ef[p] * u[p]);
             let _ = l;
         }
         self.sync_periodic_faces();
@@ -501,9 +513,17 @@ impl FlowSolver {
                     .for_each(|(p, e)| *e = 0.5 * (eps[p] + eps[p - s]));
             }
             self.eps_new = eps;
+            if self.steps == 0 {
+                for a in 0..3 {
+                    self.eps_face_old[a].copy_from_slice(&self.eps_face_new[a]);
+                }
+            }
             let ef = &self.eps_face_new;
             self.mg.set_coefficients(|a, f| ef[a][l.cell(f)]);
-            let old_one = self.eps_face_old.iter().all(|f| f.iter().all(|&v| v == 1.0));
+            let old_one = self
+                .eps_face_old
+                .iter()
+                .all(|f| f.iter().all(|&v| v == 1.0));
             let new_one = self.eps_new.iter().all(|&v| v == 1.0);
             self.eps_one = old_one && new_one;
         }
@@ -517,7 +537,13 @@ impl FlowSolver {
 
     fn neumann_or_periodic(&self) -> [[PoissonBoundary; 2]; 3] {
         self.pkinds.map(|k| {
-            k.map(|f| if f == PoissonBoundary::Periodic { f } else { PoissonBoundary::Neumann })
+            k.map(|f| {
+                if f == PoissonBoundary::Periodic {
+                    f
+                } else {
+                    PoissonBoundary::Neumann
+                }
+            })
         })
     }
 
@@ -562,7 +588,8 @@ impl FlowSolver {
     fn stability_rates(&self) -> (f64, f64) {
         let l = self.l;
         let h = self.grid.spacing();
-        let inv_h: [f64; 3] = std::array::from_fn(|a| if self.active[a] { 1.0 / h[a] } else { 0.0 });
+        let inv_h: [f64; 3] =
+            std::array::from_fn(|a| if self.active[a] { 1.0 / h[a] } else { 0.0 });
         let u = &self.u;
         let conv = max_rows(&l, &cell_range(&l), |start| {
             let mut m: f64 = 0.0;
@@ -592,7 +619,10 @@ impl FlowSolver {
             if self.eps_one {
                 self.qn[a].copy_from_slice(u);
             } else {
-                self.qn[a].par_iter_mut().enumerate().for_each(|(p, q)| *q = ef[p] * u[p]);
+                self.qn[a]
+                    .par_iter_mut()
+                    .enumerate()
+                    .for_each(|(p, q)| *q = ef[p] * u[p]);
             }
         }
     }
@@ -657,7 +687,11 @@ impl FlowSolver {
                 let (b, c) = ((a + 1) % 3, (a + 2) % 3);
                 let (eo, en) = (&self.eps_face_old[a], &self.eps_face_new[a]);
                 let (qn, u) = (&self.qn[a], &self.u[a]);
-                let mf = if self.eps_one { &self.u[a] } else { &self.mflux[a] };
+                let mf = if self.eps_one {
+                    &self.u[a]
+                } else {
+                    &self.mflux[a]
+                };
                 let q = &mut self.qs[a];
                 for kc in 0..l.n[c] {
                     for jb in 0..l.n[b] {
@@ -779,7 +813,11 @@ impl FlowSolver {
                 continue;
             }
             let rows = self.projected_range(a);
-            let (en, eo, q) = (&self.eps_face_new[a], &self.eps_face_old[a], &mut self.qs[a]);
+            let (en, eo, q) = (
+                &self.eps_face_new[a],
+                &self.eps_face_old[a],
+                &mut self.qs[a],
+            );
             let (sm, ih) = (lm.s[a], 1.0 / h[a]);
             let phi = &phi;
             for_rows(&l, q, &rows, |start, row| {
@@ -787,7 +825,8 @@ impl FlowSolver {
                 let base = lm.at(0, j, k);
                 for i in rows[0].0..rows[0].1 {
                     let pm = (base as isize + i) as usize;
-                    row[l.g + i as usize] -= en[start + l.g + i as usize] * (phi[pm] - phi[pm - sm]) * ih;
+                    row[l.g + i as usize] -=
+                        en[start + l.g + i as usize] * (phi[pm] - phi[pm - sm]) * ih;
                 }
             });
             let q = &self.qs[a];
@@ -816,7 +855,10 @@ impl FlowSolver {
         for a in 0..3 {
             for side in 0..2 {
                 let bc = &self.bcs.faces[a][side];
-                if matches!(bc, BoundaryCondition::Periodic | BoundaryCondition::Outlet(_)) {
+                if matches!(
+                    bc,
+                    BoundaryCondition::Periodic | BoundaryCondition::Outlet(_)
+                ) {
                     continue;
                 }
                 let fa = if side == 0 { 0 } else { l.n[a] as isize };
@@ -884,7 +926,9 @@ impl FlowSolver {
             for dj in 0..2 {
                 for di in 0..2 {
                     let d = [di, dj, dk];
-                    let weight: f64 = (0..3).map(|a| if d[a] == 1 { w[a] } else { 1.0 - w[a] }).product();
+                    let weight: f64 = (0..3)
+                        .map(|a| if d[a] == 1 { w[a] } else { 1.0 - w[a] })
+                        .product();
                     if weight == 0.0 {
                         continue;
                     }
@@ -978,7 +1022,13 @@ fn limited(lim: super::config::Limiter, far: f64, up: f64, down: f64) -> f64 {
 }
 
 /// `sqrt(2 S_ij S_ij)` at cell `p`, off-diagonal rates averaged from the four edges.
-fn strain_rate_norm(l: &Layout, u: &[Vec<f64>; 3], h: &[f64; 3], active: &[bool; 3], p: usize) -> f64 {
+fn strain_rate_norm(
+    l: &Layout,
+    u: &[Vec<f64>; 3],
+    h: &[f64; 3],
+    active: &[bool; 3],
+    p: usize,
+) -> f64 {
     let mut sum = 0.0;
     for a in 0..3 {
         if active[a] {
@@ -1016,7 +1066,11 @@ fn updated_range(l: &Layout, pkinds: &[[PoissonBoundary; 2]; 3], a: usize) -> Ra
     let periodic = pkinds[a][0] == PoissonBoundary::Periodic;
     std::array::from_fn(|b| {
         if b == a {
-            if periodic { (0, l.n[a] as isize) } else { (1, l.n[a] as isize) }
+            if periodic {
+                (0, l.n[a] as isize)
+            } else {
+                (1, l.n[a] as isize)
+            }
         } else {
             (0, l.n[b] as isize)
         }
@@ -1025,7 +1079,14 @@ fn updated_range(l: &Layout, pkinds: &[[PoissonBoundary; 2]; 3], a: usize) -> Ra
 
 /// Ghost layers of velocity component `a` at time `t`, axis by axis over the whole padded
 /// extent so that edges and corners are filled too.
-fn fill_velocity_ghosts(grid: &Grid, l: &Layout, bcs: &Boundaries, a: usize, u: &mut [f64], t: f64) {
+fn fill_velocity_ghosts(
+    grid: &Grid,
+    l: &Layout,
+    bcs: &Boundaries,
+    a: usize,
+    u: &mut [f64],
+    t: f64,
+) {
     let g = l.g as isize;
     let (o, h) = (grid.origin(), grid.spacing());
     for b in 0..3 {
@@ -1066,7 +1127,11 @@ fn fill_velocity_ghosts(grid: &Grid, l: &Layout, bcs: &Boundaries, a: usize, u: 
                     let (u0, un) = (u[at(0)], u[at(n)]);
                     for m in 1..=g {
                         u[at(-m)] = if reflect_low { 2.0 * u0 - u[at(m)] } else { u0 };
-                        u[at(n + m)] = if reflect_high { 2.0 * un - u[at(n - m)] } else { un };
+                        u[at(n + m)] = if reflect_high {
+                            2.0 * un - u[at(n - m)]
+                        } else {
+                            un
+                        };
                     }
                 } else {
                     if periodic {

@@ -1,0 +1,3 @@
+//! Verification of the finite-volume flow solver (one test binary).
+
+mod fv;
