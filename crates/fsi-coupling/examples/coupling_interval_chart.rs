@@ -25,13 +25,25 @@ struct Point {
     wall_time: f64,
 }
 
-fn run(treatment: DragTreatment, substeps: usize, v_ref_transient: f64, v_ref_terminal: f64) -> Point {
+fn run(
+    treatment: DragTreatment,
+    substeps: usize,
+    v_ref_transient: f64,
+    v_ref_terminal: f64,
+) -> Point {
     // A 4 x 4 x 60 cm column, periodic sideways, bounded along gravity (hydrostatic pressure).
-    let grid = CartesianGrid::new([0.0; 3], [0.01; 3], [4, 4, 60], [true, true, false]).expect("grid");
+    let grid =
+        CartesianGrid::new([0.0; 3], [0.01; 3], [4, 4, 60], [true, true, false]).expect("grid");
     let fluid = StillFluid::new(grid, 1000.0, 1e-3, [0.0, 0.0, -9.81]).expect("fluid");
-    let mut particles = PointParticles::new(DT_PARTICLE, [0.0, 0.0, -9.81], grid).expect("particles");
-    particles.add([0.02; 3], [0.0; 3], 0.005, 920.0).expect("sphere");
-    let mut cfg = CouplingConfig { sub_cycling: SubCycling::Fixed { substeps }, ..CouplingConfig::default() };
+    let mut particles =
+        PointParticles::new(DT_PARTICLE, [0.0, 0.0, -9.81], grid).expect("particles");
+    particles
+        .add([0.02; 3], [0.0; 3], 0.005, 920.0)
+        .expect("sphere");
+    let mut cfg = CouplingConfig {
+        sub_cycling: SubCycling::Fixed { substeps },
+        ..CouplingConfig::default()
+    };
     cfg.forces.drag_treatment = treatment;
     cfg.max_particle_speed = 10.0;
     let mut sim = Simulation::new(fluid, particles, cfg).expect("simulation");
@@ -54,8 +66,13 @@ fn run(treatment: DragTreatment, substeps: usize, v_ref_transient: f64, v_ref_te
     Point {
         treatment,
         interval,
-        terminal_error: ok.then(|| ((v_end - v_ref_terminal).abs() / v_ref_terminal.abs()).max(1e-12)),
-        transient_error: if ok { transient.map(|v| ((v - v_ref_transient).abs() / v_ref_terminal.abs()).max(1e-12)) } else { None },
+        terminal_error: ok
+            .then(|| ((v_end - v_ref_terminal).abs() / v_ref_terminal.abs()).max(1e-12)),
+        transient_error: if ok {
+            transient.map(|v| ((v - v_ref_transient).abs() / v_ref_terminal.abs()).max(1e-12))
+        } else {
+            None
+        },
         wall_time,
     }
 }
@@ -89,7 +106,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 }
 
 fn reference_run(cfg: &SingleSphereConfig) -> Result<f64, Box<dyn std::error::Error>> {
-    Ok(run_single_sphere(cfg)?.history.last().copied().unwrap_or(0.0))
+    Ok(run_single_sphere(cfg)?
+        .history
+        .last()
+        .copied()
+        .unwrap_or(0.0))
 }
 
 fn write_csv(path: &str, points: &[Point]) -> std::io::Result<()> {
@@ -101,7 +122,14 @@ fn write_csv(path: &str, points: &[Point]) -> std::io::Result<()> {
     );
     for p in points {
         let f = |e: Option<f64>| e.map(|x| format!("{x:.6e}")).unwrap_or_default();
-        s += &format!("{:?},{},{},{},{:.6e}\n", p.treatment, p.interval, f(p.terminal_error), f(p.transient_error), p.wall_time);
+        s += &format!(
+            "{:?},{},{},{},{:.6e}\n",
+            p.treatment,
+            p.interval,
+            f(p.terminal_error),
+            f(p.transient_error),
+            p.wall_time
+        );
     }
     std::fs::write(path, s)
 }
@@ -110,37 +138,91 @@ fn draw(path: &str, points: &[Point]) -> Result<(), Box<dyn std::error::Error>> 
     let root = SVGBackend::new(path, (1100, 480)).into_drawing_area();
     root.fill(&WHITE)?;
     let (left, right) = root.split_horizontally(550);
-    let series = [(DragTreatment::SemiImplicit, BLUE), (DragTreatment::Explicit, RED)];
+    let series = [
+        (DragTreatment::SemiImplicit, BLUE),
+        (DragTreatment::Explicit, RED),
+    ];
     let mut chart = ChartBuilder::on(&left)
-        .caption("Rising ice sphere: error vs coupling interval", ("sans-serif", 18))
+        .caption(
+            "Rising ice sphere: error vs coupling interval",
+            ("sans-serif", 18),
+        )
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d((1e-4f64..1.0f64).log_scale(), (1e-13f64..1.0f64).log_scale())?;
-    chart.configure_mesh().x_desc("coupling interval (s)").y_desc("relative error").draw()?;
+        .build_cartesian_2d(
+            (1e-4f64..1.0f64).log_scale(),
+            (1e-13f64..1.0f64).log_scale(),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc("coupling interval (s)")
+        .y_desc("relative error")
+        .draw()?;
     for (t, color) in series {
-        let pts: Vec<(f64, f64)> = points.iter().filter(|p| p.treatment == t).filter_map(|p| p.transient_error.map(|e| (p.interval, e))).collect();
-        chart.draw_series(LineSeries::new(pts.clone(), color))?.label(format!("{t:?}: v(0.2 s)")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.treatment == t)
+            .filter_map(|p| p.transient_error.map(|e| (p.interval, e)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), color))?
+            .label(format!("{t:?}: v(0.2 s)"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
-        let term: Vec<(f64, f64)> = points.iter().filter(|p| p.treatment == t).filter_map(|p| p.terminal_error.map(|e| (p.interval, e))).collect();
-        chart.draw_series(term.iter().map(|&p| TriangleMarker::new(p, 4, color)))?.label(format!("{t:?}: terminal")).legend(move |(x, y)| TriangleMarker::new((x + 10, y), 4, color));
+        let term: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.treatment == t)
+            .filter_map(|p| p.terminal_error.map(|e| (p.interval, e)))
+            .collect();
+        chart
+            .draw_series(term.iter().map(|&p| TriangleMarker::new(p, 4, color)))?
+            .label(format!("{t:?}: terminal"))
+            .legend(move |(x, y)| TriangleMarker::new((x + 10, y), 4, color));
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()?;
     let wall_max = points.iter().map(|p| p.wall_time).fold(1e-6, f64::max) * 2.0;
-    let wall_min = points.iter().map(|p| p.wall_time).fold(f64::INFINITY, f64::min).max(1e-7) / 2.0;
+    let wall_min = points
+        .iter()
+        .map(|p| p.wall_time)
+        .fold(f64::INFINITY, f64::min)
+        .max(1e-7)
+        / 2.0;
     let mut chart = ChartBuilder::on(&right)
         .caption("Error at t = 0.2 s vs wall time", ("sans-serif", 18))
         .margin(10)
         .x_label_area_size(40)
         .y_label_area_size(60)
-        .build_cartesian_2d((wall_min..wall_max).log_scale(), (1e-13f64..1.0f64).log_scale())?;
-    chart.configure_mesh().x_desc("wall time (s)").y_desc("relative error").draw()?;
+        .build_cartesian_2d(
+            (wall_min..wall_max).log_scale(),
+            (1e-13f64..1.0f64).log_scale(),
+        )?;
+    chart
+        .configure_mesh()
+        .x_desc("wall time (s)")
+        .y_desc("relative error")
+        .draw()?;
     for (t, color) in series {
-        let pts: Vec<(f64, f64)> = points.iter().filter(|p| p.treatment == t).filter_map(|p| p.transient_error.map(|e| (p.wall_time, e))).collect();
-        chart.draw_series(LineSeries::new(pts.clone(), color))?.label(format!("{t:?}")).legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
+        let pts: Vec<(f64, f64)> = points
+            .iter()
+            .filter(|p| p.treatment == t)
+            .filter_map(|p| p.transient_error.map(|e| (p.wall_time, e)))
+            .collect();
+        chart
+            .draw_series(LineSeries::new(pts.clone(), color))?
+            .label(format!("{t:?}"))
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], color));
         chart.draw_series(pts.iter().map(|&p| Circle::new(p, 3, color.filled())))?;
     }
-    chart.configure_series_labels().border_style(BLACK).background_style(WHITE).draw()?;
+    chart
+        .configure_series_labels()
+        .border_style(BLACK)
+        .background_style(WHITE)
+        .draw()?;
     root.present()?;
     Ok(())
 }

@@ -44,7 +44,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let start = Instant::now();
     let run = run_single_sphere(&cfg)?;
     let wall_time_s = start.elapsed().as_secs_f64();
-    let direction = if args.density < args.fluid_density { "rising" } else { "settling" };
+    let direction = if args.density < args.fluid_density {
+        "rising"
+    } else {
+        "settling"
+    };
     if args.json {
         let out = serde_json::json!({
             "terminal_velocity_m_s": run.terminal_velocity,

@@ -303,11 +303,26 @@ pub struct UniformFlow {
 
 impl UniformFlow {
     /// A fluid moving at `velocity` in the fully periodic `grid`.
-    pub fn new(grid: CartesianGrid, density: f64, viscosity: f64, velocity: [f64; 3]) -> Result<Self> {
+    pub fn new(
+        grid: CartesianGrid,
+        density: f64,
+        viscosity: f64,
+        velocity: [f64; 3],
+    ) -> Result<Self> {
         if grid.periodic != [true; 3] {
-            return Err(CouplingError::InvalidParameter { field: "grid.periodic", value: 0.0, limit: "periodic on every axis" });
+            return Err(CouplingError::InvalidParameter {
+                field: "grid.periodic",
+                value: 0.0,
+                limit: "periodic on every axis",
+            });
         }
-        Ok(Self { grid, density: positive("density", density)?, viscosity: positive("viscosity", viscosity)?, velocity: finite3("velocity", velocity)?, force: [0.0; 3] })
+        Ok(Self {
+            grid,
+            density: positive("density", density)?,
+            viscosity: positive("viscosity", viscosity)?,
+            velocity: finite3("velocity", velocity)?,
+            force: [0.0; 3],
+        })
     }
 
     /// The mean velocity (m/s).

@@ -17,7 +17,9 @@ impl CfdFlow {
     /// Wraps `solver`; its gravity should match the particles' (hydrostatic buoyancy).
     pub fn new(solver: FlowSolver) -> Result<Self> {
         let g = solver.grid();
-        let periodic = std::array::from_fn(|a| matches!(solver.boundaries().faces[a][0], BoundaryCondition::Periodic));
+        let periodic = std::array::from_fn(|a| {
+            matches!(solver.boundaries().faces[a][0], BoundaryCondition::Periodic)
+        });
         let grid = CartesianGrid::new(g.origin(), g.spacing(), g.cells(), periodic)?;
         Ok(Self { solver, grid })
     }
@@ -35,8 +37,10 @@ impl CfdFlow {
     /// Face indices of the lattice normal to `axis`.
     fn faces(&self, axis: usize) -> impl Iterator<Item = [usize; 3]> + use<> {
         let n = self.grid.dims;
-        let dims: [usize; 3] = std::array::from_fn(|k| n[k] + usize::from(k == axis && !self.grid.periodic[k]));
-        (0..dims[2]).flat_map(move |k| (0..dims[1]).flat_map(move |j| (0..dims[0]).map(move |i| [i, j, k])))
+        let dims: [usize; 3] =
+            std::array::from_fn(|k| n[k] + usize::from(k == axis && !self.grid.periodic[k]));
+        (0..dims[2])
+            .flat_map(move |k| (0..dims[1]).flat_map(move |j| (0..dims[0]).map(move |i| [i, j, k])))
     }
 }
 
@@ -73,7 +77,9 @@ impl FlowBackend for CfdFlow {
         self.solver.clear_sources();
         for (idx, s) in source.iter().enumerate() {
             if s.iter().any(|&x| x != 0.0) {
-                self.solver.add_source(self.grid.cell(idx), *s).map_err(flow_err)?;
+                self.solver
+                    .add_source(self.grid.cell(idx), *s)
+                    .map_err(flow_err)?;
             }
         }
         Ok(())
@@ -91,7 +97,11 @@ impl FlowBackend for CfdFlow {
             let n = self.grid.dims[a];
             self.faces(a)
                 .map(|f| {
-                    let w = if !self.grid.periodic[a] && (f[a] == 0 || f[a] == n) { 0.5 } else { 1.0 };
+                    let w = if !self.grid.periodic[a] && (f[a] == 0 || f[a] == n) {
+                        0.5
+                    } else {
+                        1.0
+                    };
                     w * self.solver.face_fluid_fraction(a, f) * self.solver.face_velocity(a, f)
                 })
                 .sum::<f64>()

@@ -30,7 +30,12 @@ impl DemParticles {
                 limit: "0 when coupled (buoyancy comes from the fluid pressure gradient)",
             });
         }
-        Ok(Self { sim, impulse: Vec::new(), pending: Vec::new(), calls: Vec::new() })
+        Ok(Self {
+            sim,
+            impulse: Vec::new(),
+            pending: Vec::new(),
+            calls: Vec::new(),
+        })
     }
 
     /// The DEM simulation (walls, loads, impacts).
@@ -73,7 +78,10 @@ impl ParticleBackend for DemParticles {
         for _ in 0..substeps {
             let mut used = 0;
             let calls = &mut self.calls;
-            let mut external = |_t: f64, p: &dem_hertz::Particles, force: &mut [[f64; 3]], _torque: &mut [[f64; 3]]| {
+            let mut external = |_t: f64,
+                                p: &dem_hertz::Particles,
+                                force: &mut [[f64; 3]],
+                                _torque: &mut [[f64; 3]]| {
                 hook(dt, p.positions(), p.velocities(), p.forces(), force);
                 if calls.len() <= used {
                     calls.push(Vec::new());
@@ -82,11 +90,17 @@ impl ParticleBackend for DemParticles {
                 calls[used].extend_from_slice(force);
                 used += 1;
             };
-            self.sim.step_with(&mut external).map_err(|e| CouplingError::Particles(e.to_string()))?;
+            self.sim
+                .step_with(&mut external)
+                .map_err(|e| CouplingError::Particles(e.to_string()))?;
             // A first step (or one after a change) computes forces twice: the first call
             // drives its opening half-kick instead of the pending force.
             let end = &self.calls[used - 1];
-            let start = if used >= 2 { &self.calls[0] } else { &self.pending };
+            let start = if used >= 2 {
+                &self.calls[0]
+            } else {
+                &self.pending
+            };
             for i in 0..self.impulse.len().min(end.len()) {
                 let s = start.get(i).copied().unwrap_or([0.0; 3]);
                 for k in 0..3 {

@@ -19,6 +19,12 @@
 //!   eq. 2 with the same stencils, so total momentum is conserved.
 //! - **Interpolation** ([`interp`]): fluid velocity, pressure gradient and material derivative
 //!   at the particles, trilinear on each staggered component.
+//! - **Driver** ([`coupled`]): a `Simulation` over any [`backend::FlowBackend`] and
+//!   [`backend::ParticleBackend`], with sub-cycling (fixed ratio or from the flow's stable step
+//!   and the DEM's critical step), body forces for the rotor ([`coupled::BodyForce`]), output
+//!   callbacks and a cost report per stage. Adapters: [`cfd::CfdFlow`] (`cfd-core` finite
+//!   volumes) and [`dem::DemParticles`] (`dem-hertz` with its rotating mesh walls); built-in
+//!   [`backend::StillFluid`], [`backend::UniformFlow`] and [`backend::PointParticles`].
 //! - **Verification cases** ([`single`], [`bed`]): a sphere released in still water (rising
 //!   ice, CFDEMcoupling settling sphere), the Ergun fixed bed and minimum fluidisation
 //!   (references in `data/reference/fsi_coupling_verification.toml`).

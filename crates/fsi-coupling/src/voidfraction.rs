@@ -349,7 +349,9 @@ impl VoidFraction {
     /// `eps_f` gathered at each particle with its own stencil.
     pub fn at_particles(&self, stencils: &Stencils, out: &mut [f64]) -> Result<()> {
         check_len("fluid fraction at particles", out.len(), stencils.len())?;
-        let gather = |(p, e): (usize, &mut f64)| *e = stencils.particle(p).map(|(c, w)| w * self.coarse[c]).sum();
+        let gather = |(p, e): (usize, &mut f64)| {
+            *e = stencils.particle(p).map(|(c, w)| w * self.coarse[c]).sum()
+        };
         if out.len() * stencils.stride < PARALLEL_THRESHOLD {
             out.iter_mut().enumerate().for_each(gather);
         } else {
