@@ -24,7 +24,7 @@ impl Limiter {
         match self {
             Limiter::Minmod => r.clamp(0.0, 1.0),
             Limiter::VanLeer => (r + r.abs()) / (1.0 + r.abs()),
-            Limiter::Quick => (2.0 * r).min(0.25 * (3.0 + r)).min(2.0).max(0.0),
+            Limiter::Quick => (2.0 * r).min(0.25 * (3.0 + r)).clamp(0.0, 2.0),
         }
     }
 }

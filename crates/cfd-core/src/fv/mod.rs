@@ -6,6 +6,14 @@
 //! [`solver`] (fractional-step Runge-Kutta projection), [`output`] (probes, VTK) and
 //! [`cavity`] (the Ghia et al. lid-driven cavity benchmark).
 
+// Stencils index several per-axis arrays by the axis number; `!(x > 0.0)` rejects NaN on
+// purpose.
+#![allow(
+    clippy::needless_range_loop,
+    clippy::neg_cmp_op_on_partial_ord,
+    clippy::collapsible_match
+)]
+
 pub mod bc;
 pub mod cavity;
 pub mod config;

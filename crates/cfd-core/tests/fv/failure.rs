@@ -17,7 +17,7 @@ fn periodic_box(n: usize) -> FlowSolver {
 #[test]
 fn cfl_5_fixed_step_is_refused_with_the_courant_number() {
     let mut flow = periodic_box(16);
-    flow.set_velocity_with(|x| [1.0 + 0.1 * (6.283 * x[1]).sin(), 0.0, 0.0])
+    flow.set_velocity_with(|x| [1.0 + 0.1 * (std::f64::consts::TAU * x[1]).sin(), 0.0, 0.0])
         .unwrap();
     let h = 1.0 / 16.0;
     let dt = 5.0 * h / 1.1; // Courant number 5 at the fastest cell
