@@ -17,8 +17,10 @@ const SUBSTEPS: usize = 10;
 fn build(particles: usize) -> Simulation<CfdFlow, DemParticles> {
     let len = N.map(|n| n as f64 * H);
     let grid = Grid::new(N, [0.0; 3], len).expect("grid");
-    let mut fc = FlowConfig::default();
-    fc.gravity = [0.0, 0.0, -9.81];
+    let fc = FlowConfig {
+        gravity: [0.0, 0.0, -9.81],
+        ..FlowConfig::default()
+    };
     let flow =
         FlowSolver::new(grid, Boundaries::all(BoundaryCondition::Periodic), fc).expect("flow");
     let mut materials = MaterialTable::new();

@@ -355,8 +355,8 @@ impl FlowBackend for UniformFlow {
         let v = self.grid.cell_volume();
         self.force = [0.0; 3];
         for s in source {
-            for k in 0..3 {
-                self.force[k] += s[k] * v;
+            for (f, x) in self.force.iter_mut().zip(s) {
+                *f += x * v;
             }
         }
         Ok(())

@@ -101,10 +101,10 @@ impl ParticleBackend for DemParticles {
             } else {
                 &self.pending
             };
-            for i in 0..self.impulse.len().min(end.len()) {
+            for (i, (imp, e)) in self.impulse.iter_mut().zip(end.iter()).enumerate() {
                 let s = start.get(i).copied().unwrap_or([0.0; 3]);
                 for k in 0..3 {
-                    self.impulse[i][k] += 0.5 * dt * (s[k] + end[i][k]);
+                    imp[k] += 0.5 * dt * (s[k] + e[k]);
                 }
             }
             self.pending.clone_from(end);

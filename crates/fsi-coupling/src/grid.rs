@@ -215,11 +215,11 @@ impl CouplingGrid {
 
     fn from_cluster(fluid: CartesianGrid, cluster: [usize; 3], d: f64) -> Result<Self> {
         let dims: [usize; 3] = std::array::from_fn(|k| fluid.dims[k].div_ceil(cluster[k]));
-        for k in 0..3 {
-            if fluid.periodic[k] && fluid.dims[k] % cluster[k] != 0 {
+        for (k, &c) in cluster.iter().enumerate() {
+            if fluid.periodic[k] && !fluid.dims[k].is_multiple_of(c) {
                 return Err(CouplingError::InvalidParameter {
                     field: "cluster",
-                    value: cluster[k] as f64,
+                    value: c as f64,
                     limit: "a divisor of the fluid cells along a periodic axis",
                 });
             }
@@ -312,7 +312,7 @@ impl CouplingGrid {
 
 /// Smallest divisor of `n` that is at least `want` (periodic axes need whole clusters).
 fn smallest_divisor_at_least(n: usize, want: usize) -> usize {
-    (want..=n).find(|c| n % c == 0).unwrap_or(n)
+    (want..=n).find(|&c| n.is_multiple_of(c)).unwrap_or(n)
 }
 
 pub(crate) fn check_len(field: &'static str, got: usize, expected: usize) -> Result<()> {

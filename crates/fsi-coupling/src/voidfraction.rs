@@ -77,11 +77,7 @@ impl Stencils {
 
     /// Number of particles of the last build.
     pub fn len(&self) -> usize {
-        if self.stride == 0 {
-            0
-        } else {
-            self.cells.len() / self.stride
-        }
+        self.cells.len().checked_div(self.stride).unwrap_or(0)
     }
 
     /// Whether no particles were built.
