@@ -90,6 +90,8 @@ pub struct IceFlowOutcome {
     pub history: Vec<HistorySample>,
     /// Time of the critical instant, s.
     pub critical_time: f64,
+    /// Cost and sizes of the run.
+    pub notes: String,
     /// Wall time of the run, s.
     pub wall_time_s: f64,
 }

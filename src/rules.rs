@@ -91,7 +91,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
             .map(|f| if inside(f) { p_mpa * 1e6 } else { 0.0 })
             .collect();
         let sol = analysis.solve(&[blade.face_pressures(field)])?;
-        let s_max = sol.max_von_mises().0 / 1e6;
+        let s_max = BladeFem::peak_von_mises_mpa(&sol);
         cases.push(StrengthCase {
             case: format!("UR I3 case {}", case.id),
             max_von_mises_mpa: s_max,

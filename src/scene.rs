@@ -1,24 +1,582 @@
-//! The coupled propeller-ice scene.
+//! The coupled propeller–ice scene behind [`crate::ice::run`]: it assembles the crates'
+//! models and records what the superposition needs. No physics is written here; each piece
+//! is a crate's:
+//!
+//! - fluid: `cfd_core::FlowSolver` (volume-averaged eqs. 1–2) in a box around the
+//!   propeller, uniform inflow V_A at x-, pressure outlet at x+, free-slip sides;
+//! - rotor: `cfd_core::rotor::ActuatorLine`, calibrated on the tier-1 solution at the same
+//!   J, added to the fluid's momentum sources every step ([`RotorFlow`]);
+//! - ice: `dem_hertz` spheres (seed Tables 4–5) released by a lattice injector, the whole
+//!   propeller surface as one rigid wall turning at omega = −2 pi n e_x;
+//! - coupling: `fsi_coupling::coupled::Simulation` (drag, pressure gradient, virtual mass,
+//!   void fraction on the coarse coupling grid, sub-cycling). One-way coupling (the plan's
+//!   choice for dilute scenes) keeps eps_f = 1 and drops the reaction in [`RotorFlow`].
+
 use crate::error::BrashError;
-use crate::ice::IceFlowOutcome;
+use crate::ice::{ContactSample, HistorySample, IceFlowOutcome, ImpactSample, coefficients, window_means};
 use crate::plan::Plan;
 use crate::report::RunFolder;
-use crate::scenario::Scenario;
+use crate::results::IceFlowPoint;
+use crate::scenario::{ContactPair, Ice, Scenario};
 use cfd_core::potential::vlm::VlmResult;
-use propeller_geom::Propeller;
+use cfd_core::potential::{BladeDescription, Conditions};
+use cfd_core::rotor::{ActuatorLine, RotorForces};
+use cfd_core::{Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, Limiter, OutletKind};
+use dem_hertz::{ContactParams, Domain, Injector, Material, MaterialTable, SimConfig, Wall, WallMotion};
+use fsi_coupling::backend::{FlowBackend, FlowFields, ParticleBackend};
+use fsi_coupling::cfd::CfdFlow;
+use fsi_coupling::coupled::{CouplingConfig, Simulation, SubCycling};
+use fsi_coupling::dem::DemParticles;
+use fsi_coupling::grid::CartesianGrid;
+use propeller_geom::{BoundaryTag, Propeller, SurfaceMeshOptions};
+use std::f64::consts::PI;
+use std::time::Instant;
 
-/// Builds and runs the coupled scene.
+/// Radial strips of the actuator line.
+const ROTOR_STRIPS: usize = 12;
+/// Longest coupling step as a fraction of a revolution (about 3 degrees), so the actuator
+/// line sweeps less than a cell per step at the tip on the quick grid.
+const STEP_PER_REVOLUTION: f64 = 1.0 / 120.0;
+
+/// The flow solver with the rotor's body forces added before every step.
+pub struct RotorFlow {
+    inner: CfdFlow,
+    rotor: ActuatorLine,
+    rps: f64,
+    time: f64,
+    two_way: bool,
+    reaction: Vec<[f64; 3]>,
+    last: Option<RotorForces>,
+}
+
+impl RotorFlow {
+    /// The rotor's forces of the last step.
+    pub fn rotor_forces(&self) -> Option<&RotorForces> {
+        self.last.as_ref()
+    }
+}
+
+fn coupling_err(e: impl std::fmt::Display) -> fsi_coupling::CouplingError {
+    fsi_coupling::CouplingError::Flow(e.to_string())
+}
+
+impl FlowBackend for RotorFlow {
+    fn grid(&self) -> CartesianGrid {
+        self.inner.grid()
+    }
+    fn density(&self) -> f64 {
+        self.inner.density()
+    }
+    fn viscosity(&self) -> f64 {
+        self.inner.viscosity()
+    }
+    fn export_fields(&self, out: &mut FlowFields) {
+        self.inner.export_fields(out)
+    }
+    fn set_fluid_fraction(&mut self, eps: &[f64]) -> fsi_coupling::Result<()> {
+        if self.two_way { self.inner.set_fluid_fraction(eps) } else { Ok(()) }
+    }
+    fn set_momentum_source(&mut self, source: &[[f64; 3]]) -> fsi_coupling::Result<()> {
+        self.reaction.clear();
+        if self.two_way {
+            self.reaction.extend_from_slice(source);
+        } else {
+            self.reaction.resize(source.len(), [0.0; 3]);
+        }
+        Ok(())
+    }
+    fn step(&mut self, dt: f64) -> fsi_coupling::Result<()> {
+        if self.reaction.is_empty() {
+            self.reaction.resize(self.inner.grid().cell_count(), [0.0; 3]);
+        }
+        self.inner.set_momentum_source(&self.reaction)?;
+        // Blade 0 on +z at t = 0, turning towards +y (omega = -2 pi n e_x); forces at mid-step.
+        let psi = 2.0 * PI * self.rps * (self.time + 0.5 * dt);
+        let forces = self.rotor.apply(self.inner.solver_mut(), psi, self.rps).map_err(coupling_err)?;
+        self.last = Some(forces);
+        self.inner.step(dt)?;
+        self.time += dt;
+        Ok(())
+    }
+    fn stable_dt(&mut self) -> f64 {
+        self.inner.stable_dt()
+    }
+    fn momentum(&self) -> [f64; 3] {
+        self.inner.momentum()
+    }
+}
+
+/// The box around the propeller: `distance + 0.5` D upstream, 2 D downstream, 0.8 D to the
+/// sides, with `cells_per_diameter` cubic cells per D.
+fn flow_box(d: f64, distance: f64, cells_per_diameter: usize) -> Result<Grid, BrashError> {
+    let h = d / cells_per_diameter as f64;
+    let x0 = -(distance + 0.5) * d;
+    let lengths = [(distance + 2.5) * d, 1.6 * d, 1.6 * d];
+    let n = lengths.map(|l| (l / h).round().max(4.0) as usize);
+    let lengths = [n[0] as f64 * h, n[1] as f64 * h, n[2] as f64 * h];
+    Grid::new(n, [x0, -0.8 * d, -0.8 * d], lengths).map_err(|e| BrashError::stage("ice flow", e.to_string()))
+}
+
+fn flow_solver(scenario: &Scenario, grid: Grid, v_a: f64, dt_max: f64) -> Result<FlowSolver, BrashError> {
+    let inflow = [v_a, 0.0, 0.0];
+    let bcs = Boundaries::all(BoundaryCondition::FreeSlip)
+        .with_axis(0, BoundaryCondition::Inlet { velocity: inflow }, BoundaryCondition::Outlet(OutletKind::ZeroGradient));
+    let mut cfg = FlowConfig {
+        density: scenario.water.density,
+        viscosity: scenario.water.viscosity / scenario.water.density,
+        gravity: [0.0, 0.0, -scenario.water.gravity],
+        convection: ConvectionScheme::Tvd(Limiter::VanLeer),
+        ..FlowConfig::default()
+    };
+    cfg.time_step.dt_max = dt_max;
+    let stage = |e: cfd_core::FlowError| BrashError::stage("ice flow", e.to_string());
+    let mut solver = FlowSolver::new(grid, bcs, cfg).map_err(stage)?;
+    solver.set_velocity_with(|_| inflow).map_err(stage)?;
+    Ok(solver)
+}
+
+fn contact(pair: &ContactPair) -> Result<ContactParams, BrashError> {
+    ContactParams::new(pair.friction, pair.restitution_normal, pair.restitution_tangential, 0.0).map_err(dem)
+}
+
+fn dem(e: dem_hertz::DemError) -> BrashError {
+    BrashError::stage("ice flow (DEM)", e.to_string())
+}
+
+fn coupling(e: fsi_coupling::CouplingError) -> BrashError {
+    BrashError::stage("ice flow (coupling)", e.to_string())
+}
+
+/// The lattice injector over the load-case-2 patch: rows along the radius over the patch's
+/// r/R range, columns across the blade's projected chord at the patch's mid-radius, one
+/// plane `distance` D upstream (seed section 3.1).
+fn injector(ice: &Ice, prop: &Propeller, material: usize, speed: f64, start: f64) -> Injector {
+    let r = prop.radius();
+    let [r0, r1] = ice.injector.r_over_r;
+    let section = prop.section(0.5 * (r0 + r1));
+    let width = section.chord_m * section.pitch_angle_rad.cos();
+    let window = ice.injector.window_s[1] - ice.injector.window_s[0];
+    Injector {
+        origin: [-ice.injector.distance_diameters * prop.diameter(), -0.5 * width, r0 * r],
+        edge_u: [0.0, 0.0, (r1 - r0) * r],
+        edge_v: [0.0, width, 0.0],
+        count_u: ice.injector.rows,
+        count_v: ice.injector.columns,
+        radius: 0.5 * ice.particle_diameter,
+        material,
+        velocity: [speed, 0.0, 0.0],
+        rate: ice.injector.rate_per_s,
+        start,
+        end: start + window,
+    }
+}
+
+/// Builds and runs the coupled scene at `j`.
 pub fn simulate(
-    _scenario: &Scenario,
-    _plan: &Plan,
-    _prop: &Propeller,
-    _tier1: &VlmResult,
-    _j: f64,
-    _folder: &RunFolder,
-    _progress: bool,
+    scenario: &Scenario,
+    plan: &Plan,
+    prop: &Propeller,
+    tier1: &VlmResult,
+    j: f64,
+    folder: &RunFolder,
+    progress: bool,
 ) -> Result<IceFlowOutcome, BrashError> {
-    Err(BrashError::stage(
-        "ice flow",
-        "the coupled scene is not available in this build",
-    ))
+    let wall_start = Instant::now();
+    let ice = scenario
+        .active_ice()
+        .ok_or_else(|| BrashError::stage("ice flow", "the scenario has no ice"))?;
+    let (n, d) = (scenario.operation.rps, prop.diameter());
+    let v_a = j * n * d;
+    let dt_max = STEP_PER_REVOLUTION / n;
+
+    // Fluid and rotor.
+    let grid = flow_box(d, ice.injector.distance_diameters, plan.resolution.cells_per_diameter)?;
+    let solver = flow_solver(scenario, grid, v_a, dt_max)?;
+    let blade = BladeDescription::from_propeller(prop).map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
+    let mut cond = Conditions::new(j, n).map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
+    cond.density = scenario.water.density;
+    cond.viscosity = scenario.water.viscosity / scenario.water.density;
+    let rotor = ActuatorLine::calibrated(&blade, ROTOR_STRIPS, [0.0; 3], tier1, &cond)
+        .map_err(|e| BrashError::stage("ice flow (rotor)", e.to_string()))?;
+    let flow = RotorFlow {
+        inner: CfdFlow::new(solver).map_err(coupling)?,
+        rotor,
+        rps: n,
+        time: 0.0,
+        two_way: plan.two_way,
+        reaction: Vec::new(),
+        last: None,
+    };
+
+    // Ice and blades.
+    let mut materials = MaterialTable::new();
+    let ice_mat = materials
+        .add_particle_material(Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?)
+        .map_err(dem)?;
+    let m = &scenario.material;
+    let blade_mat = materials
+        .add_wall_material(Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?)
+        .map_err(dem)?;
+    materials.set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?).map_err(dem)?;
+    materials.set_contact(ice_mat, blade_mat, contact(&ice.particle_wall)?).map_err(dem)?;
+    let lo = grid.origin();
+    let hi = [0, 1, 2].map(|a| lo[a] + grid.cells()[a] as f64 * grid.spacing()[a]);
+    let domain = Domain::new(lo, hi, [false; 3]).map_err(dem)?;
+    let tip_speed = PI * n * d;
+    let mut config = SimConfig::new(1.0, domain);
+    config.gravity = [0.0, 0.0, -scenario.water.gravity];
+    config.expected_speed = tip_speed + v_a;
+    let critical = critical_dem_step(ice, config.safety, config.expected_speed)?;
+    config.dt = critical;
+    let mut dem_sim = dem_hertz::Simulation::new(config, materials).map_err(dem)?;
+    let surface = prop
+        .propeller_surface_mesh(&SurfaceMeshOptions { span: 16, chord: 16, edge: 1 })?;
+    let wall = Wall::from_mesh(surface.vertices.clone(), surface.triangles.clone(), blade_mat)
+        .map_err(dem)?
+        .with_motion(WallMotion { angular_velocity: [-2.0 * PI * n, 0.0, 0.0], ..Default::default() })
+        .map_err(dem)?;
+    let wall_id = dem_sim.add_wall(wall).map_err(dem)?;
+    let run_in = plan.resolution.run_in_s;
+    let speed = ice.injector.initial_speed.unwrap_or(v_a);
+    dem_sim.add_injector(injector(ice, prop, ice_mat, speed, run_in)).map_err(dem)?;
+    dem_sim.check_time_step().map_err(dem)?;
+    let particles = DemParticles::new(dem_sim).map_err(coupling)?;
+
+    let substeps = ((dt_max / critical).floor() as usize).max(1);
+    let config = CouplingConfig { sub_cycling: SubCycling::Fixed { substeps }, ..CouplingConfig::default() };
+    let mut sim = Simulation::new(flow, particles, config).map_err(coupling)?;
+
+    // Run: run-in, release window, travel to the propeller, one more revolution.
+    let window = ice.injector.window_s[1] - ice.injector.window_s[0];
+    let approach = (0.5 * (v_a + (v_a * v_a + 4.0 * induced_speed(tier1, scenario, d).powi(2)).sqrt())).max(0.2);
+    let travel = ice.injector.distance_diameters * d / approach;
+    let end = run_in + window + travel + 1.0 / n;
+    let steps = (end / (substeps as f64 * critical)).ceil() as usize;
+    let bar = progress_bar(progress, steps as u64, j);
+    let mut history = Vec::with_capacity(steps);
+    let mut strips_per_step: Vec<Vec<[f64; 3]>> = Vec::with_capacity(steps);
+    let mut tracker = ContactTracker::new(&surface, prop.blades());
+    for _ in 0..steps {
+        let info = sim.step().map_err(coupling)?;
+        let rotor = sim.flow().rotor_forces().cloned();
+        let loads = sim.particles().sim().walls()[wall_id].loads();
+        let (contact_thrust, contact_torque) = tracker.step(info.time, info.dt, &loads.triangle_impulse, info.time > run_in);
+        let (thrust, torque) = rotor.as_ref().map_or((0.0, 0.0), |r| (r.thrust, r.torque));
+        history.push(HistorySample {
+            time: info.time,
+            thrust: thrust + contact_thrust,
+            torque: torque + contact_torque,
+            contact_thrust,
+            contact_torque,
+            particles: sim.particles().len(),
+        });
+        let strips = rotor.map(|r| r.strips.iter().map(|s| [s.blade as f64, s.strip as f64, s.thrust]).collect());
+        strips_per_step.push(strips.unwrap_or_default());
+        if let Some(b) = &bar {
+            b.inc(1);
+        }
+    }
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let wall = &sim.particles().sim().walls()[wall_id];
+    let impacts = wall
+        .loads()
+        .impacts
+        .iter()
+        .map(|i| {
+            let t = i.triangle as usize;
+            ImpactSample {
+                time: i.time,
+                tag: surface.tags[t],
+                r_over_r: surface.params[t][0],
+                chord_fraction: surface.params[t][1],
+                normal_speed: i.normal_speed,
+            }
+        })
+        .collect();
+    let cost = sim.cost();
+    let outcome = summarise(&Summary {
+        scenario,
+        j,
+        diameter: d,
+        run_in,
+        blades: prop.blades(),
+        history,
+        strips_per_step,
+        impacts,
+        tracker,
+        notes: format!(
+            "{} coupling steps, {} particle steps; CFD {:.1} s, DEM {:.1} s, coupling {:.1} s",
+            cost.coupling_steps, cost.particle_steps, cost.cfd_s, cost.dem_s, cost.coupling_s
+        ),
+        wall_time_s: wall_start.elapsed().as_secs_f64(),
+    });
+    write_histories(folder, &outcome)?;
+    Ok(outcome)
+}
+
+/// Contact loads per coupling step from the wall's accumulated per-triangle impulses, and
+/// the contact pressure on the most loaded blade at the most loaded instant.
+struct ContactTracker<'a> {
+    surface: &'a propeller_geom::SurfaceMesh,
+    blades: usize,
+    previous: Vec<[f64; 3]>,
+    normals: Vec<[f64; 3]>,
+    areas: Vec<f64>,
+    peak_load: f64,
+    peak_time: Option<f64>,
+    peak_blade: usize,
+    peak_pressure: Vec<f64>,
+}
+
+impl<'a> ContactTracker<'a> {
+    fn new(surface: &'a propeller_geom::SurfaceMesh, blades: usize) -> Self {
+        let n = surface.triangles.len();
+        Self {
+            surface,
+            blades,
+            previous: vec![[0.0; 3]; n],
+            normals: (0..n).map(|i| surface.triangle_normal(i)).collect(),
+            areas: (0..n).map(|i| surface.triangle_area(i)).collect(),
+            peak_load: 0.0,
+            peak_time: None,
+            peak_blade: 0,
+            peak_pressure: Vec::new(),
+        }
+    }
+
+    /// Contact thrust (N, positive ahead: the ice pushing the blades downstream lowers it)
+    /// and absorbed torque (N m) of one coupling step. The wall's x axis is the shaft, so
+    /// the x components are the same in the body and world frames.
+    fn step(&mut self, time: f64, dt: f64, impulse: &[[f64; 3]], track: bool) -> (f64, f64) {
+        let (mut fx, mut mx) = (0.0, 0.0);
+        let mut blade_load = vec![0.0; self.blades + 1];
+        let mut pressure = vec![0.0; impulse.len()];
+        for (t, (now, prev)) in impulse.iter().zip(&mut self.previous).enumerate() {
+            let f = [0, 1, 2].map(|k| (now[k] - prev[k]) / dt);
+            *prev = *now;
+            if f == [0.0; 3] {
+                continue;
+            }
+            let c = centroid(self.surface, t);
+            fx += f[0];
+            mx += c[1] * f[2] - c[2] * f[1];
+            let normal_push = -(f[0] * self.normals[t][0] + f[1] * self.normals[t][1] + f[2] * self.normals[t][2]);
+            pressure[t] = normal_push / self.areas[t];
+            blade_load[self.surface.blade[t] as usize] += normal_push.abs();
+        }
+        if track {
+            let (blade, &load) = blade_load[..self.blades]
+                .iter()
+                .enumerate()
+                .max_by(|a, b| a.1.total_cmp(b.1))
+                .unwrap_or((0, &0.0));
+            if load > self.peak_load {
+                self.peak_load = load;
+                self.peak_time = Some(time);
+                self.peak_blade = blade;
+                self.peak_pressure = pressure;
+            }
+        }
+        // The rotation is about -x: torque resisting it points to +x.
+        (-fx, mx)
+    }
+
+    /// The contact samples of the peak instant, on its blade, in blade coordinates.
+    fn samples(&self) -> Vec<ContactSample> {
+        self.peak_pressure
+            .iter()
+            .enumerate()
+            .filter(|&(t, &p)| p != 0.0 && self.surface.blade[t] as usize == self.peak_blade)
+            .map(|(t, &p)| ContactSample {
+                tag: self.surface.tags[t],
+                r_over_r: self.surface.params[t][0],
+                chord_fraction: self.surface.params[t][1],
+                pressure: p,
+            })
+            .collect()
+    }
+}
+
+fn centroid(surface: &propeller_geom::SurfaceMesh, t: usize) -> [f64; 3] {
+    let [a, b, c] = surface.triangles[t].map(|i| surface.vertices[i as usize]);
+    [0, 1, 2].map(|k| (a[k] + b[k] + c[k]) / 3.0)
+}
+
+struct Summary<'a> {
+    scenario: &'a Scenario,
+    j: f64,
+    diameter: f64,
+    run_in: f64,
+    blades: usize,
+    history: Vec<HistorySample>,
+    /// Per step: [blade, strip, thrust] of every rotor strip.
+    strips_per_step: Vec<Vec<[f64; 3]>>,
+    impacts: Vec<ImpactSample>,
+    tracker: ContactTracker<'a>,
+    notes: String,
+    wall_time_s: f64,
+}
+
+/// Table 7 row, strip ratios and impact statistics from the recorded run.
+fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
+    let (rho, n, d) = (s.scenario.water.density, s.scenario.operation.rps, s.diameter);
+    let end = s.history.last().map_or(0.0, |h| h.time);
+    let ow = window_means(&s.history, 0.5 * s.run_in, s.run_in).unwrap_or((0.0, 0.0));
+    let first_hit = s.impacts.first().map_or(s.run_in, |i| i.time);
+    let ice = window_means(&s.history, first_hit.max(s.run_in), end).unwrap_or(ow);
+    let (kt_ow, kq_ow, eta_ow) = coefficients(ow.0, ow.1, s.j, rho, n, d);
+    let (kt, kq, eta) = coefficients(ice.0, ice.1, s.j, rho, n, d);
+    let eta_drop = if eta_ow > 0.0 { (eta - eta_ow).abs() / eta_ow } else { 0.0 };
+    let hits = s.impacts.len().max(1) as f64;
+    let face = s.impacts.iter().filter(|i| i.tag == BoundaryTag::Face).count() as f64;
+    let le = s
+        .impacts
+        .iter()
+        .filter(|i| i.tag == BoundaryTag::LeadingEdge || (i.chord_fraction >= 0.0 && i.chord_fraction < 0.3))
+        .count() as f64;
+    let (strip_r, strip_ratio, critical_time) = strip_ratios(s);
+    IceFlowOutcome {
+        point: IceFlowPoint {
+            j: s.j,
+            kt,
+            kq,
+            eta,
+            kt_open_water: kt_ow,
+            kq_open_water: kq_ow,
+            eta_open_water: eta_ow,
+            eta_drop,
+            impacts: s.impacts.len(),
+            face_share: face / hits,
+            leading_edge_share: le / hits,
+        },
+        strip_r_over_r: strip_r,
+        strip_ratio,
+        contact: s.tracker.samples(),
+        impacts: s.impacts.clone(),
+        history: s.history.clone(),
+        critical_time,
+        notes: s.notes.clone(),
+        wall_time_s: s.wall_time_s,
+    }
+}
+
+/// Per strip: the blade's load at the critical instant over its open-water mean (the mean
+/// over blades and over the second half of the run-in). The critical instant is the peak
+/// contact instant, or without contact the instant of the largest blade thrust in ice.
+fn strip_ratios(s: &Summary<'_>) -> (Vec<f64>, Vec<f64>, f64) {
+    let strips = s.strips_per_step.iter().flat_map(|v| v.iter().map(|x| x[1] as usize + 1)).max().unwrap_or(0);
+    let mut mean = vec![0.0; strips];
+    let mut count = 0usize;
+    for (h, step) in s.history.iter().zip(&s.strips_per_step) {
+        if h.time >= 0.5 * s.run_in && h.time <= s.run_in {
+            for x in step {
+                mean[x[1] as usize] += x[2] / s.blades as f64;
+            }
+            count += 1;
+        }
+    }
+    let mean: Vec<f64> = mean.iter().map(|m| m / count.max(1) as f64).collect();
+    let (step, blade) = critical_step(s);
+    let ratio = (0..strips)
+        .map(|k| {
+            let now = s.strips_per_step[step]
+                .iter()
+                .find(|x| x[0] as usize == blade && x[1] as usize == k)
+                .map_or(mean[k], |x| x[2]);
+            if mean[k].abs() > 1e-12 { now / mean[k] } else { 1.0 }
+        })
+        .collect();
+    let radii = (0..strips).map(|k| s.tracker_strip_radius(k, strips)).collect();
+    (radii, ratio, s.history.get(step).map_or(0.0, |h| h.time))
+}
+
+impl Summary<'_> {
+    fn tracker_strip_radius(&self, k: usize, strips: usize) -> f64 {
+        let hub = self.scenario_hub_ratio();
+        hub + (k as f64 + 0.5) * (1.0 - hub) / strips as f64
+    }
+
+    fn scenario_hub_ratio(&self) -> f64 {
+        self.tracker
+            .surface
+            .params
+            .iter()
+            .zip(&self.tracker.surface.tags)
+            .filter(|(_, t)| **t == BoundaryTag::Root)
+            .map(|(p, _)| p[0])
+            .fold(1.0, f64::min)
+    }
+}
+
+fn critical_step(s: &Summary<'_>) -> (usize, usize) {
+    if let Some(t) = s.tracker.peak_time {
+        let step = s.history.iter().position(|h| h.time >= t).unwrap_or(0);
+        return (step, s.tracker.peak_blade);
+    }
+    let mut best = (0, 0, f64::MIN);
+    for (i, (h, step)) in s.history.iter().zip(&s.strips_per_step).enumerate() {
+        if h.time <= s.run_in {
+            continue;
+        }
+        for b in 0..s.blades {
+            let thrust: f64 = step.iter().filter(|x| x[0] as usize == b).map(|x| x[2]).sum();
+            if thrust > best.2 {
+                best = (i, b, thrust);
+            }
+        }
+    }
+    (best.0, best.1)
+}
+
+fn write_histories(folder: &RunFolder, o: &IceFlowOutcome) -> Result<(), BrashError> {
+    let tag = format!("j{:.2}", o.point.j).replace('.', "_");
+    let rows: Vec<Vec<f64>> = o
+        .history
+        .iter()
+        .map(|h| vec![h.time, h.thrust, h.torque, h.contact_thrust, h.contact_torque, h.particles as f64])
+        .collect();
+    folder.write_csv(
+        &format!("history_{tag}.csv"),
+        &["time_s", "thrust_n", "torque_nm", "contact_thrust_n", "contact_torque_nm", "particles"],
+        &rows,
+    )?;
+    folder.write_json(&format!("impacts_{tag}.json"), &o.impacts)?;
+    let series = [crate::report::Series::line("thrust (N)", o.history.iter().map(|h| (h.time, h.thrust)).collect())];
+    let labels = crate::report::PlotLabels { title: &format!("Thrust, J = {}", o.point.j), x: "t (s)", y: "T (N)" };
+    folder.line_plot(&format!("thrust_{tag}.svg"), &labels, &series)?;
+    Ok(())
+}
+
+/// The critical DEM step: the Rayleigh time and the Hertz contact time at `speed` against a
+/// rigid wall (verification.md §A.0), times `safety`.
+fn critical_dem_step(ice: &Ice, safety: f64, speed: f64) -> Result<f64, BrashError> {
+    let r = 0.5 * ice.particle_diameter;
+    let mat = Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?;
+    let rayleigh = mat.rayleigh_time(r);
+    let m = ice.density * 4.0 / 3.0 * PI * r.powi(3);
+    let e_star = ice.youngs_modulus / (1.0 - ice.poisson * ice.poisson);
+    let hertz = 2.868 * (m * m / (r * e_star * e_star * speed.max(1e-3))).powf(0.2);
+    Ok(safety * rayleigh.min(hertz))
+}
+
+/// Axial speed induced at the disc by the tier-1 thrust (momentum theory), m/s.
+fn induced_speed(tier1: &VlmResult, scenario: &Scenario, d: f64) -> f64 {
+    let n = scenario.operation.rps;
+    let thrust = tier1.point.kt * scenario.water.density * n * n * d.powi(4);
+    (thrust.max(0.0) / (2.0 * scenario.water.density * PI * d * d / 4.0)).sqrt()
+}
+
+fn progress_bar(progress: bool, steps: u64, j: f64) -> Option<indicatif::ProgressBar> {
+    progress.then(|| {
+        let bar = indicatif::ProgressBar::new(steps);
+        if let Ok(style) = indicatif::ProgressStyle::with_template(
+            "ice flow J={msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, eta {eta}",
+        ) {
+            bar.set_style(style);
+        }
+        bar.set_message(format!("{j}"));
+        bar
+    })
 }

@@ -153,7 +153,7 @@ pub fn strength_case(
     }
     let loads = [blade.face_pressures(p), BladeFem::centrifugal(rps)];
     let sol = analysis.solve(&loads)?;
-    let s_max = sol.max_von_mises().0 / 1e6;
+    let s_max = BladeFem::peak_von_mises_mpa(&sol);
     let how = strips.map_or("full field".to_string(), |n| format!("{n} strips"));
     Ok(StrengthCase {
         case: format!("{}, {how}", set.name),

@@ -39,7 +39,11 @@ pub struct BemSettings {
 
 impl Default for BemSettings {
     fn default() -> Self {
-        Self { strips: 30, max_iterations: 400, tolerance: 1e-9 }
+        Self {
+            strips: 30,
+            max_iterations: 400,
+            tolerance: 1e-9,
+        }
     }
 }
 
@@ -89,9 +93,15 @@ pub fn solve(
     let kt = thrust / (cond.density * n * n * d.powi(4));
     let kq = torque / (cond.density * n * n * d.powi(5));
     if !(kt.is_finite() && kq.is_finite()) {
-        return Err(HydroError::Breakdown { stage: "bem", reason: "non-finite KT or KQ".into() });
+        return Err(HydroError::Breakdown {
+            stage: "bem",
+            reason: "non-finite KT or KQ".into(),
+        });
     }
-    Ok(BemResult { point: OpenWaterPoint::new(cond.j, kt, kq), radial })
+    Ok(BemResult {
+        point: OpenWaterPoint::new(cond.j, kt, kq),
+        radial,
+    })
 }
 
 /// Fixed-point iteration of the strip at r/R = `x` for (u_a, u_t).
@@ -108,8 +118,11 @@ fn solve_strip(
     let va = cond.j * cond.rps * blade.diameter;
     let chord = rv.chord_over_d * blade.diameter;
     let phi = (rv.pitch_over_d * blade.diameter / (2.0 * PI * r)).atan();
-    let camber: Vec<f64> =
-        blade.chord_fractions.iter().map(|&s| blade.shape_at(x, s).0).collect();
+    let camber: Vec<f64> = blade
+        .chord_fractions
+        .iter()
+        .map(|&s| blade.shape_at(x, s).0)
+        .collect();
     let alpha0 = zero_lift_angle(&blade.chord_fractions, &camber);
     let (mut ua, mut ut) = (0.0_f64, 0.0_f64);
     let relax = 0.25;

@@ -160,7 +160,11 @@ pub struct OpenWaterPoint {
 impl OpenWaterPoint {
     /// Builds the point from J, KT, KQ; eta is 0 where KQ is not positive.
     pub fn new(j: f64, kt: f64, kq: f64) -> Self {
-        let eta = if kq > 0.0 { j * kt / (2.0 * std::f64::consts::PI * kq) } else { 0.0 };
+        let eta = if kq > 0.0 {
+            j * kt / (2.0 * std::f64::consts::PI * kq)
+        } else {
+            0.0
+        };
         Self { j, kt, kq, eta }
     }
 }
@@ -176,17 +180,25 @@ impl BSeries {
             });
         }
         check_range("ear", ear, 0.30, 1.05, "0.30..=1.05 (B-series regression)")?;
-        check_range("p_over_d", p_over_d, 0.5, 1.4, "0.5..=1.4 (B-series regression)")?;
-        Ok(Self { blades, ear, p_over_d })
+        check_range(
+            "p_over_d",
+            p_over_d,
+            0.5,
+            1.4,
+            "0.5..=1.4 (B-series regression)",
+        )?;
+        Ok(Self {
+            blades,
+            ear,
+            p_over_d,
+        })
     }
 
     fn sum(&self, terms: &[Term], j: f64) -> f64 {
         let z = self.blades as f64;
         terms
             .iter()
-            .map(|k| {
-                k.c * j.powi(k.s) * self.p_over_d.powi(k.t) * self.ear.powi(k.u) * z.powi(k.v)
-            })
+            .map(|k| k.c * j.powi(k.s) * self.p_over_d.powi(k.t) * self.ear.powi(k.u) * z.powi(k.v))
             .sum()
     }
 
@@ -227,7 +239,13 @@ impl BSeries {
     }
 
     fn log_rn(rn: f64) -> Result<f64, HydroError> {
-        check_range("rn", rn, 1.0e5, 1.0e10, "1e5..=1e10 (correction fitted for 2e6..2e9)")?;
+        check_range(
+            "rn",
+            rn,
+            1.0e5,
+            1.0e10,
+            "1e5..=1e10 (correction fitted for 2e6..2e9)",
+        )?;
         Ok(rn.log10() - 0.301)
     }
 
@@ -251,16 +269,18 @@ impl BSeries {
         let l = Self::log_rn(rn)?;
         let (a, p, z) = (self.ear, self.p_over_d, self.blades as f64);
         let (p2, p6) = (p * p, p.powi(6));
-        Ok(-0.000591412 + 0.00696898 * p - 0.0000666654 * z * p6 + 0.0160818 * a * a
-            - 0.000938091 * l * p
-            - 0.00059593 * l * p2
-            + 0.0000782099 * l * l * p2
-            + 0.0000052199 * l * z * a * j * j
-            - 0.00000088528 * l * l * z * a * p * j
-            + 0.0000230171 * l * z * p6
-            - 0.00000184341 * l * l * z * p6
-            - 0.00400252 * l * a * a
-            + 0.000220915 * l * l * a * a)
+        Ok(
+            -0.000591412 + 0.00696898 * p - 0.0000666654 * z * p6 + 0.0160818 * a * a
+                - 0.000938091 * l * p
+                - 0.00059593 * l * p2
+                + 0.0000782099 * l * l * p2
+                + 0.0000052199 * l * z * a * j * j
+                - 0.00000088528 * l * l * z * a * p * j
+                + 0.0000230171 * l * z * p6
+                - 0.00000184341 * l * l * z * p6
+                - 0.00400252 * l * a * a
+                + 0.000220915 * l * l * a * a,
+        )
     }
 
     /// Advance coefficient of zero thrust, J(KT = 0), by bisection on [0, 2].
@@ -273,7 +293,11 @@ impl BSeries {
         }
         for _ in 0..60 {
             let mid = 0.5 * (lo + hi);
-            if self.kt(mid) > 0.0 { lo = mid } else { hi = mid }
+            if self.kt(mid) > 0.0 {
+                lo = mid
+            } else {
+                hi = mid
+            }
         }
         Ok(0.5 * (lo + hi))
     }

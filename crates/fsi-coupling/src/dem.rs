@@ -109,6 +109,9 @@ impl ParticleBackend for DemParticles {
             }
             self.pending.clone_from(end);
         }
+        // Spheres released by an injector during the step felt no fluid force yet (their
+        // fluid state is frozen at the next coupling step): their impulse is zero.
+        self.impulse.resize(self.len(), [0.0; 3]);
         Ok(())
     }
     fn applied_fluid_impulse(&self) -> &[[f64; 3]] {
