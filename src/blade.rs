@@ -148,7 +148,12 @@ impl BladeFem {
     /// element at the thin edges cannot dominate the peak through its extrapolated nodal
     /// values; the nodal field (in the VTU output) is the averaged extrapolation.
     pub fn peak_von_mises_mpa(solution: &fem_tet::StaticSolution) -> f64 {
-        solution.element_stress.iter().map(von_mises).fold(0.0, f64::max) / 1e6
+        solution
+            .element_stress
+            .iter()
+            .map(von_mises)
+            .fold(0.0, f64::max)
+            / 1e6
     }
 
     /// The centrifugal load of the blade turning at `rps` about the shaft (x axis).
@@ -164,7 +169,9 @@ impl BladeFem {
 /// Von Mises stress of a Voigt stress (xx, yy, zz, xy, yz, zx).
 fn von_mises(s: &[f64; 6]) -> f64 {
     let [xx, yy, zz, xy, yz, zx] = *s;
-    (0.5 * ((xx - yy).powi(2) + (yy - zz).powi(2) + (zz - xx).powi(2)) + 3.0 * (xy * xy + yz * yz + zx * zx)).sqrt()
+    (0.5 * ((xx - yy).powi(2) + (yy - zz).powi(2) + (zz - xx).powi(2))
+        + 3.0 * (xy * xy + yz * yz + zx * zx))
+        .sqrt()
 }
 
 #[cfg(test)]

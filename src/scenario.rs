@@ -407,10 +407,11 @@ fn validate_ice(ice: &Ice) -> Result<(), ScenarioError> {
         ("ice.particle_wall", &ice.particle_wall),
     ] {
         let ok = |v: f64, hi: f64| v.is_finite() && v > 0.0 && v <= hi;
-        if !(pair.friction.is_finite() && pair.friction >= 0.0)
-            || !ok(pair.restitution_normal, 1.0)
-            || !ok(pair.restitution_tangential, 1.0)
-        {
+        let valid = pair.friction.is_finite()
+            && pair.friction >= 0.0
+            && ok(pair.restitution_normal, 1.0)
+            && ok(pair.restitution_tangential, 1.0);
+        if !valid {
             return invalid(
                 field,
                 format!("{pair:?}"),

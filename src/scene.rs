@@ -13,7 +13,9 @@
 //!   choice for dilute scenes) keeps eps_f = 1 and drops the reaction in [`RotorFlow`].
 
 use crate::error::BrashError;
-use crate::ice::{ContactSample, HistorySample, IceFlowOutcome, ImpactSample, coefficients, window_means};
+use crate::ice::{
+    ContactSample, HistorySample, IceFlowOutcome, ImpactSample, coefficients, window_means,
+};
 use crate::plan::Plan;
 use crate::report::RunFolder;
 use crate::results::IceFlowPoint;
@@ -21,8 +23,13 @@ use crate::scenario::{ContactPair, Ice, Scenario};
 use cfd_core::potential::vlm::VlmResult;
 use cfd_core::potential::{BladeDescription, Conditions};
 use cfd_core::rotor::{ActuatorLine, RotorForces};
-use cfd_core::{Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, Limiter, OutletKind};
-use dem_hertz::{ContactParams, Domain, Injector, Material, MaterialTable, SimConfig, Wall, WallMotion};
+use cfd_core::{
+    Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, Limiter,
+    OutletKind,
+};
+use dem_hertz::{
+    ContactParams, Domain, Injector, Material, MaterialTable, SimConfig, Wall, WallMotion,
+};
 use fsi_coupling::backend::{FlowBackend, FlowFields, ParticleBackend};
 use fsi_coupling::cfd::CfdFlow;
 use fsi_coupling::coupled::{CouplingConfig, Simulation, SubCycling};
@@ -74,7 +81,11 @@ impl FlowBackend for RotorFlow {
         self.inner.export_fields(out)
     }
     fn set_fluid_fraction(&mut self, eps: &[f64]) -> fsi_coupling::Result<()> {
-        if self.two_way { self.inner.set_fluid_fraction(eps) } else { Ok(()) }
+        if self.two_way {
+            self.inner.set_fluid_fraction(eps)
+        } else {
+            Ok(())
+        }
     }
     fn set_momentum_source(&mut self, source: &[[f64; 3]]) -> fsi_coupling::Result<()> {
         self.reaction.clear();
@@ -87,12 +98,16 @@ impl FlowBackend for RotorFlow {
     }
     fn step(&mut self, dt: f64) -> fsi_coupling::Result<()> {
         if self.reaction.is_empty() {
-            self.reaction.resize(self.inner.grid().cell_count(), [0.0; 3]);
+            self.reaction
+                .resize(self.inner.grid().cell_count(), [0.0; 3]);
         }
         self.inner.set_momentum_source(&self.reaction)?;
         // Blade 0 on +z at t = 0, turning towards +y (omega = -2 pi n e_x); forces at mid-step.
         let psi = 2.0 * PI * self.rps * (self.time + 0.5 * dt);
-        let forces = self.rotor.apply(self.inner.solver_mut(), psi, self.rps).map_err(coupling_err)?;
+        let forces = self
+            .rotor
+            .apply(self.inner.solver_mut(), psi, self.rps)
+            .map_err(coupling_err)?;
         self.last = Some(forces);
         self.inner.step(dt)?;
         self.time += dt;
@@ -114,13 +129,22 @@ fn flow_box(d: f64, distance: f64, cells_per_diameter: usize) -> Result<Grid, Br
     let lengths = [(distance + 2.5) * d, 1.6 * d, 1.6 * d];
     let n = lengths.map(|l| (l / h).round().max(4.0) as usize);
     let lengths = [n[0] as f64 * h, n[1] as f64 * h, n[2] as f64 * h];
-    Grid::new(n, [x0, -0.8 * d, -0.8 * d], lengths).map_err(|e| BrashError::stage("ice flow", e.to_string()))
+    Grid::new(n, [x0, -0.8 * d, -0.8 * d], lengths)
+        .map_err(|e| BrashError::stage("ice flow", e.to_string()))
 }
 
-fn flow_solver(scenario: &Scenario, grid: Grid, v_a: f64, dt_max: f64) -> Result<FlowSolver, BrashError> {
+fn flow_solver(
+    scenario: &Scenario,
+    grid: Grid,
+    v_a: f64,
+    dt_max: f64,
+) -> Result<FlowSolver, BrashError> {
     let inflow = [v_a, 0.0, 0.0];
-    let bcs = Boundaries::all(BoundaryCondition::FreeSlip)
-        .with_axis(0, BoundaryCondition::Inlet { velocity: inflow }, BoundaryCondition::Outlet(OutletKind::ZeroGradient));
+    let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(
+        0,
+        BoundaryCondition::Inlet { velocity: inflow },
+        BoundaryCondition::Outlet(OutletKind::ZeroGradient),
+    );
     let mut cfg = FlowConfig {
         density: scenario.water.density,
         viscosity: scenario.water.viscosity / scenario.water.density,
@@ -136,7 +160,13 @@ fn flow_solver(scenario: &Scenario, grid: Grid, v_a: f64, dt_max: f64) -> Result
 }
 
 fn contact(pair: &ContactPair) -> Result<ContactParams, BrashError> {
-    ContactParams::new(pair.friction, pair.restitution_normal, pair.restitution_tangential, 0.0).map_err(dem)
+    ContactParams::new(
+        pair.friction,
+        pair.restitution_normal,
+        pair.restitution_tangential,
+        0.0,
+    )
+    .map_err(dem)
 }
 
 fn dem(e: dem_hertz::DemError) -> BrashError {
@@ -157,7 +187,11 @@ fn injector(ice: &Ice, prop: &Propeller, material: usize, speed: f64, start: f64
     let width = section.chord_m * section.pitch_angle_rad.cos();
     let window = ice.injector.window_s[1] - ice.injector.window_s[0];
     Injector {
-        origin: [-ice.injector.distance_diameters * prop.diameter(), -0.5 * width, r0 * r],
+        origin: [
+            -ice.injector.distance_diameters * prop.diameter(),
+            -0.5 * width,
+            r0 * r,
+        ],
         edge_u: [0.0, 0.0, (r1 - r0) * r],
         edge_v: [0.0, width, 0.0],
         count_u: ice.injector.rows,
@@ -190,10 +224,16 @@ pub fn simulate(
     let dt_max = STEP_PER_REVOLUTION / n;
 
     // Fluid and rotor.
-    let grid = flow_box(d, ice.injector.distance_diameters, plan.resolution.cells_per_diameter)?;
+    let grid = flow_box(
+        d,
+        ice.injector.distance_diameters,
+        plan.resolution.cells_per_diameter,
+    )?;
     let solver = flow_solver(scenario, grid, v_a, dt_max)?;
-    let blade = BladeDescription::from_propeller(prop).map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
-    let mut cond = Conditions::new(j, n).map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
+    let blade = BladeDescription::from_propeller(prop)
+        .map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
+    let mut cond =
+        Conditions::new(j, n).map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
     cond.density = scenario.water.density;
     cond.viscosity = scenario.water.viscosity / scenario.water.density;
     let rotor = ActuatorLine::calibrated(&blade, ROTOR_STRIPS, [0.0; 3], tier1, &cond)
@@ -211,14 +251,20 @@ pub fn simulate(
     // Ice and blades.
     let mut materials = MaterialTable::new();
     let ice_mat = materials
-        .add_particle_material(Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?)
+        .add_particle_material(
+            Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?,
+        )
         .map_err(dem)?;
     let m = &scenario.material;
     let blade_mat = materials
         .add_wall_material(Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?)
         .map_err(dem)?;
-    materials.set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?).map_err(dem)?;
-    materials.set_contact(ice_mat, blade_mat, contact(&ice.particle_wall)?).map_err(dem)?;
+    materials
+        .set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?)
+        .map_err(dem)?;
+    materials
+        .set_contact(ice_mat, blade_mat, contact(&ice.particle_wall)?)
+        .map_err(dem)?;
     let lo = grid.origin();
     let hi = [0, 1, 2].map(|a| lo[a] + grid.cells()[a] as f64 * grid.spacing()[a]);
     let domain = Domain::new(lo, hi, [false; 3]).map_err(dem)?;
@@ -229,26 +275,43 @@ pub fn simulate(
     let critical = critical_dem_step(ice, config.safety, config.expected_speed)?;
     config.dt = critical;
     let mut dem_sim = dem_hertz::Simulation::new(config, materials).map_err(dem)?;
-    let surface = prop
-        .propeller_surface_mesh(&SurfaceMeshOptions { span: 16, chord: 16, edge: 1 })?;
-    let wall = Wall::from_mesh(surface.vertices.clone(), surface.triangles.clone(), blade_mat)
-        .map_err(dem)?
-        .with_motion(WallMotion { angular_velocity: [-2.0 * PI * n, 0.0, 0.0], ..Default::default() })
-        .map_err(dem)?;
+    let surface = prop.propeller_surface_mesh(&SurfaceMeshOptions {
+        span: 16,
+        chord: 16,
+        edge: 1,
+    })?;
+    let wall = Wall::from_mesh(
+        surface.vertices.clone(),
+        surface.triangles.clone(),
+        blade_mat,
+    )
+    .map_err(dem)?
+    .with_motion(WallMotion {
+        angular_velocity: [-2.0 * PI * n, 0.0, 0.0],
+        ..Default::default()
+    })
+    .map_err(dem)?;
     let wall_id = dem_sim.add_wall(wall).map_err(dem)?;
     let run_in = plan.resolution.run_in_s;
     let speed = ice.injector.initial_speed.unwrap_or(v_a);
-    dem_sim.add_injector(injector(ice, prop, ice_mat, speed, run_in)).map_err(dem)?;
+    dem_sim
+        .add_injector(injector(ice, prop, ice_mat, speed, run_in))
+        .map_err(dem)?;
     dem_sim.check_time_step().map_err(dem)?;
     let particles = DemParticles::new(dem_sim).map_err(coupling)?;
 
     let substeps = ((dt_max / critical).floor() as usize).max(1);
-    let config = CouplingConfig { sub_cycling: SubCycling::Fixed { substeps }, ..CouplingConfig::default() };
+    let config = CouplingConfig {
+        sub_cycling: SubCycling::Fixed { substeps },
+        ..CouplingConfig::default()
+    };
     let mut sim = Simulation::new(flow, particles, config).map_err(coupling)?;
 
     // Run: run-in, release window, travel to the propeller, one more revolution.
     let window = ice.injector.window_s[1] - ice.injector.window_s[0];
-    let approach = (0.5 * (v_a + (v_a * v_a + 4.0 * induced_speed(tier1, scenario, d).powi(2)).sqrt())).max(0.2);
+    let approach = (0.5
+        * (v_a + (v_a * v_a + 4.0 * induced_speed(tier1, scenario, d).powi(2)).sqrt()))
+    .max(0.2);
     let travel = ice.injector.distance_diameters * d / approach;
     let end = run_in + window + travel + 1.0 / n;
     let steps = (end / (substeps as f64 * critical)).ceil() as usize;
@@ -260,7 +323,12 @@ pub fn simulate(
         let info = sim.step().map_err(coupling)?;
         let rotor = sim.flow().rotor_forces().cloned();
         let loads = sim.particles().sim().walls()[wall_id].loads();
-        let (contact_thrust, contact_torque) = tracker.step(info.time, info.dt, &loads.triangle_impulse, info.time > run_in);
+        let (contact_thrust, contact_torque) = tracker.step(
+            info.time,
+            info.dt,
+            &loads.triangle_impulse,
+            info.time > run_in,
+        );
         let (thrust, torque) = rotor.as_ref().map_or((0.0, 0.0), |r| (r.thrust, r.torque));
         history.push(HistorySample {
             time: info.time,
@@ -270,7 +338,12 @@ pub fn simulate(
             contact_torque,
             particles: sim.particles().len(),
         });
-        let strips = rotor.map(|r| r.strips.iter().map(|s| [s.blade as f64, s.strip as f64, s.thrust]).collect());
+        let strips = rotor.map(|r| {
+            r.strips
+                .iter()
+                .map(|s| [s.blade as f64, s.strip as f64, s.thrust])
+                .collect()
+        });
         strips_per_step.push(strips.unwrap_or_default());
         if let Some(b) = &bar {
             b.inc(1);
@@ -362,7 +435,9 @@ impl<'a> ContactTracker<'a> {
             let c = centroid(self.surface, t);
             fx += f[0];
             mx += c[1] * f[2] - c[2] * f[1];
-            let normal_push = -(f[0] * self.normals[t][0] + f[1] * self.normals[t][1] + f[2] * self.normals[t][2]);
+            let normal_push = -(f[0] * self.normals[t][0]
+                + f[1] * self.normals[t][1]
+                + f[2] * self.normals[t][2]);
             pressure[t] = normal_push / self.areas[t];
             blade_load[self.surface.blade[t] as usize] += normal_push.abs();
         }
@@ -421,20 +496,34 @@ struct Summary<'a> {
 
 /// Table 7 row, strip ratios and impact statistics from the recorded run.
 fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
-    let (rho, n, d) = (s.scenario.water.density, s.scenario.operation.rps, s.diameter);
+    let (rho, n, d) = (
+        s.scenario.water.density,
+        s.scenario.operation.rps,
+        s.diameter,
+    );
     let end = s.history.last().map_or(0.0, |h| h.time);
     let ow = window_means(&s.history, 0.5 * s.run_in, s.run_in).unwrap_or((0.0, 0.0));
     let first_hit = s.impacts.first().map_or(s.run_in, |i| i.time);
     let ice = window_means(&s.history, first_hit.max(s.run_in), end).unwrap_or(ow);
     let (kt_ow, kq_ow, eta_ow) = coefficients(ow.0, ow.1, s.j, rho, n, d);
     let (kt, kq, eta) = coefficients(ice.0, ice.1, s.j, rho, n, d);
-    let eta_drop = if eta_ow > 0.0 { (eta - eta_ow).abs() / eta_ow } else { 0.0 };
+    let eta_drop = if eta_ow > 0.0 {
+        (eta - eta_ow).abs() / eta_ow
+    } else {
+        0.0
+    };
     let hits = s.impacts.len().max(1) as f64;
-    let face = s.impacts.iter().filter(|i| i.tag == BoundaryTag::Face).count() as f64;
+    let face = s
+        .impacts
+        .iter()
+        .filter(|i| i.tag == BoundaryTag::Face)
+        .count() as f64;
     let le = s
         .impacts
         .iter()
-        .filter(|i| i.tag == BoundaryTag::LeadingEdge || (i.chord_fraction >= 0.0 && i.chord_fraction < 0.3))
+        .filter(|i| {
+            i.tag == BoundaryTag::LeadingEdge || (i.chord_fraction >= 0.0 && i.chord_fraction < 0.3)
+        })
         .count() as f64;
     let (strip_r, strip_ratio, critical_time) = strip_ratios(s);
     IceFlowOutcome {
@@ -466,7 +555,12 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
 /// over blades and over the second half of the run-in). The critical instant is the peak
 /// contact instant, or without contact the instant of the largest blade thrust in ice.
 fn strip_ratios(s: &Summary<'_>) -> (Vec<f64>, Vec<f64>, f64) {
-    let strips = s.strips_per_step.iter().flat_map(|v| v.iter().map(|x| x[1] as usize + 1)).max().unwrap_or(0);
+    let strips = s
+        .strips_per_step
+        .iter()
+        .flat_map(|v| v.iter().map(|x| x[1] as usize + 1))
+        .max()
+        .unwrap_or(0);
     let mut mean = vec![0.0; strips];
     let mut count = 0usize;
     for (h, step) in s.history.iter().zip(&s.strips_per_step) {
@@ -485,10 +579,16 @@ fn strip_ratios(s: &Summary<'_>) -> (Vec<f64>, Vec<f64>, f64) {
                 .iter()
                 .find(|x| x[0] as usize == blade && x[1] as usize == k)
                 .map_or(mean[k], |x| x[2]);
-            if mean[k].abs() > 1e-12 { now / mean[k] } else { 1.0 }
+            if mean[k].abs() > 1e-12 {
+                now / mean[k]
+            } else {
+                1.0
+            }
         })
         .collect();
-    let radii = (0..strips).map(|k| s.tracker_strip_radius(k, strips)).collect();
+    let radii = (0..strips)
+        .map(|k| s.tracker_strip_radius(k, strips))
+        .collect();
     (radii, ratio, s.history.get(step).map_or(0.0, |h| h.time))
 }
 
@@ -521,7 +621,11 @@ fn critical_step(s: &Summary<'_>) -> (usize, usize) {
             continue;
         }
         for b in 0..s.blades {
-            let thrust: f64 = step.iter().filter(|x| x[0] as usize == b).map(|x| x[2]).sum();
+            let thrust: f64 = step
+                .iter()
+                .filter(|x| x[0] as usize == b)
+                .map(|x| x[2])
+                .sum();
             if thrust > best.2 {
                 best = (i, b, thrust);
             }
@@ -535,16 +639,39 @@ fn write_histories(folder: &RunFolder, o: &IceFlowOutcome) -> Result<(), BrashEr
     let rows: Vec<Vec<f64>> = o
         .history
         .iter()
-        .map(|h| vec![h.time, h.thrust, h.torque, h.contact_thrust, h.contact_torque, h.particles as f64])
+        .map(|h| {
+            vec![
+                h.time,
+                h.thrust,
+                h.torque,
+                h.contact_thrust,
+                h.contact_torque,
+                h.particles as f64,
+            ]
+        })
         .collect();
     folder.write_csv(
         &format!("history_{tag}.csv"),
-        &["time_s", "thrust_n", "torque_nm", "contact_thrust_n", "contact_torque_nm", "particles"],
+        &[
+            "time_s",
+            "thrust_n",
+            "torque_nm",
+            "contact_thrust_n",
+            "contact_torque_nm",
+            "particles",
+        ],
         &rows,
     )?;
     folder.write_json(&format!("impacts_{tag}.json"), &o.impacts)?;
-    let series = [crate::report::Series::line("thrust (N)", o.history.iter().map(|h| (h.time, h.thrust)).collect())];
-    let labels = crate::report::PlotLabels { title: &format!("Thrust, J = {}", o.point.j), x: "t (s)", y: "T (N)" };
+    let series = [crate::report::Series::line(
+        "thrust (N)",
+        o.history.iter().map(|h| (h.time, h.thrust)).collect(),
+    )];
+    let labels = crate::report::PlotLabels {
+        title: &format!("Thrust, J = {}", o.point.j),
+        x: "t (s)",
+        y: "T (N)",
+    };
     folder.line_plot(&format!("thrust_{tag}.svg"), &labels, &series)?;
     Ok(())
 }

@@ -50,14 +50,14 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod fv;
 pub mod bem;
 pub mod bseries;
+pub mod fv;
 pub mod potential;
 pub mod rotor;
 
 pub use fv::{
-    BoundaryCondition, Boundaries, ConvectionScheme, FlowConfig, FlowError, FlowSolver, Grid,
+    Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowError, FlowSolver, Grid,
     InletProfile, Limiter, OutletKind, PoissonBoundary, PoissonConfig, PoissonSolver, PoissonStats,
     ProbeSample, Probes, StepReport, SubBox, TimeScheme, TimeStepControl, Turbulence,
 };
