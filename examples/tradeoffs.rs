@@ -18,7 +18,7 @@ const CHARTS: [(&str, &str); 7] = [
     ("fem-tet", "chart_convergence"),
     ("dem-hertz", "accuracy_chart"),
     ("cfd-core", "cavity_chart"),
-    ("cfd-core", "openwater_chart"),
+    ("cfd-core", "openwater_accuracy"),
     ("fsi-coupling", "coupling_interval_chart"),
 ];
 
