@@ -486,7 +486,7 @@ struct Summary<'a> {
     run_in: f64,
     blades: usize,
     history: Vec<HistorySample>,
-    /// Per step: [blade, strip, thrust] of every rotor strip.
+    /// Per step: (blade, strip, thrust) of every rotor strip.
     strips_per_step: Vec<Vec<[f64; 3]>>,
     impacts: Vec<ImpactSample>,
     tracker: ContactTracker<'a>,

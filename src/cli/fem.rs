@@ -12,13 +12,13 @@ pub struct Args {
     /// Gmsh MSH 4.1 mesh with TET4 or TET10 elements and physical surfaces as groups.
     #[arg(long)]
     pub mesh: std::path::PathBuf,
-    /// Young's modulus [Pa].
+    /// Young's modulus (Pa).
     #[arg(long)]
     pub young: f64,
-    /// Poisson ratio [-], in [0, 0.5).
+    /// Poisson ratio (-), in [0, 0.5).
     #[arg(long)]
     pub poisson: f64,
-    /// Density [kg/m^3] (only stored; static loads here are surface pressures).
+    /// Density (kg/m^3) (only stored; static loads here are surface pressures).
     #[arg(long, default_value_t = 0.0)]
     pub density: f64,
     /// Physical group (surface or node set) clamped in all three directions; repeatable.
@@ -30,7 +30,7 @@ pub struct Args {
     /// Element order: 1 (TET4) or 2 (TET10; a TET4 mesh is promoted with straight edges).
     #[arg(long)]
     pub order: Option<u8>,
-    /// Probe point X,Y,Z [m]; repeatable.
+    /// Probe point X,Y,Z (m); repeatable.
     #[arg(long = "probe")]
     pub probe: Vec<String>,
     /// Write displacement, stress, strain, von Mises and principal stresses to this .vtu.
@@ -47,7 +47,7 @@ struct ProbeReport {
     point: [f64; 3],
     element: usize,
     displacement: [f64; 3],
-    /// xx, yy, zz, xy, yz, zx [Pa].
+    /// xx, yy, zz, xy, yz, zx (Pa).
     stress: [f64; 6],
     von_mises: f64,
 }

@@ -14,7 +14,7 @@ pub struct Args {
     /// Override the scenario's fidelity.
     #[arg(long, value_enum)]
     pub fidelity: Option<Fidelity>,
-    /// Run folder (default: runs/<scenario name>).
+    /// Run folder (default: `runs/<scenario name>`).
     #[arg(long)]
     pub out: Option<PathBuf>,
     /// Print the results as JSON on standard output (the plan and progress go to stderr).

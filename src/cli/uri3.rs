@@ -15,7 +15,7 @@ pub struct Args {
     /// Polar class, PC1 to PC7.
     #[arg(long)]
     pub class: String,
-    /// Propeller diameter D [m]. Required unless --propeller is given.
+    /// Propeller diameter D (m). Required unless --propeller is given.
     #[arg(
         long,
         required_unless_present = "propeller",
@@ -48,10 +48,10 @@ pub struct Args {
     /// of each load case on its patch (expanded area).
     #[arg(long)]
     pub propeller: Option<String>,
-    /// Nominal rotational speed at MCR in free running [rps].
+    /// Nominal rotational speed at MCR in free running (rps).
     #[arg(long)]
     pub rps: f64,
-    /// Bollard rotational speed [rps]; replaces the rule's CP/FP definition of n.
+    /// Bollard rotational speed (rps); replaces the rule's CP/FP definition of n.
     #[arg(long)]
     pub bollard_rps: Option<f64>,
     /// Ducted (nozzle) propeller instead of open.
@@ -69,7 +69,7 @@ pub struct Args {
     /// Maximum thickness ratio at 0.7R, t0.7/D.
     #[arg(long, requires = "pitch_ratio_07", conflicts_with = "propeller")]
     pub thickness_ratio_07: Option<f64>,
-    /// Chord at 0.7R [m]; gives the default spindle torque 0.25 F c0.7.
+    /// Chord at 0.7R (m); gives the default spindle torque 0.25 F c0.7.
     #[arg(long, conflicts_with = "propeller")]
     pub chord_07: Option<f64>,
     /// Root section r/R (outside the fillet, < 0.5); with --root-chord and --root-thickness
@@ -77,17 +77,17 @@ pub struct Args {
     /// load Fex.
     #[arg(long)]
     pub root_r_over_r: Option<f64>,
-    /// Root section chord [m].
+    /// Root section chord (m).
     #[arg(long, requires = "root_r_over_r", conflicts_with = "propeller")]
     pub root_chord: Option<f64>,
-    /// Root section maximum thickness [m].
+    /// Root section maximum thickness (m).
     #[arg(long, requires = "root_r_over_r", conflicts_with = "propeller")]
     pub root_thickness: Option<f64>,
     /// Blade material key (nab, mn-bronze, ni-mn-bronze, ni-al-bronze, mn-al-bronze,
     /// ss-12cr1ni, ss-13cr4ni, ss-16cr5ni, ss-19cr11ni, cast-steel).
     #[arg(long, default_value = "nab")]
     pub material: String,
-    /// Mean fatigue strength sigma_Exp of the material at 1e8 cycles [MPa] for the fatigue
+    /// Mean fatigue strength sigma_Exp of the material at 1e8 cycles (MPa) for the fatigue
     /// exemption (the rule's default per material is not confirmed, so it is an input).
     #[arg(long)]
     pub sigma_exp: Option<f64>,
@@ -103,7 +103,7 @@ pub struct Args {
 #[derive(Serialize, Debug, Clone, Copy)]
 struct CasePressure {
     id: u8,
-    /// Patch area on the expanded blade [m^2].
+    /// Patch area on the expanded blade (m^2).
     patch_area_m2: f64,
     pressure_mpa: f64,
 }
