@@ -42,7 +42,8 @@
 //! let mut flow = FlowSolver::new(grid, bcs, cfg)?;
 //! for _ in 0..20 {
 //!     let report = flow.step_adaptive()?;
-//!     assert!(report.max_divergence < 1e-6);
+//!     // The pressure solve stops at 1e-6 of the initial residual (about 16 1/s here).
+//!     assert!(report.max_divergence < 1e-4);
 //! }
 //! let u = flow.velocity_at([0.5, 0.9, 0.0])?;
 //! assert!(u[0] > 0.0); // the lid drags the fluid below it along
