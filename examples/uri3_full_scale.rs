@@ -4,7 +4,7 @@
 //!
 //! Propeller (seed Table 2, full scale): D 3.19 m, EAR 0.6, Z 4, P/D 0.9, fixed pitch, open.
 //! The seed gives no hub, chord or thickness, so those come from its public surrogate, the
-//! Wageningen B4-60 (data in /work/shared/reference/wageningen-b.md): d/D 0.167,
+//! Wageningen B4-60 (data in data/reference/wageningen-b.md): d/D 0.167,
 //! c0.7/D 0.3216, t0.7/D 0.0156, root section at 0.3R with c/D 0.2823, t/D 0.0324.
 //! Speed: the seed runs the 0.22 m model at 10 rps; Froude scaling (n ~ D^-1/2) gives
 //! 10 / sqrt(3.19 / 0.22) = 2.63 rps (158 rpm) at full scale, a usual speed for this size,
