@@ -272,9 +272,6 @@ pub fn simulate(
     let mut config = SimConfig::new(1.0, domain);
     config.gravity = [0.0, 0.0, -scenario.water.gravity];
     config.expected_speed = tip_speed + v_a;
-    let critical = critical_dem_step(ice, config.safety, config.expected_speed)?;
-    config.dt = critical;
-    let mut dem_sim = dem_hertz::Simulation::new(config, materials).map_err(dem)?;
     let surface = prop.propeller_surface_mesh(&SurfaceMeshOptions {
         span: 16,
         chord: 16,
@@ -291,12 +288,20 @@ pub fn simulate(
         ..Default::default()
     })
     .map_err(dem)?;
-    let wall_id = dem_sim.add_wall(wall).map_err(dem)?;
     let run_in = plan.resolution.run_in_s;
     let speed = ice.injector.initial_speed.unwrap_or(v_a);
-    dem_sim
-        .add_injector(injector(ice, prop, ice_mat, speed, run_in))
-        .map_err(dem)?;
+    let release = injector(ice, prop, ice_mat, speed, run_in);
+    // dem-hertz's own critical step (Rayleigh and Hertz times of the spheres, injectors and
+    // walls present), read off the assembled scene and then used as its step.
+    let build = |dt: f64| -> Result<(dem_hertz::Simulation, usize), BrashError> {
+        let mut sim = dem_hertz::Simulation::new(SimConfig { dt, ..config }, materials.clone())
+            .map_err(dem)?;
+        let wall_id = sim.add_wall(wall.clone()).map_err(dem)?;
+        sim.add_injector(release).map_err(dem)?;
+        Ok((sim, wall_id))
+    };
+    let critical = build(1.0)?.0.time_step_report().critical;
+    let (dem_sim, wall_id) = build(critical)?;
     dem_sim.check_time_step().map_err(dem)?;
     let particles = DemParticles::new(dem_sim).map_err(coupling)?;
 
@@ -397,6 +402,7 @@ struct ContactTracker<'a> {
     previous: Vec<[f64; 3]>,
     normals: Vec<[f64; 3]>,
     areas: Vec<f64>,
+    centroids: Vec<[f64; 3]>,
     peak_load: f64,
     peak_time: Option<f64>,
     peak_blade: usize,
@@ -412,6 +418,7 @@ impl<'a> ContactTracker<'a> {
             previous: vec![[0.0; 3]; n],
             normals: (0..n).map(|i| surface.triangle_normal(i)).collect(),
             areas: (0..n).map(|i| surface.triangle_area(i)).collect(),
+            centroids: (0..n).map(|i| centroid(surface, i)).collect(),
             peak_load: 0.0,
             peak_time: None,
             peak_blade: 0,
@@ -432,7 +439,7 @@ impl<'a> ContactTracker<'a> {
             if f == [0.0; 3] {
                 continue;
             }
-            let c = centroid(self.surface, t);
+            let c = self.centroids[t];
             fx += f[0];
             mx += c[1] * f[2] - c[2] * f[1];
             let normal_push = -(f[0] * self.normals[t][0]
@@ -674,18 +681,6 @@ fn write_histories(folder: &RunFolder, o: &IceFlowOutcome) -> Result<(), BrashEr
     };
     folder.line_plot(&format!("thrust_{tag}.svg"), &labels, &series)?;
     Ok(())
-}
-
-/// The critical DEM step: the Rayleigh time and the Hertz contact time at `speed` against a
-/// rigid wall (verification.md §A.0), times `safety`.
-fn critical_dem_step(ice: &Ice, safety: f64, speed: f64) -> Result<f64, BrashError> {
-    let r = 0.5 * ice.particle_diameter;
-    let mat = Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?;
-    let rayleigh = mat.rayleigh_time(r);
-    let m = ice.density * 4.0 / 3.0 * PI * r.powi(3);
-    let e_star = ice.youngs_modulus / (1.0 - ice.poisson * ice.poisson);
-    let hertz = 2.868 * (m * m / (r * e_star * e_star * speed.max(1e-3))).powf(0.2);
-    Ok(safety * rayleigh.min(hertz))
 }
 
 /// Axial speed induced at the disc by the tier-1 thrust (momentum theory), m/s.
