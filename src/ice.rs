@@ -180,7 +180,7 @@ pub fn run(
     tier1: &VlmResult,
     j: f64,
     folder: &RunFolder,
-    progress: bool,
+    progress: Option<&indicatif::MultiProgress>,
 ) -> Result<IceFlowOutcome, BrashError> {
     crate::scene::simulate(scenario, plan, prop, tier1, j, folder, progress)
 }

@@ -44,6 +44,10 @@ const ROTOR_STRIPS: usize = 12;
 /// Longest coupling step as a fraction of a revolution (about 3 degrees), so the actuator
 /// line sweeps less than a cell per step at the tip on the quick grid.
 const STEP_PER_REVOLUTION: f64 = 1.0 / 120.0;
+/// Under-relaxation of the actuator line's trim to tier 1 during the run-in: an
+/// exponential average over about ten coupling steps, slow against the blade passage so
+/// the trim follows the mean load, not the blade-to-blade ripple.
+const TRIM_RELAXATION: f64 = 0.1;
 
 /// The flow solver with the rotor's body forces added before every step.
 pub struct RotorFlow {
@@ -54,9 +58,18 @@ pub struct RotorFlow {
     two_way: bool,
     reaction: Vec<[f64; 3]>,
     last: Option<RotorForces>,
+    /// The line is trimmed to tier 1 until this time (the run-in), then frozen.
+    trim_until: f64,
+    /// Remaining relative circulation error of the last trim step.
+    trim_error: f64,
 }
 
 impl RotorFlow {
+    /// Relative circulation error of the rotor's last trim step against tier 1.
+    pub fn trim_error(&self) -> f64 {
+        self.trim_error
+    }
+
     /// The rotor's forces of the last step.
     pub fn rotor_forces(&self) -> Option<&RotorForces> {
         self.last.as_ref()
@@ -108,6 +121,12 @@ impl FlowBackend for RotorFlow {
             .rotor
             .apply(self.inner.solver_mut(), psi, self.rps)
             .map_err(coupling_err)?;
+        if self.time < self.trim_until {
+            self.trim_error = self
+                .rotor
+                .trim(&forces, TRIM_RELAXATION)
+                .map_err(coupling_err)?;
+        }
         self.last = Some(forces);
         self.inner.step(dt)?;
         self.time += dt;
@@ -121,15 +140,23 @@ impl FlowBackend for RotorFlow {
     }
 }
 
+/// Cell counts are rounded to multiples of this, so the pressure multigrid can halve every
+/// axis three times (an odd count leaves it one level: a plain iterative solve, 18 times
+/// slower on the quick grid).
+const CELL_MULTIPLE: usize = 8;
+
 /// The box around the propeller: `distance + 0.5` D upstream, 2 D downstream, 0.8 D to the
-/// sides, with `cells_per_diameter` cubic cells per D.
+/// sides, with `cells_per_diameter` cubic cells per D, each count a multiple of
+/// [`CELL_MULTIPLE`].
 fn flow_box(d: f64, distance: f64, cells_per_diameter: usize) -> Result<Grid, BrashError> {
     let h = d / cells_per_diameter as f64;
     let x0 = -(distance + 0.5) * d;
     let lengths = [(distance + 2.5) * d, 1.6 * d, 1.6 * d];
-    let n = lengths.map(|l| (l / h).round().max(4.0) as usize);
+    let m = CELL_MULTIPLE as f64;
+    let n = lengths.map(|l| ((l / h / m).round().max(1.0) * m) as usize);
     let lengths = [n[0] as f64 * h, n[1] as f64 * h, n[2] as f64 * h];
-    Grid::new(n, [x0, -0.8 * d, -0.8 * d], lengths)
+    let side = 0.5 * lengths[1];
+    Grid::new(n, [x0, -side, -side], lengths)
         .map_err(|e| BrashError::stage("ice flow", e.to_string()))
 }
 
@@ -213,7 +240,7 @@ pub fn simulate(
     tier1: &VlmResult,
     j: f64,
     folder: &RunFolder,
-    progress: bool,
+    progress: Option<&indicatif::MultiProgress>,
 ) -> Result<IceFlowOutcome, BrashError> {
     let wall_start = Instant::now();
     let ice = scenario
@@ -246,6 +273,8 @@ pub fn simulate(
         two_way: plan.two_way,
         reaction: Vec::new(),
         last: None,
+        trim_until: plan.resolution.run_in_s,
+        trim_error: f64::NAN,
     };
 
     // Ice and blades.
@@ -374,6 +403,7 @@ pub fn simulate(
         })
         .collect();
     let cost = sim.cost();
+    let trim_error = sim.flow().trim_error();
     let outcome = summarise(&Summary {
         scenario,
         j,
@@ -385,8 +415,14 @@ pub fn simulate(
         impacts,
         tracker,
         notes: format!(
-            "{} coupling steps, {} particle steps; CFD {:.1} s, DEM {:.1} s, coupling {:.1} s",
-            cost.coupling_steps, cost.particle_steps, cost.cfd_s, cost.dem_s, cost.coupling_s
+            "{} coupling steps, {} particle steps; CFD {:.1} s, DEM {:.1} s, coupling {:.1} s; \
+             actuator line trimmed to tier 1 within {:.1} % (circulation)",
+            cost.coupling_steps,
+            cost.particle_steps,
+            cost.cfd_s,
+            cost.dem_s,
+            cost.coupling_s,
+            100.0 * trim_error
         ),
         wall_time_s: wall_start.elapsed().as_secs_f64(),
     });
@@ -670,6 +706,17 @@ fn write_histories(folder: &RunFolder, o: &IceFlowOutcome) -> Result<(), BrashEr
         &rows,
     )?;
     folder.write_json(&format!("impacts_{tag}.json"), &o.impacts)?;
+    folder.write_json(
+        &format!("superposition_{tag}.json"),
+        &serde_json::json!({
+            "j": o.point.j,
+            "critical_time_s": o.critical_time,
+            "strip_r_over_r": o.strip_r_over_r,
+            "strip_ratio": o.strip_ratio,
+            "contact": o.contact,
+            "notes": o.notes,
+        }),
+    )?;
     let series = [crate::report::Series::line(
         "thrust (N)",
         o.history.iter().map(|h| (h.time, h.thrust)).collect(),
@@ -690,9 +737,13 @@ fn induced_speed(tier1: &VlmResult, scenario: &Scenario, d: f64) -> f64 {
     (thrust.max(0.0) / (2.0 * scenario.water.density * PI * d * d / 4.0)).sqrt()
 }
 
-fn progress_bar(progress: bool, steps: u64, j: f64) -> Option<indicatif::ProgressBar> {
-    progress.then(|| {
-        let bar = indicatif::ProgressBar::new(steps);
+fn progress_bar(
+    progress: Option<&indicatif::MultiProgress>,
+    steps: u64,
+    j: f64,
+) -> Option<indicatif::ProgressBar> {
+    progress.map(|multi| {
+        let bar = multi.add(indicatif::ProgressBar::new(steps));
         if let Ok(style) = indicatif::ProgressStyle::with_template(
             "ice flow J={msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, eta {eta}",
         ) {

@@ -15,6 +15,7 @@
 //! A stage that fails is recorded in [`RunResults::missing`]; the stages after it that do
 //! not need it still run, and every file already written stays valid.
 
+use rayon::prelude::*;
 use crate::blade::BladeFem;
 use crate::error::BrashError;
 use crate::ice::{self, IceFlowOutcome};
@@ -201,25 +202,37 @@ pub fn run(
     results.open_water = open_water(&blade, scenario, &plan)?;
     crate::output::write_open_water(&folder, &results.open_water)?;
 
-    let mut points = Vec::new();
+    // The operating points are independent scenes: one task each, in parallel (on two
+    // cores this beats splitting each scene's small grid loops across threads).
     let bollard = scenario.operation.bollard.then_some(0.0);
-    for j in scenario.operation.ice_j.iter().copied().chain(bollard) {
-        let t1 = match tier1(&blade, scenario, &plan, j) {
-            Ok(t1) => t1,
+    let js: Vec<f64> = scenario.operation.ice_j.iter().copied().chain(bollard).collect();
+    let bars = progress.then(indicatif::MultiProgress::new);
+    let outcomes: Vec<_> = js
+        .par_iter()
+        .map(|&j| {
+            let t1 = tier1(&blade, scenario, &plan, j)?;
+            let ice = scenario
+                .active_ice()
+                .map(|_| ice::run(scenario, &plan, &prop, &t1, j, &folder, bars.as_ref()));
+            Ok::<_, BrashError>((t1, ice))
+        })
+        .collect();
+    let mut points = Vec::new();
+    for (&j, outcome) in js.iter().zip(outcomes) {
+        let (t1, ice) = match outcome {
+            Ok(o) => o,
             Err(e) => {
                 results.missing.push(format!("tier 1 at J = {j}: {e}"));
                 continue;
             }
         };
-        let ice = match scenario.active_ice() {
+        let ice = match ice {
             None => None,
-            Some(_) => match ice::run(scenario, &plan, &prop, &t1, j, &folder, progress) {
-                Ok(o) => Some(o),
-                Err(e) => {
-                    results.missing.push(format!("ice flow at J = {j}: {e}"));
-                    None
-                }
-            },
+            Some(Ok(o)) => Some(o),
+            Some(Err(e)) => {
+                results.missing.push(format!("ice flow at J = {j}: {e}"));
+                None
+            }
         };
         if let Some(o) = &ice {
             results.ice_flow.push(o.point.clone());

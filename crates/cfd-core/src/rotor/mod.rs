@@ -46,6 +46,9 @@ pub struct LineStrip {
     pub lift_factor: f64,
     /// Maximum thickness over chord (form factor of the drag).
     pub t_over_c: f64,
+    /// Circulation the strip should carry, m^2/s: tier 1's, set by
+    /// [`ActuatorLine::calibrated`] and used by [`ActuatorLine::trim`]; `None` uncalibrated.
+    pub target_circulation: Option<f64>,
 }
 
 /// A rotor of Z identical actuator lines.
@@ -76,6 +79,12 @@ pub struct StripForce {
     pub thrust: f64,
     /// Torque of the strip about the shaft, opposing the rotation positive, N m.
     pub torque: f64,
+    /// Inflow angle beta of the sampled relative velocity, rad.
+    pub inflow_angle: f64,
+    /// Sampled relative speed |W|, m/s.
+    pub relative_speed: f64,
+    /// Bound circulation Gamma = 0.5 |W| c C_L, m^2/s.
+    pub circulation: f64,
 }
 
 /// Forces of the rotor at one instant: totals, per blade and per strip.
@@ -125,6 +134,7 @@ impl ActuatorLine {
                     alpha0: zero_lift_angle(&blade.chord_fractions, &camber),
                     lift_factor: 1.0,
                     t_over_c: rv.max_thickness,
+                    target_circulation: None,
                 }
             })
             .collect();
@@ -159,8 +169,62 @@ impl ActuatorLine {
             let cl_needed = 2.0 * gamma / (w * s.chord);
             // Effective zero-lift angle: 2 pi (phi - beta_i - alpha_0) = C_L needed.
             s.alpha0 = s.pitch_angle - beta_i - cl_needed / (2.0 * PI * s.lift_factor);
+            s.target_circulation = Some(gamma);
         }
         Ok(line)
+    }
+
+    /// Trims the calibration in the flow the line actually sees: every calibrated strip's
+    /// zero-lift angle moves by `relaxation` times the step that would make its blade-mean
+    /// circulation in `forces` equal the target, `d alpha_0 = (Gamma - Gamma_t) / (pi |W| c k)`.
+    ///
+    /// Why: the calibration assumes tier 1's induced inflow, but a smeared body force on a
+    /// grid of a few cells per chord induces less velocity at its own line than the lifting
+    /// line it represents (Martinez-Tossas & Meneveau 2019, "Filtered lifting line theory
+    /// and application to the actuator line model", J. Fluid Mech. 863), so the untrimmed
+    /// line over-loads by a grid-dependent factor (2.3 on 18 cells per diameter). Trimmed
+    /// during an open-water run-in and then frozen, the line carries tier 1's mean load on
+    /// any grid and answers disturbances (the ice, the wake) through the lift slope.
+    ///
+    /// Returns the largest remaining relative circulation error of a calibrated strip
+    /// (before this trim step), relative to the largest target.
+    pub fn trim(&mut self, forces: &RotorForces, relaxation: f64) -> Result<f64, HydroError> {
+        if !(relaxation > 0.0 && relaxation <= 1.0) {
+            return Err(HydroError::OutOfRange {
+                field: "relaxation",
+                value: relaxation,
+                limit: "(0, 1]",
+            });
+        }
+        let n = self.strips.len();
+        let mut sums = vec![[0.0; 3]; n];
+        for f in &forces.strips {
+            if let Some(acc) = sums.get_mut(f.strip) {
+                acc[0] += f.circulation;
+                acc[1] += f.relative_speed;
+                acc[2] += 1.0;
+            }
+        }
+        let scale = self
+            .strips
+            .iter()
+            .filter_map(|s| s.target_circulation)
+            .fold(0.0_f64, |m, g| m.max(g.abs()))
+            .max(f64::MIN_POSITIVE);
+        let mut worst = 0.0_f64;
+        for (s, [gamma, speed, count]) in self.strips.iter_mut().zip(sums) {
+            let Some(target) = s.target_circulation else {
+                continue;
+            };
+            if count == 0.0 || speed <= 0.0 {
+                continue;
+            }
+            let (gamma, speed) = (gamma / count, speed / count);
+            worst = worst.max((gamma - target).abs() / scale);
+            let step = (gamma - target) / (PI * speed * s.chord * s.lift_factor);
+            s.alpha0 += relaxation * step;
+        }
+        Ok(worst)
     }
 
     /// Smoothing width eps for a grid of spacing `dx` and chord `c`: max(2 dx, c / 4).
@@ -223,6 +287,7 @@ impl ActuatorLine {
                     });
                 }
                 let torque = tangential * r;
+                let relative_speed = w2.sqrt();
                 out.thrust += thrust;
                 out.torque += torque;
                 out.per_blade[b][0] += thrust;
@@ -234,6 +299,9 @@ impl ActuatorLine {
                     force,
                     thrust,
                     torque,
+                    inflow_angle: beta,
+                    relative_speed,
+                    circulation: 0.5 * relative_speed * s.chord * cl,
                 });
             }
         }
