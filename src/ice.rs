@@ -56,6 +56,8 @@ pub struct ContactSample {
     pub chord_fraction: f64,
     /// Normal contact pressure, Pa, positive into the blade.
     pub pressure: f64,
+    /// Normal contact force on the triangle, N, positive into the blade.
+    pub force: f64,
 }
 
 /// An impact in blade coordinates.
@@ -88,8 +90,13 @@ pub struct IceFlowOutcome {
     pub impacts: Vec<ImpactSample>,
     /// Thrust and torque histories.
     pub history: Vec<HistorySample>,
+    /// Per coupling step (as `history`), the thrust of each actuator-line strip of blade
+    /// 0, N, hub to tip at `strip_r_over_r`.
+    pub strip_history: Vec<Vec<f64>>,
     /// Time of the critical instant, s.
     pub critical_time: f64,
+    /// The open-water reference window of the run, s: after the run-in, before the ice.
+    pub open_water_window: [f64; 2],
     /// Cost and sizes of the run.
     pub notes: String,
     /// Wall time of the run, s.
@@ -102,35 +109,36 @@ impl IceFlowOutcome {
         interp(&self.strip_r_over_r, &self.strip_ratio, r_over_r).unwrap_or(1.0)
     }
 
-    /// The contact pressure on each wetted FEM face: the pressure of the contact sample
-    /// nearest in (r/R, chord fraction) on the same side, for faces within a sample's
-    /// reach; zero elsewhere.
+    /// The contact pressure on each wetted FEM face, force-conserving: every contact
+    /// sample's normal force goes to the nearest wetted face in (r/R, chord fraction) on
+    /// the same surface (any surface if the FEM mesh has none of that tag) and is spread
+    /// over that face's area. The DEM and FEM meshes differ, so a per-face copy of the
+    /// triangle pressure would scale the load by the area ratio; the force does not.
     pub fn contact_pressure_on(&self, fem: &BladeFem) -> Vec<f64> {
-        fem.wetted
-            .iter()
-            .map(|f| {
-                let nearest = self
-                    .contact
+        let mut force = vec![0.0; fem.wetted.len()];
+        for s in &self.contact {
+            let distance = |f: &crate::blade::WettedFace| {
+                (s.r_over_r - f.r_over_r).hypot(0.5 * (s.chord_fraction - f.chord_fraction))
+            };
+            let nearest = |same_tag: bool| {
+                fem.wetted
                     .iter()
-                    .filter(|s| s.tag == f.tag)
-                    .map(|s| {
-                        let d = (s.r_over_r - f.r_over_r)
-                            .hypot(0.5 * (s.chord_fraction - f.chord_fraction));
-                        (d, s.pressure)
-                    })
-                    .min_by(|a, b| a.0.total_cmp(&b.0));
-                match nearest {
-                    Some((d, p)) if d < CONTACT_REACH => p,
-                    _ => 0.0,
-                }
-            })
+                    .enumerate()
+                    .filter(|(_, f)| !same_tag || f.tag == s.tag)
+                    .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
+                    .map(|(k, _)| k)
+            };
+            if let Some(k) = nearest(true).or_else(|| nearest(false)) {
+                force[k] += s.force;
+            }
+        }
+        force
+            .iter()
+            .zip(&fem.wetted)
+            .map(|(f, w)| if w.area > 0.0 { f / w.area } else { 0.0 })
             .collect()
     }
 }
-
-/// Largest (r/R, chord) distance over which a DEM triangle's contact pressure is carried to
-/// an FEM face: about one DEM surface cell.
-const CONTACT_REACH: f64 = 0.04;
 
 fn interp(x: &[f64], y: &[f64], t: f64) -> Option<f64> {
     let (first, last) = (x.first()?, x.last()?);

@@ -13,6 +13,7 @@
 pub mod blade;
 pub mod cli;
 pub mod error;
+pub mod figures;
 pub mod ice;
 pub mod output;
 pub mod plan;

@@ -23,6 +23,25 @@ pub struct SeedTables {
     pub fem_mesh_study: SeedMeshStudy,
     /// Table 9.
     pub fem_strip_study: SeedStripStudy,
+    /// Section 4.4: the safety factors of the 7-strip method.
+    pub safety_factors: SeedSafetyFactors,
+}
+
+/// Seed section 4.4.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(missing_docs)]
+pub struct SeedSafetyFactors {
+    pub j06_ice: SeedSafetyFactor,
+    pub j0_ice: SeedSafetyFactor,
+    pub j0_ow: SeedSafetyFactor,
+}
+
+/// One seed safety factor.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(missing_docs)]
+pub struct SeedSafetyFactor {
+    pub stress_mpa: f64,
+    pub sf: f64,
 }
 
 /// Seed Table 6.
@@ -160,6 +179,105 @@ fn f3(v: f64) -> String {
     format!("{v:.4}")
 }
 
+/// The seed's three safety factors beside Brash's same cases (7 strips and full field).
+fn safety_factor_table(md: &mut Markdown, results: &RunResults, seed: &SeedSafetyFactors) {
+    let find = |name: &str| results.strength.iter().find(|c| c.case == name);
+    let rows: Vec<Vec<String>> = [
+        ("J = 0.6, ice", "J=0.6 ice", &seed.j06_ice),
+        ("J = 0, ice", "J=0 ice", &seed.j0_ice),
+        ("J = 0, open water", "J=0 open water", &seed.j0_ow),
+    ]
+    .iter()
+    .map(|(label, key, s)| {
+        let sf = |suffix: &str| {
+            find(&format!("{key}, {suffix}")).map_or("-".to_string(), |c| {
+                format!("{:.1} ({:.2} MPa)", c.safety_factor, c.max_von_mises_mpa)
+            })
+        };
+        vec![
+            label.to_string(),
+            format!("{:.1} ({:.2} MPa)", s.sf, s.stress_mpa),
+            sf("7 strips"),
+            sf("full field"),
+        ]
+    })
+    .collect();
+    md.table(
+        &["case", "seed SF (7 strips)", "Brash SF, 7 strips", "Brash SF, full field"],
+        &rows,
+    );
+}
+
+/// The seed's three trends, each checked on this run's numbers.
+fn trends(md: &mut Markdown, results: &RunResults) {
+    md.heading("The seed's trends, checked");
+    let mut ice: Vec<&IceFlowPoint> = results.ice_flow.iter().filter(|p| p.j > 0.0).collect();
+    ice.sort_by(|a, b| a.j.total_cmp(&b.j));
+    if ice.is_empty() {
+        md.paragraph("No ice-flow point ran: no trend can be checked.");
+        return;
+    }
+    let drops: Vec<String> = ice
+        .iter()
+        .map(|p| format!("{:.2} % at J = {}", 100.0 * p.eta_drop, p.j))
+        .collect();
+    let grows = ice.windows(2).all(|w| w[1].eta_drop > w[0].eta_drop);
+    let kq_up_kt_down: Vec<String> = ice
+        .iter()
+        .map(|p| {
+            format!(
+                "J = {}: KT {:+.2} %, KQ {:+.2} %",
+                p.j,
+                100.0 * (p.kt / p.kt_open_water - 1.0),
+                100.0 * (p.kq / p.kq_open_water - 1.0)
+            )
+        })
+        .collect();
+    let both = ice
+        .iter()
+        .all(|p| p.kt < p.kt_open_water && p.kq > p.kq_open_water);
+    let impacts: usize = ice.iter().map(|p| p.impacts).sum();
+    let share = |f: fn(&IceFlowPoint) -> f64| {
+        ice.iter().map(|p| f(p) * p.impacts as f64).sum::<f64>() / impacts.max(1) as f64
+    };
+    let (face, le) = (share(|p| p.face_share), share(|p| p.leading_edge_share));
+    let verdict = |ok: bool| if ok { "reproduced" } else { "not reproduced" };
+    let released: usize = ice.iter().map(|p| p.particles_released).sum();
+    let requested: usize = ice.iter().map(|p| p.particles_requested).sum();
+    md.table(
+        &["seed trend", "this run", "verdict"],
+        &[
+            vec![
+                "the eta drop grows with J".into(),
+                drops.join("; "),
+                verdict(grows).into(),
+            ],
+            vec![
+                "in ice, KQ rises and KT falls".into(),
+                kq_up_kt_down.join("; "),
+                verdict(both).into(),
+            ],
+            vec![
+                "impacts concentrate on the pressure side near the leading edge".into(),
+                format!(
+                    "{impacts} impacts: {:.0} % on the face, {:.0} % in the leading 30 % of the chord",
+                    100.0 * face,
+                    100.0 * le
+                ),
+                verdict(face > 0.5 && le > 0.5).into(),
+            ],
+        ],
+    );
+    md.paragraph(&format!(
+        "The ice mass matters for the first two: this run released {released} of the \
+         {requested} spheres the injector rate asks for. The injector skips a lattice point \
+         still covered by an earlier sphere, and the seed's rate (9600 per second through \
+         the 0.9-1.0 R patch at the advance speed) would pack the patch more densely than \
+         spheres can be packed, so fewer spheres, and a smaller eta drop, are the honest \
+         outcome of the seed's own numbers (docs/workflow.md)."
+    ));
+}
+
 /// Writes `report.md`: the plan, the seed's tables side by side with Brash's, the
 /// strength and rule results, and what is missing.
 pub fn write_report(
@@ -225,6 +343,7 @@ pub fn write_report(
                         100.0 * p.face_share,
                         100.0 * p.leading_edge_share
                     ),
+                    format!("{} / {}", p.particles_released, p.particles_requested),
                 ]
             })
             .collect();
@@ -240,6 +359,7 @@ pub fn write_report(
                 "eta drop",
                 "seed drop",
                 "impacts",
+                "spheres released / requested",
             ],
             &rows,
         );
@@ -268,10 +388,12 @@ pub fn write_report(
         ],
         &rows,
     );
-    md.paragraph(
-        "The seed's safety factors: 23.5 (J = 0.6, ice), 44.4 (J = 0, ice), 68.3 (J = 0, open water); \
-         seed Table 9 strip study: 12.159 / 15.512 / 15.544 MPa for 3 / 7 / 11 strips.",
-    );
+    safety_factor_table(&mut md, results, &seed.safety_factors);
+    md.paragraph(&format!(
+        "Seed Table 9 strip study (J = 0.6, ice): {:?} MPa for {:?} strips.",
+        seed.fem_strip_study.max_stress_mpa, seed.fem_strip_study.strips
+    ));
+    trends(&mut md, results);
     md.heading("UR I3 check at full scale");
     let rows: Vec<Vec<String>> = results
         .uri3

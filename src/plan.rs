@@ -14,7 +14,12 @@
 //! - the DEM time step follows from the Rayleigh and Hertz contact times of the ice;
 //! - FEM: TET10 by default; the mesh convergence study (seed Table 8) only at fine fidelity.
 
+use crate::error::BrashError;
 use crate::scenario::{Fidelity, Scenario};
+use crate::scene::SceneSizes;
+use cfd_core::bem;
+use cfd_core::potential::{BladeDescription, Conditions};
+use propeller_geom::Propeller;
 use serde::Serialize;
 
 /// Volume loading (particle volume over stream-tube volume) above which the ice is
@@ -30,6 +35,8 @@ pub struct UnitCosts {
     pub fv_cell_update_s: f64,
     /// Seconds per DEM particle step.
     pub dem_particle_step_s: f64,
+    /// Seconds per DEM step on top of its particles (the rotating wall's update).
+    pub dem_step_s: f64,
     /// Seconds per panel-method influence coefficient.
     pub panel_influence_s: f64,
     /// Seconds per FEM degree of freedom (assembly, factorisation and solve).
@@ -41,6 +48,7 @@ impl Default for UnitCosts {
         Self {
             fv_cell_update_s: 1.0 / 8.0e6,
             dem_particle_step_s: 1.0 / 1.5e7,
+            dem_step_s: 1.0e-5,
             panel_influence_s: 2.0e-8,
             fem_dof_s: 2.0e-5,
         }
@@ -63,27 +71,36 @@ pub struct Resolution {
 }
 
 impl Resolution {
+    /// These sizes with the scenario's explicit grid choices in place of the level's.
+    pub fn with_overrides(mut self, s: &crate::scenario::FidelitySettings) -> Self {
+        self.panels = s.panels.unwrap_or(self.panels);
+        self.cells_per_diameter = s.cells_per_diameter.unwrap_or(self.cells_per_diameter);
+        self.run_in_s = s.run_in_s.unwrap_or(self.run_in_s);
+        self.fem_grid = s.fem_grid.unwrap_or(self.fem_grid);
+        self
+    }
+
     /// The sizes of a fidelity level.
     pub fn of(level: Fidelity) -> Self {
         match level {
             Fidelity::Quick => Self {
                 panels: [12, 10],
                 cells_per_diameter: 18,
-                run_in_s: 0.1,
+                run_in_s: 0.2,
                 fem_grid: [12, 10, 2],
                 mesh_study: false,
             },
             Fidelity::Standard => Self {
                 panels: [20, 16],
                 cells_per_diameter: 28,
-                run_in_s: 0.2,
+                run_in_s: 0.3,
                 fem_grid: [20, 16, 3],
                 mesh_study: true,
             },
             Fidelity::Fine => Self {
                 panels: [30, 24],
                 cells_per_diameter: 40,
-                run_in_s: 0.3,
+                run_in_s: 0.4,
                 fem_grid: [30, 24, 4],
                 mesh_study: true,
             },
@@ -121,14 +138,14 @@ pub struct Plan {
 
 impl Plan {
     /// Plans `scenario` at `level` with the given unit costs.
-    pub fn new(scenario: &Scenario, level: Fidelity, costs: &UnitCosts) -> Self {
-        let res = Resolution::of(level);
+    pub fn new(scenario: &Scenario, prop: &Propeller, level: Fidelity, costs: &UnitCosts) -> Self {
+        let res = Resolution::of(level).with_overrides(&scenario.fidelity);
         let mut steps = vec![open_water_step(scenario, &res, costs)];
         let mut two_way = false;
         if scenario.active_ice().is_some() {
-            let loading = ice_volume_loading(scenario);
+            let loading = ice_volume_loading(scenario, prop);
             two_way = loading > TWO_WAY_LOADING || level != Fidelity::Quick;
-            steps.push(ice_flow_step(scenario, &res, costs, loading, two_way));
+            steps.push(ice_flow_step(scenario, prop, &res, costs, loading, two_way));
         }
         steps.push(fem_step(scenario, &res, costs));
         steps.push(PlannedStep {
@@ -168,7 +185,7 @@ impl Plan {
 }
 
 /// Ice volume over the volume of the rotor's stream tube swept during the release window.
-pub fn ice_volume_loading(scenario: &Scenario) -> f64 {
+pub fn ice_volume_loading(scenario: &Scenario, prop: &Propeller) -> f64 {
     let Some(ice) = scenario.active_ice() else {
         return 0.0;
     };
@@ -176,24 +193,11 @@ pub fn ice_volume_loading(scenario: &Scenario) -> f64 {
     let [t0, t1] = ice.injector.window_s;
     let particles = ice.injector.rate_per_s * (t1 - t0);
     let ice_volume = particles * std::f64::consts::PI / 6.0 * d.powi(3);
-    let diameter = propeller_diameter_hint(scenario);
-    let speed = advance_speed(scenario).max(0.1 * scenario.operation.rps * diameter);
+    let diameter = prop.diameter();
+    let j = scenario.operation.ice_j.iter().copied().fold(0.0, f64::max);
+    let speed = (j * scenario.operation.rps * diameter).max(0.1 * scenario.operation.rps * diameter);
     let tube = std::f64::consts::PI / 4.0 * diameter.powi(2) * speed * (t1 - t0);
     ice_volume / tube
-}
-
-fn advance_speed(scenario: &Scenario) -> f64 {
-    let j = scenario.operation.ice_j.iter().copied().fold(0.0, f64::max);
-    j * scenario.operation.rps * propeller_diameter_hint(scenario)
-}
-
-/// The propeller diameter for cost estimates, from the spec when it states it.
-fn propeller_diameter_hint(scenario: &Scenario) -> f64 {
-    let spec = &scenario.propeller.spec;
-    spec.strip_prefix("b-series:")
-        .and_then(|rest| rest.split(':').nth(3))
-        .and_then(|d| d.parse().ok())
-        .unwrap_or(0.22)
 }
 
 fn open_water_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> PlannedStep {
@@ -214,49 +218,76 @@ fn open_water_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> 
 
 fn ice_flow_step(
     scenario: &Scenario,
+    prop: &Propeller,
     res: &Resolution,
     costs: &UnitCosts,
     loading: f64,
     two_way: bool,
 ) -> PlannedStep {
-    let Some(ice) = scenario.active_ice() else {
-        unreachable!("ice_flow_step is only planned with ice")
-    };
-    let n_d = res.cells_per_diameter as f64;
-    let cells = (3.5 * n_d) * (1.6 * n_d) * (1.6 * n_d);
-    let diameter = propeller_diameter_hint(scenario);
-    let dx = diameter / n_d;
-    let tip_speed = std::f64::consts::PI * scenario.operation.rps * diameter;
-    let fv_dt = 0.5 * dx / tip_speed.max(1e-9);
-    let [t0, t1] = ice.injector.window_s;
-    let travel = ice.injector.distance_diameters * diameter / advance_speed(scenario).max(0.3);
-    let sim_time = res.run_in_s + (t1 - t0) + travel;
-    let fv = cells * (sim_time / fv_dt) * costs.fv_cell_update_s;
-    let particles = ice.injector.rate_per_s * (t1 - t0);
-    let dem_dt = 0.2 * rayleigh_time(ice);
-    let dem = particles * 0.5 * ((t1 - t0) + travel) / dem_dt * costs.dem_particle_step_s;
-    let runs = scenario.operation.ice_j.len() + usize::from(scenario.operation.bollard);
+    let js: Vec<f64> = scenario
+        .operation
+        .ice_j
+        .iter()
+        .copied()
+        .chain(scenario.operation.bollard.then_some(0.0))
+        .collect();
     let coupling = if two_way { "two-way" } else { "one-way" };
+    let sizes: Result<Vec<SceneSizes>, BrashError> = js
+        .iter()
+        .map(|&j| SceneSizes::new(scenario, res, prop, j, tier0_kt(prop, scenario, j)))
+        .collect();
+    let sizes = match sizes {
+        Ok(s) if !s.is_empty() => s,
+        Ok(_) => Vec::new(),
+        Err(e) => {
+            return PlannedStep {
+                step: "crushed-ice flow".into(),
+                model: format!("FV + actuator line, Hertz-Mindlin DEM, {coupling} coupling"),
+                why: format!("the scene cannot be sized: {e}"),
+                estimated_s: f64::NAN,
+            };
+        }
+    };
+    let cost = |s: &SceneSizes| {
+        let cells = s.cells.iter().product::<usize>() as f64;
+        let fv = cells * s.coupling_steps as f64 * costs.fv_cell_update_s;
+        let dem_steps = (s.coupling_steps * s.substeps) as f64;
+        let particle_steps = s.particles_requested as f64 * 0.5 * (s.end_s / s.dem_dt);
+        fv + dem_steps * costs.dem_step_s + particle_steps * costs.dem_particle_step_s
+    };
+    let total: f64 = sizes.iter().map(cost).sum();
+    let threads = rayon::current_num_threads().clamp(1, sizes.len().max(1)) as f64;
+    let first = sizes.first();
+    let cells = first.map_or(0, |s| s.cells.iter().product::<usize>());
+    let (dem_dt, coupling_dt) = first.map_or((0.0, 0.0), |s| (s.dem_dt, s.coupling_dt));
     PlannedStep {
         step: "crushed-ice flow".into(),
         model: format!(
-            "FV + actuator line ({n_d:.0} cells/D, {:.0}k cells), Hertz-Mindlin DEM, {coupling} coupling",
-            cells / 1e3
+            "FV + actuator line ({} cells/D, {:.0}k cells, RK3, step {coupling_dt:.1e} s), \
+             Hertz-Mindlin DEM (step {dem_dt:.1e} s), {coupling} coupling; {} points in parallel",
+            res.cells_per_diameter,
+            cells as f64 / 1e3,
+            sizes.len()
         ),
         why: format!(
             "the ice must be carried by the rotor's flow; ice volume loading {loading:.1e} \
-             (two-way above {TWO_WAY_LOADING:.0e} or beyond quick fidelity); DEM dt {dem_dt:.1e} s from the Rayleigh time"
+             (two-way above {TWO_WAY_LOADING:.0e} or beyond quick fidelity); the fluid step \
+             lets the blade tip sweep one cell; the DEM step is dem-hertz's critical step \
+             (Rayleigh and Hertz times)"
         ),
-        estimated_s: (fv + dem) * runs as f64,
+        estimated_s: total / threads,
     }
 }
 
-/// Rayleigh time of the ice spheres, π R √(ρ/G) / (0.1631 ν + 0.8766) (LIGGGHTS
-/// `check/timestep/gran`; verification.md §A.0).
-pub fn rayleigh_time(ice: &crate::scenario::Ice) -> f64 {
-    let r = 0.5 * ice.particle_diameter;
-    let g = ice.youngs_modulus / (2.0 * (1.0 + ice.poisson));
-    std::f64::consts::PI * r * (ice.density / g).sqrt() / (0.1631 * ice.poisson + 0.8766)
+/// Tier-0 (blade-element momentum) thrust coefficient at `j`, for the planner's travel
+/// time estimate; 0.2 if tier 0 cannot answer.
+fn tier0_kt(prop: &Propeller, scenario: &Scenario, j: f64) -> f64 {
+    let kt = (|| {
+        let blade = BladeDescription::from_propeller(prop).ok()?;
+        let cond = Conditions::new(j, scenario.operation.rps).ok()?;
+        bem::solve(&blade, &cond, &bem::BemSettings::default()).ok()
+    })();
+    kt.map_or(0.2, |r| r.point.kt)
 }
 
 fn fem_cost(res: &Resolution, costs: &UnitCosts) -> f64 {
@@ -291,11 +322,15 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
 mod tests {
     use super::*;
 
+    fn seed_propeller() -> Propeller {
+        crate::workflow::resolve_propeller(&Scenario::seed_default().propeller.spec).unwrap()
+    }
+
     #[test]
     fn no_ice_means_no_ice_flow_step() {
         let mut s = Scenario::seed_default();
         s.ice = None;
-        let plan = Plan::new(&s, Fidelity::Quick, &UnitCosts::default());
+        let plan = Plan::new(&s, &seed_propeller(), Fidelity::Quick, &UnitCosts::default());
         assert!(plan.steps.iter().all(|p| p.step != "crushed-ice flow"));
         assert!(!plan.two_way);
     }
@@ -303,18 +338,9 @@ mod tests {
     #[test]
     fn seed_case_plans_every_step_with_finite_costs() {
         let s = Scenario::seed_default();
-        let plan = Plan::new(&s, Fidelity::Quick, &UnitCosts::default());
+        let plan = Plan::new(&s, &seed_propeller(), Fidelity::Quick, &UnitCosts::default());
         assert_eq!(plan.steps.len(), 4);
         assert!(plan.estimated_total_s.is_finite() && plan.estimated_total_s > 0.0);
         assert!(plan.to_text().contains("crushed-ice flow"));
-    }
-
-    #[test]
-    fn rayleigh_time_of_seed_ice() {
-        // R 2.5 mm, rho 920, E 2.7 GPa, nu 0.35: G = 1.0 GPa,
-        // pi R sqrt(rho/G) = 7.53e-6 s, divided by 0.9337 = 8.07e-6 s.
-        let s = Scenario::seed_default();
-        let t = rayleigh_time(s.active_ice().unwrap());
-        approx::assert_relative_eq!(t, 8.07e-6, max_relative = 2e-3);
     }
 }

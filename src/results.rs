@@ -54,6 +54,16 @@ pub struct IceFlowPoint {
     pub face_share: f64,
     /// Share of impacts in the leading 30 % of the chord.
     pub leading_edge_share: f64,
+    /// Spheres the injector was asked for: rate times window.
+    pub particles_requested: usize,
+    /// Blade-passing frequency Z n, Hz.
+    pub blade_passing_hz: f64,
+    /// Frequency of the largest thrust oscillation after the run-in, Hz (the FFT peak;
+    /// seed Fig. 13 finds Z n).
+    pub thrust_peak_hz: Option<f64>,
+    /// Most spheres in the scene at once. The injector skips a lattice point still covered
+    /// by an earlier sphere, so a rate the patch cannot pass at the release speed is not met.
+    pub particles_released: usize,
 }
 
 /// One strength case: a load set applied to the FEM blade.

@@ -201,13 +201,57 @@ pub struct Injector {
 pub struct FidelitySettings {
     /// The fidelity level; `brash run --fidelity` overrides it.
     pub level: Fidelity,
+    /// Tier-1 panels per blade, chordwise x spanwise (default: the level's).
+    #[serde(default)]
+    pub panels: Option<[usize; 2]>,
+    /// Fluid cells per propeller diameter of the ice-flow box (default: the level's).
+    #[serde(default)]
+    pub cells_per_diameter: Option<usize>,
+    /// Open-water run-in before the ice is released, s (default: the level's).
+    #[serde(default)]
+    pub run_in_s: Option<f64>,
+    /// FEM blade grid, span x chord x thickness (default: the level's).
+    #[serde(default)]
+    pub fem_grid: Option<[usize; 3]>,
 }
 
 impl Default for FidelitySettings {
     fn default() -> Self {
         Self {
             level: Fidelity::Quick,
+            panels: None,
+            cells_per_diameter: None,
+            run_in_s: None,
+            fem_grid: None,
         }
+    }
+}
+
+impl FidelitySettings {
+    fn validate(&self) -> Result<(), ScenarioError> {
+        if let Some([c, s]) = self.panels
+            && !((2..=80).contains(&c) && (2..=80).contains(&s))
+        {
+            return invalid("fidelity.panels", format!("[{c}, {s}]"), "each in 2..=80");
+        }
+        if let Some(n) = self.cells_per_diameter
+            && !(4..=200).contains(&n)
+        {
+            return invalid("fidelity.cells_per_diameter", n, "must be in 4..=200");
+        }
+        if let Some(t) = self.run_in_s {
+            positive("fidelity.run_in_s", t)?;
+        }
+        if let Some([a, b, c]) = self.fem_grid
+            && !(a >= 2 && b >= 2 && c >= 1 && a * b * c <= 200_000)
+        {
+            return invalid(
+                "fidelity.fem_grid",
+                format!("[{a}, {b}, {c}]"),
+                "span, chord >= 2, thickness >= 1, at most 200000 cells",
+            );
+        }
+        Ok(())
     }
 }
 
@@ -372,6 +416,7 @@ impl Scenario {
         if let Some(ice) = self.active_ice() {
             validate_ice(ice)?;
         }
+        self.fidelity.validate()?;
         if !(1..=2).contains(&self.fem.order) {
             return invalid("fem.order", self.fem.order, "must be 1 (TET4) or 2 (TET10)");
         }

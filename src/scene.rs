@@ -25,7 +25,7 @@ use cfd_core::potential::{BladeDescription, Conditions};
 use cfd_core::rotor::{ActuatorLine, RotorForces};
 use cfd_core::{
     Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, Limiter,
-    OutletKind,
+    OutletKind, TimeScheme,
 };
 use dem_hertz::{
     ContactParams, Domain, Injector, Material, MaterialTable, SimConfig, Wall, WallMotion,
@@ -41,13 +41,20 @@ use std::time::Instant;
 
 /// Radial strips of the actuator line.
 const ROTOR_STRIPS: usize = 12;
-/// Longest coupling step as a fraction of a revolution (about 3 degrees), so the actuator
-/// line sweeps less than a cell per step at the tip on the quick grid.
-const STEP_PER_REVOLUTION: f64 = 1.0 / 120.0;
-/// Under-relaxation of the actuator line's trim to tier 1 during the run-in: an
-/// exponential average over about ten coupling steps, slow against the blade passage so
-/// the trim follows the mean load, not the blade-to-blade ripple.
-const TRIM_RELAXATION: f64 = 0.1;
+/// The coupling (and fluid) step: the blade tip sweeps one fluid cell per step, so the
+/// actuator line's force points never skip a cell (pi times the cells per diameter steps
+/// per revolution: 57 on the quick grid). The Courant number `dt sum |u_a| / h` then
+/// reaches about 1.02 next to the lines (measured at J = 0.4 and 0), inside RK3's limit
+/// of sqrt 3 but not RK2's 1: three pressure solves at 57 steps beat two at the 95 steps
+/// RK2 would need.
+pub fn coupling_step(rps: f64, cells_per_diameter: usize) -> f64 {
+    1.0 / (PI * rps * cells_per_diameter as f64)
+}
+/// Under-relaxation of the actuator line's trim to tier 1 during the run-in. The flow's
+/// induced velocity answers a change of circulation and about halves the trim's effective
+/// gain; 0.3 then settles in about 15 coupling steps with a small overshoot (0.1 left 17 %
+/// of the circulation error after 47 steps on 10 cells per diameter; 0.3 leaves 3.7 %).
+const TRIM_RELAXATION: f64 = 0.3;
 
 /// The flow solver with the rotor's body forces added before every step.
 pub struct RotorFlow {
@@ -177,9 +184,13 @@ fn flow_solver(
         viscosity: scenario.water.viscosity / scenario.water.density,
         gravity: [0.0, 0.0, -scenario.water.gravity],
         convection: ConvectionScheme::Tvd(Limiter::VanLeer),
+        time_scheme: TimeScheme::Rk3,
         ..FlowConfig::default()
     };
     cfg.time_step.dt_max = dt_max;
+    // A Courant target of 1.2 against RK3's limit of sqrt 3: the tip rule governs except
+    // in the bollard jet.
+    cfg.time_step.cfl = 1.2;
     let stage = |e: cfd_core::FlowError| BrashError::stage("ice flow", e.to_string());
     let mut solver = FlowSolver::new(grid, bcs, cfg).map_err(stage)?;
     solver.set_velocity_with(|_| inflow).map_err(stage)?;
@@ -232,6 +243,157 @@ fn injector(ice: &Ice, prop: &Propeller, material: usize, speed: f64, start: f64
     }
 }
 
+/// The ice's materials, the rotating propeller wall and the injector: the DEM half of the
+/// scene, before a time step is chosen.
+struct DemScene {
+    materials: MaterialTable,
+    config: SimConfig,
+    surface: propeller_geom::SurfaceMesh,
+    wall: Wall,
+    release: Injector,
+}
+
+impl DemScene {
+    fn new(
+        scenario: &Scenario,
+        ice: &Ice,
+        prop: &Propeller,
+        grid: &Grid,
+        j: f64,
+        run_in: f64,
+    ) -> Result<Self, BrashError> {
+        let (n, d) = (scenario.operation.rps, prop.diameter());
+        let v_a = j * n * d;
+        let mut materials = MaterialTable::new();
+        let ice_mat = materials
+            .add_particle_material(
+                Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?,
+            )
+            .map_err(dem)?;
+        let m = &scenario.material;
+        let blade_mat = materials
+            .add_wall_material(
+                Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?,
+            )
+            .map_err(dem)?;
+        materials
+            .set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?)
+            .map_err(dem)?;
+        materials
+            .set_contact(ice_mat, blade_mat, contact(&ice.particle_wall)?)
+            .map_err(dem)?;
+        let lo = grid.origin();
+        let hi = [0, 1, 2].map(|a| lo[a] + grid.cells()[a] as f64 * grid.spacing()[a]);
+        let domain = Domain::new(lo, hi, [false; 3]).map_err(dem)?;
+        let mut config = SimConfig::new(1.0, domain);
+        config.gravity = [0.0, 0.0, -scenario.water.gravity];
+        config.expected_speed = PI * n * d + v_a;
+        let surface = prop.propeller_surface_mesh(&SurfaceMeshOptions {
+            span: 16,
+            chord: 16,
+            edge: 1,
+        })?;
+        let wall = Wall::from_mesh(
+            surface.vertices.clone(),
+            surface.triangles.clone(),
+            blade_mat,
+        )
+        .map_err(dem)?
+        .with_motion(WallMotion {
+            angular_velocity: [-2.0 * PI * n, 0.0, 0.0],
+            ..Default::default()
+        })
+        .map_err(dem)?;
+        let speed = ice.injector.initial_speed.unwrap_or(v_a);
+        let release = injector(ice, prop, ice_mat, speed, run_in);
+        Ok(Self {
+            materials,
+            config,
+            surface,
+            wall,
+            release,
+        })
+    }
+
+    /// The assembled DEM simulation at step `dt` and the propeller wall's index.
+    fn build(&self, dt: f64) -> Result<(dem_hertz::Simulation, usize), BrashError> {
+        let config = SimConfig { dt, ..self.config };
+        let mut sim =
+            dem_hertz::Simulation::new(config, self.materials.clone()).map_err(dem)?;
+        let wall_id = sim.add_wall(self.wall.clone()).map_err(dem)?;
+        sim.add_injector(self.release).map_err(dem)?;
+        Ok((sim, wall_id))
+    }
+
+    /// dem-hertz's own critical step (Rayleigh and Hertz times of the spheres, injectors
+    /// and walls present), read off the assembled scene.
+    fn critical_step(&self) -> Result<f64, BrashError> {
+        Ok(self.build(1.0)?.0.time_step_report().critical)
+    }
+}
+
+/// The sizes of the ice-flow scene at one J: what [`simulate`] runs and what the planner
+/// estimates the cost from.
+#[derive(Debug, Clone, Copy, serde::Serialize)]
+pub struct SceneSizes {
+    /// Fluid cells per axis.
+    pub cells: [usize; 3],
+    /// Coupling (fluid) step, s.
+    pub coupling_dt: f64,
+    /// DEM step, s.
+    pub dem_dt: f64,
+    /// DEM steps per coupling step.
+    pub substeps: usize,
+    /// Time the first released ice needs to reach the propeller, s.
+    pub travel_s: f64,
+    /// Simulated time: run-in, release window, travel and one more revolution, s.
+    pub end_s: f64,
+    /// Coupling steps.
+    pub coupling_steps: usize,
+    /// Particles the injector is asked to release.
+    pub particles_requested: usize,
+}
+
+impl SceneSizes {
+    /// The sizes at `j` for a propeller whose thrust coefficient there is about `kt` (it
+    /// sets the induced speed that carries the ice to the blades).
+    pub fn new(
+        scenario: &Scenario,
+        resolution: &crate::plan::Resolution,
+        prop: &Propeller,
+        j: f64,
+        kt: f64,
+    ) -> Result<Self, BrashError> {
+        let ice = scenario
+            .active_ice()
+            .ok_or_else(|| BrashError::stage("ice flow", "the scenario has no ice"))?;
+        let (n, d) = (scenario.operation.rps, prop.diameter());
+        let cpd = resolution.cells_per_diameter;
+        let grid = flow_box(d, ice.injector.distance_diameters, cpd)?;
+        let run_in = resolution.run_in_s;
+        let dem_dt = DemScene::new(scenario, ice, prop, &grid, j, run_in)?.critical_step()?;
+        let coupling_dt = coupling_step(n, cpd);
+        let substeps = ((coupling_dt / dem_dt).floor() as usize).max(1);
+        let v_a = j * n * d;
+        let induced = induced_speed(kt, scenario, d);
+        let approach = (0.5 * (v_a + (v_a * v_a + 4.0 * induced * induced).sqrt())).max(0.2);
+        let travel_s = ice.injector.distance_diameters * d / approach;
+        let [t0, t1] = ice.injector.window_s;
+        let end_s = run_in + (t1 - t0) + travel_s + 1.0 / n;
+        let coupling_steps = (end_s / (substeps as f64 * dem_dt)).ceil() as usize;
+        Ok(Self {
+            cells: grid.cells(),
+            coupling_dt: substeps as f64 * dem_dt,
+            dem_dt,
+            substeps,
+            travel_s,
+            end_s,
+            coupling_steps,
+            particles_requested: (ice.injector.rate_per_s * (t1 - t0)).round() as usize,
+        })
+    }
+}
+
 /// Builds and runs the coupled scene at `j`.
 pub fn simulate(
     scenario: &Scenario,
@@ -248,7 +410,8 @@ pub fn simulate(
         .ok_or_else(|| BrashError::stage("ice flow", "the scenario has no ice"))?;
     let (n, d) = (scenario.operation.rps, prop.diameter());
     let v_a = j * n * d;
-    let dt_max = STEP_PER_REVOLUTION / n;
+    let sizes = SceneSizes::new(scenario, &plan.resolution, prop, j, tier1.point.kt)?;
+    let run_in = plan.resolution.run_in_s;
 
     // Fluid and rotor.
     let grid = flow_box(
@@ -256,7 +419,7 @@ pub fn simulate(
         ice.injector.distance_diameters,
         plan.resolution.cells_per_diameter,
     )?;
-    let solver = flow_solver(scenario, grid, v_a, dt_max)?;
+    let solver = flow_solver(scenario, grid, v_a, sizes.coupling_dt)?;
     let blade = BladeDescription::from_propeller(prop)
         .map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
     let mut cond =
@@ -273,88 +436,37 @@ pub fn simulate(
         two_way: plan.two_way,
         reaction: Vec::new(),
         last: None,
-        trim_until: plan.resolution.run_in_s,
+        trim_until: run_in,
         trim_error: f64::NAN,
     };
 
     // Ice and blades.
-    let mut materials = MaterialTable::new();
-    let ice_mat = materials
-        .add_particle_material(
-            Material::new(ice.density, ice.youngs_modulus, ice.poisson).map_err(dem)?,
-        )
-        .map_err(dem)?;
-    let m = &scenario.material;
-    let blade_mat = materials
-        .add_wall_material(Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?)
-        .map_err(dem)?;
-    materials
-        .set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?)
-        .map_err(dem)?;
-    materials
-        .set_contact(ice_mat, blade_mat, contact(&ice.particle_wall)?)
-        .map_err(dem)?;
-    let lo = grid.origin();
-    let hi = [0, 1, 2].map(|a| lo[a] + grid.cells()[a] as f64 * grid.spacing()[a]);
-    let domain = Domain::new(lo, hi, [false; 3]).map_err(dem)?;
-    let tip_speed = PI * n * d;
-    let mut config = SimConfig::new(1.0, domain);
-    config.gravity = [0.0, 0.0, -scenario.water.gravity];
-    config.expected_speed = tip_speed + v_a;
-    let surface = prop.propeller_surface_mesh(&SurfaceMeshOptions {
-        span: 16,
-        chord: 16,
-        edge: 1,
-    })?;
-    let wall = Wall::from_mesh(
-        surface.vertices.clone(),
-        surface.triangles.clone(),
-        blade_mat,
-    )
-    .map_err(dem)?
-    .with_motion(WallMotion {
-        angular_velocity: [-2.0 * PI * n, 0.0, 0.0],
-        ..Default::default()
-    })
-    .map_err(dem)?;
-    let run_in = plan.resolution.run_in_s;
-    let speed = ice.injector.initial_speed.unwrap_or(v_a);
-    let release = injector(ice, prop, ice_mat, speed, run_in);
-    // dem-hertz's own critical step (Rayleigh and Hertz times of the spheres, injectors and
-    // walls present), read off the assembled scene and then used as its step.
-    let build = |dt: f64| -> Result<(dem_hertz::Simulation, usize), BrashError> {
-        let mut sim = dem_hertz::Simulation::new(SimConfig { dt, ..config }, materials.clone())
-            .map_err(dem)?;
-        let wall_id = sim.add_wall(wall.clone()).map_err(dem)?;
-        sim.add_injector(release).map_err(dem)?;
-        Ok((sim, wall_id))
-    };
-    let critical = build(1.0)?.0.time_step_report().critical;
-    let (dem_sim, wall_id) = build(critical)?;
+    let scene = DemScene::new(scenario, ice, prop, &grid, j, run_in)?;
+    let (dem_sim, wall_id) = scene.build(sizes.dem_dt)?;
     dem_sim.check_time_step().map_err(dem)?;
     let particles = DemParticles::new(dem_sim).map_err(coupling)?;
-
-    let substeps = ((dt_max / critical).floor() as usize).max(1);
+    // The tip rule sets the step; where the rotor's jet is faster (bollard), the flow's
+    // own Courant limit shortens it, in whole DEM steps.
     let config = CouplingConfig {
-        sub_cycling: SubCycling::Fixed { substeps },
+        sub_cycling: SubCycling::FromCriticalSteps {
+            max_dt: sizes.coupling_dt,
+        },
         ..CouplingConfig::default()
     };
     let mut sim = Simulation::new(flow, particles, config).map_err(coupling)?;
-
-    // Run: run-in, release window, travel to the propeller, one more revolution.
-    let window = ice.injector.window_s[1] - ice.injector.window_s[0];
-    let approach = (0.5
-        * (v_a + (v_a * v_a + 4.0 * induced_speed(tier1, scenario, d).powi(2)).sqrt()))
-    .max(0.2);
-    let travel = ice.injector.distance_diameters * d / approach;
-    let end = run_in + window + travel + 1.0 / n;
-    let steps = (end / (substeps as f64 * critical)).ceil() as usize;
-    let bar = progress_bar(progress, steps as u64, j);
+    let surface = &scene.surface;
+    let travel = sizes.travel_s;
+    let steps = sizes.coupling_steps;
+    let end = sizes.end_s;
+    // Progress in milliseconds of simulated time: the step count adapts.
+    let bar = progress_bar(progress, (end * 1e3).ceil() as u64, j);
     let mut history = Vec::with_capacity(steps);
     let mut strips_per_step: Vec<Vec<[f64; 3]>> = Vec::with_capacity(steps);
-    let mut tracker = ContactTracker::new(&surface, prop.blades());
-    for _ in 0..steps {
+    let mut tracker = ContactTracker::new(surface, prop.blades());
+    let mut time = 0.0;
+    while time < end {
         let info = sim.step().map_err(coupling)?;
+        time = info.time;
         let rotor = sim.flow().rotor_forces().cloned();
         let loads = sim.particles().sim().walls()[wall_id].loads();
         let (contact_thrust, contact_torque) = tracker.step(
@@ -380,7 +492,7 @@ pub fn simulate(
         });
         strips_per_step.push(strips.unwrap_or_default());
         if let Some(b) = &bar {
-            b.inc(1);
+            b.set_position((time * 1e3) as u64);
         }
     }
     if let Some(b) = bar {
@@ -409,6 +521,8 @@ pub fn simulate(
         j,
         diameter: d,
         run_in,
+        travel,
+        particles_requested: sizes.particles_requested,
         blades: prop.blades(),
         history,
         strips_per_step,
@@ -426,7 +540,7 @@ pub fn simulate(
         ),
         wall_time_s: wall_start.elapsed().as_secs_f64(),
     });
-    write_histories(folder, &outcome)?;
+    crate::figures::write_ice_point(folder, &outcome)?;
     Ok(outcome)
 }
 
@@ -512,6 +626,7 @@ impl<'a> ContactTracker<'a> {
                 r_over_r: self.surface.params[t][0],
                 chord_fraction: self.surface.params[t][1],
                 pressure: p,
+                force: p * self.areas[t],
             })
             .collect()
     }
@@ -527,6 +642,9 @@ struct Summary<'a> {
     j: f64,
     diameter: f64,
     run_in: f64,
+    /// Time the first released ice needs to reach the propeller, s.
+    travel: f64,
+    particles_requested: usize,
     blades: usize,
     history: Vec<HistorySample>,
     /// Per step: (blade, strip, thrust) of every rotor strip.
@@ -545,9 +663,10 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
         s.diameter,
     );
     let end = s.history.last().map_or(0.0, |h| h.time);
-    let ow = window_means(&s.history, 0.5 * s.run_in, s.run_in).unwrap_or((0.0, 0.0));
-    let first_hit = s.impacts.first().map_or(s.run_in, |i| i.time);
-    let ice = window_means(&s.history, first_hit.max(s.run_in), end).unwrap_or(ow);
+    let [t0, t1] = s.open_water_window();
+    let ow = window_means(&s.history, t0, t1).unwrap_or((0.0, 0.0));
+    let first_hit = s.impacts.first().map_or(t1, |i| i.time);
+    let ice = window_means(&s.history, first_hit.max(t1), end).unwrap_or(ow);
     let (kt_ow, kq_ow, eta_ow) = coefficients(ow.0, ow.1, s.j, rho, n, d);
     let (kt, kq, eta) = coefficients(ice.0, ice.1, s.j, rho, n, d);
     let eta_drop = if eta_ow > 0.0 {
@@ -582,16 +701,47 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
             impacts: s.impacts.len(),
             face_share: face / hits,
             leading_edge_share: le / hits,
+            blade_passing_hz: s.blades as f64 * n,
+            thrust_peak_hz: thrust_peak(&s.history, s.open_water_window()[0]),
+            particles_requested: s.particles_requested,
+            particles_released: s.history.iter().map(|h| h.particles).max().unwrap_or(0),
         },
         strip_r_over_r: strip_r,
         strip_ratio,
         contact: s.tracker.samples(),
         impacts: s.impacts.clone(),
         history: s.history.clone(),
+        strip_history: s
+            .strips_per_step
+            .iter()
+            .map(|step| step.iter().filter(|x| x[0] == 0.0).map(|x| x[2]).collect())
+            .collect(),
         critical_time,
+        open_water_window: s.open_water_window(),
         notes: s.notes.clone(),
         wall_time_s: s.wall_time_s,
     }
+}
+
+/// The mean step of a history (the coupling step adapts only in the bollard jet, so the
+/// samples are close to uniform), s.
+pub fn mean_step(history: &[&HistorySample]) -> Option<f64> {
+    match history {
+        [first, .., last] if history.len() > 2 => {
+            Some((last.time - first.time) / (history.len() - 1) as f64)
+        }
+        _ => None,
+    }
+}
+
+/// The FFT peak of the thrust after `from`, Hz.
+fn thrust_peak(history: &[HistorySample], from: f64) -> Option<f64> {
+    let after: Vec<&HistorySample> = history.iter().filter(|h| h.time >= from).collect();
+    let dt = mean_step(&after)?;
+    let thrust: Vec<f64> = after.iter().map(|h| h.thrust).collect();
+    let spectrum = cfd_core::rotor::Spectrum::of(&thrust, dt).ok()?;
+    // Above the lowest resolved frequencies, where the slow drift of the mean sits.
+    spectrum.dominant(2.0 / (thrust.len() as f64 * dt)).map(|(f, _)| f)
 }
 
 /// Per strip: the blade's load at the critical instant over its open-water mean (the mean
@@ -606,8 +756,9 @@ fn strip_ratios(s: &Summary<'_>) -> (Vec<f64>, Vec<f64>, f64) {
         .unwrap_or(0);
     let mut mean = vec![0.0; strips];
     let mut count = 0usize;
+    let [t0, t1] = s.open_water_window();
     for (h, step) in s.history.iter().zip(&s.strips_per_step) {
-        if h.time >= 0.5 * s.run_in && h.time <= s.run_in {
+        if h.time >= t0 && h.time <= t1 {
             for x in step {
                 mean[x[1] as usize] += x[2] / s.blades as f64;
             }
@@ -636,6 +787,21 @@ fn strip_ratios(s: &Summary<'_>) -> (Vec<f64>, Vec<f64>, f64) {
 }
 
 impl Summary<'_> {
+    /// The open-water reference window: from the end of the run-in (the actuator line's
+    /// trim frozen) until the first impact or the first ice's arrival, whichever is first.
+    /// Shorter than two blade passages, it falls back to the run-in's second half.
+    fn open_water_window(&self) -> [f64; 2] {
+        let arrival = self.run_in + self.travel;
+        let first_hit = self.impacts.first().map_or(arrival, |i| i.time);
+        let end = arrival.min(first_hit);
+        let passage = 1.0 / (self.blades as f64 * self.scenario.operation.rps);
+        if end - self.run_in >= 2.0 * passage {
+            [self.run_in, end]
+        } else {
+            [0.5 * self.run_in, self.run_in]
+        }
+    }
+
     fn tracker_strip_radius(&self, k: usize, strips: usize) -> f64 {
         let hub = self.scenario_hub_ratio();
         hub + (k as f64 + 0.5) * (1.0 - hub) / strips as f64
@@ -660,7 +826,7 @@ fn critical_step(s: &Summary<'_>) -> (usize, usize) {
     }
     let mut best = (0, 0, f64::MIN);
     for (i, (h, step)) in s.history.iter().zip(&s.strips_per_step).enumerate() {
-        if h.time <= s.run_in {
+        if h.time <= s.open_water_window()[1] {
             continue;
         }
         for b in 0..s.blades {
@@ -677,63 +843,10 @@ fn critical_step(s: &Summary<'_>) -> (usize, usize) {
     (best.0, best.1)
 }
 
-fn write_histories(folder: &RunFolder, o: &IceFlowOutcome) -> Result<(), BrashError> {
-    let tag = format!("j{:.2}", o.point.j).replace('.', "_");
-    let rows: Vec<Vec<f64>> = o
-        .history
-        .iter()
-        .map(|h| {
-            vec![
-                h.time,
-                h.thrust,
-                h.torque,
-                h.contact_thrust,
-                h.contact_torque,
-                h.particles as f64,
-            ]
-        })
-        .collect();
-    folder.write_csv(
-        &format!("history_{tag}.csv"),
-        &[
-            "time_s",
-            "thrust_n",
-            "torque_nm",
-            "contact_thrust_n",
-            "contact_torque_nm",
-            "particles",
-        ],
-        &rows,
-    )?;
-    folder.write_json(&format!("impacts_{tag}.json"), &o.impacts)?;
-    folder.write_json(
-        &format!("superposition_{tag}.json"),
-        &serde_json::json!({
-            "j": o.point.j,
-            "critical_time_s": o.critical_time,
-            "strip_r_over_r": o.strip_r_over_r,
-            "strip_ratio": o.strip_ratio,
-            "contact": o.contact,
-            "notes": o.notes,
-        }),
-    )?;
-    let series = [crate::report::Series::line(
-        "thrust (N)",
-        o.history.iter().map(|h| (h.time, h.thrust)).collect(),
-    )];
-    let labels = crate::report::PlotLabels {
-        title: &format!("Thrust, J = {}", o.point.j),
-        x: "t (s)",
-        y: "T (N)",
-    };
-    folder.line_plot(&format!("thrust_{tag}.svg"), &labels, &series)?;
-    Ok(())
-}
-
-/// Axial speed induced at the disc by the tier-1 thrust (momentum theory), m/s.
-fn induced_speed(tier1: &VlmResult, scenario: &Scenario, d: f64) -> f64 {
+/// Axial speed induced at the disc by the thrust of `kt` (momentum theory), m/s.
+fn induced_speed(kt: f64, scenario: &Scenario, d: f64) -> f64 {
     let n = scenario.operation.rps;
-    let thrust = tier1.point.kt * scenario.water.density * n * n * d.powi(4);
+    let thrust = kt * scenario.water.density * n * n * d.powi(4);
     (thrust.max(0.0) / (2.0 * scenario.water.density * PI * d * d / 4.0)).sqrt()
 }
 
@@ -745,7 +858,7 @@ fn progress_bar(
     progress.map(|multi| {
         let bar = multi.add(indicatif::ProgressBar::new(steps));
         if let Ok(style) = indicatif::ProgressStyle::with_template(
-            "ice flow J={msg} [{bar:40}] {pos}/{len} steps, {elapsed} elapsed, eta {eta}",
+            "ice flow J={msg} [{bar:40}] {pos}/{len} ms simulated, {elapsed} elapsed, eta {eta}",
         ) {
             bar.set_style(style);
         }

@@ -183,7 +183,8 @@ pub fn run(
     progress: bool,
 ) -> Result<RunResults, BrashError> {
     let start = Instant::now();
-    let plan = Plan::new(scenario, level, &UnitCosts::default());
+    let prop = resolve_propeller(&scenario.propeller.spec)?;
+    let plan = Plan::new(scenario, &prop, level, &UnitCosts::default());
     let folder = RunFolder::create(out)?;
     folder.write_json("plan.json", &plan)?;
     let mut results = RunResults {
@@ -196,7 +197,6 @@ pub fn run(
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
-    let prop = resolve_propeller(&scenario.propeller.spec)?;
     let blade = BladeDescription::from_propeller(&prop).map_err(hydro)?;
 
     results.open_water = open_water(&blade, scenario, &plan)?;

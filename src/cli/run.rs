@@ -36,7 +36,9 @@ pub fn run(args: Args) -> CliResult {
         .out
         .clone()
         .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
-    let plan = crate::plan::Plan::new(&scenario, level, &crate::plan::UnitCosts::default());
+    let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec)?;
+    let plan =
+        crate::plan::Plan::new(&scenario, &prop, level, &crate::plan::UnitCosts::default());
     eprint!("{}", plan.to_text());
     if args.plan_only {
         if args.json {

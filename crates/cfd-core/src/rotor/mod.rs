@@ -20,6 +20,10 @@
 //! (grid and chord, Shives & Crawford 2013, Wind Energy 16), normalised on the grid so the
 //! discrete total equals the point force exactly.
 
+pub mod spectrum;
+
+pub use spectrum::Spectrum;
+
 use std::f64::consts::PI;
 
 use serde::{Deserialize, Serialize};

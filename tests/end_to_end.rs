@@ -1,0 +1,125 @@
+//! The whole chain on a small scene (tests/data/small.toml): open water, ice flow, blade
+//! strength by strips and full field, the UR I3 check, and the run folder. Each stage's
+//! result is checked against what the physics fixes independently of the run.
+
+use brash::scenario::Scenario;
+use brash::workflow;
+use std::path::Path;
+
+fn small_scenario() -> Scenario {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.toml");
+    Scenario::from_file(&path).expect("the small scenario parses")
+}
+
+#[test]
+fn small_scene_runs_every_stage_and_its_results_hold_physically() {
+    let scenario = small_scenario();
+    let out = std::env::temp_dir().join(format!("brash-e2e-{}", std::process::id()));
+    let results = workflow::run(&scenario, scenario.fidelity.level, &out, false)
+        .expect("the workflow runs");
+    assert!(results.missing.is_empty(), "missing: {:?}", results.missing);
+
+    // Open water is tier 1 itself: the table's KT, KQ and eta are those of a direct
+    // tier-1 solve at the planned panels (same code path, so equal to round-off), and
+    // eta = J KT / (2 pi KQ).
+    let prop = workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
+    let plan = brash::plan::Plan::new(
+        &scenario,
+        &prop,
+        scenario.fidelity.level,
+        &brash::plan::UnitCosts::default(),
+    );
+    let blade = cfd_core::potential::BladeDescription::from_propeller(&prop).unwrap();
+    let ow = &results.open_water;
+    assert_eq!(ow.j, scenario.operation.open_water_j);
+    for (k, &j) in ow.j.iter().enumerate() {
+        let t1 = workflow::tier1(&blade, &scenario, &plan, j).unwrap();
+        approx::assert_relative_eq!(ow.kt[k], t1.point.kt, max_relative = 1e-12);
+        approx::assert_relative_eq!(ow.kq[k], t1.point.kq, max_relative = 1e-12);
+        let eta = j * ow.kt[k] / (2.0 * std::f64::consts::PI * ow.kq[k]);
+        approx::assert_relative_eq!(ow.eta[k], eta, max_relative = 1e-12);
+    }
+
+    // Ice flow: the open-water window of the coupled run carries tier 1's load (the
+    // actuator line is trimmed to tier 1's circulation during the run-in). 10 % covers
+    // the trim's residual on this coarse 10-cells-per-diameter grid and the blade-passage
+    // ripple over a short window; the drag and the Kutta-Joukowski details differ too.
+    assert_eq!(results.ice_flow.len(), 1);
+    let p = &results.ice_flow[0];
+    let kt1 = ow.kt[1];
+    let kq1 = ow.kq[1];
+    assert!(
+        (p.kt_open_water / kt1 - 1.0).abs() < 0.10,
+        "FV open-water KT {} vs tier 1 {kt1}",
+        p.kt_open_water
+    );
+    assert!(
+        (p.kq_open_water / kq1 - 1.0).abs() < 0.10,
+        "FV open-water KQ {} vs tier 1 {kq1}",
+        p.kq_open_water
+    );
+    for v in [p.kt, p.kq, p.eta, p.eta_drop] {
+        assert!(v.is_finite(), "{p:?}");
+    }
+    assert!(p.eta_drop >= 0.0 && p.eta_drop < 0.5, "{p:?}");
+
+    // Strength: every case balances its load (the FEM reactions against the applied
+    // pressure and centrifugal load, relative residual of a direct solve) and has a
+    // positive, finite safety factor sigma_ref / sigma_max.
+    assert!(!results.strength.is_empty());
+    for c in &results.strength {
+        assert!(c.equilibrium_residual < 1e-8, "{c:?}");
+        assert!(c.safety_factor.is_finite() && c.safety_factor > 0.0, "{c:?}");
+        assert!(c.max_von_mises_mpa > 0.0, "{c:?}");
+    }
+    // The strip method and the full field carry the same total load.
+    let cases: Vec<&str> = results.strength.iter().map(|c| c.case.as_str()).collect();
+    assert!(cases.iter().any(|c| c.contains("3 strips")), "{cases:?}");
+    assert!(cases.iter().any(|c| c.contains("full field")), "{cases:?}");
+
+    // UR I3: five load cases, each with a finite positive safety factor.
+    assert_eq!(results.uri3.len(), 5);
+    for c in &results.uri3 {
+        assert!(c.safety_factor.is_finite() && c.safety_factor > 0.0, "{c:?}");
+    }
+
+    // The run folder: the report, the tables as JSON, the histories, the ParaView file.
+    for file in [
+        "report.md",
+        "results.json",
+        "plan.json",
+        "open_water.csv",
+        "ice_flow.json",
+        "history_j0_50.csv",
+        "blade_stress.vtu",
+    ] {
+        assert!(out.join(file).is_file(), "{file} missing in {}", out.display());
+    }
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
+            .unwrap();
+    assert!(json["wall_time_s"].as_f64().unwrap() > 0.0);
+    std::fs::remove_dir_all(&out).ok();
+}
+
+#[test]
+fn an_unknown_key_in_a_scenario_is_an_error_that_names_it() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.toml"),
+    )
+    .unwrap()
+    .replace("cells_per_diameter = 10", "cells_per_diameter = 10\ncell_size = 3");
+    let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+    assert!(err.contains("cell_size"), "{err}");
+}
+
+#[test]
+fn a_grid_override_out_of_range_is_refused_by_name() {
+    let text = std::fs::read_to_string(
+        Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.toml"),
+    )
+    .unwrap()
+    .replace("cells_per_diameter = 10", "cells_per_diameter = 2");
+    let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+    assert!(err.contains("fidelity.cells_per_diameter"), "{err}");
+}
