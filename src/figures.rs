@@ -107,24 +107,41 @@ fn write_spectrum(folder: &RunFolder, o: &IceFlowOutcome, tag: &str) -> Result<(
     };
     let thrust = spectrum(|h| h.thrust)?;
     let torque = spectrum(|h| h.torque)?;
-    let rows: Vec<Vec<f64>> = thrust
-        .frequency
-        .iter()
-        .zip(&thrust.amplitude)
-        .zip(&torque.amplitude)
-        .map(|((f, t), q)| vec![*f, *t, *q])
+    let contact = spectrum(|h| h.contact_thrust)?;
+    let rows: Vec<Vec<f64>> = (0..thrust.frequency.len())
+        .map(|k| {
+            vec![
+                thrust.frequency[k],
+                thrust.amplitude[k],
+                torque.amplitude[k],
+                contact.amplitude[k],
+            ]
+        })
         .collect();
     folder.write_csv(
         &format!("spectrum_{tag}.csv"),
-        &["frequency_hz", "thrust_amplitude_n", "torque_amplitude_nm"],
+        &[
+            "frequency_hz",
+            "thrust_amplitude_n",
+            "torque_amplitude_nm",
+            "contact_thrust_amplitude_n",
+        ],
         &rows,
     )?;
     let zn = o.point.blade_passing_hz;
-    let peak = thrust.amplitude.iter().skip(1).fold(0.0_f64, |m, a| m.max(*a));
+    let peak = thrust
+        .amplitude
+        .iter()
+        .skip(1)
+        .fold(0.0_f64, |m, a| m.max(*a));
     let series = [
         Series::line(
             "thrust amplitude (N)",
             rows.iter().skip(1).map(|r| (r[0], r[1])).collect(),
+        ),
+        Series::line(
+            "contact thrust amplitude (N)",
+            rows.iter().skip(1).map(|r| (r[0], r[3])).collect(),
         ),
         Series::line("Z n", vec![(zn, 0.0), (zn, peak)]),
     ];

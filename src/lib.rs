@@ -8,6 +8,29 @@
 //! This root package is the thin facade: it translates between the workspace crates,
 //! runs the workflow, owns the scenario format and the command-line interface. The
 //! physics lives in the crates it re-exports.
+//!
+//! The chain, with what each step reproduces of the seed: open water by the lifting-surface
+//! tier (Table 6); the crushed-ice flow by the finite-volume flow with an actuator-line rotor
+//! trimmed to that tier, Hertz–Mindlin ice and two-way coupling (Table 7, Figs. 9–19);
+//! the superposed blade load (hydrodynamic pressure scaled by the strips' ice/open-water
+//! ratio, DEM contact pressure, centrifugal load) on a TET10 blade by strips and as the full
+//! field (Tables 8–9, eq. 19); the UR I3 load cases at full scale on the same blade.
+//!
+//! ```
+//! use brash::plan::{Plan, UnitCosts};
+//! use brash::scenario::{Fidelity, Scenario};
+//! use brash::workflow;
+//!
+//! // The seed's case, embedded; plan it (what runs, why, and what it costs).
+//! let scenario = Scenario::seed_default();
+//! let prop = workflow::resolve_propeller(&scenario.propeller.spec)?;
+//! let plan = Plan::new(&scenario, &prop, Fidelity::Quick, &UnitCosts::default());
+//! assert!(plan.to_text().contains("crushed-ice flow"));
+//! assert!(plan.estimated_total_s > 0.0);
+//! // `workflow::run(&scenario, Fidelity::Quick, out_dir, true)` runs it and writes the
+//! // run folder with `report.md`.
+//! # Ok::<(), brash::error::BrashError>(())
+//! ```
 #![warn(missing_docs)]
 
 pub mod blade;

@@ -179,6 +179,47 @@ fn f3(v: f64) -> String {
     format!("{v:.4}")
 }
 
+/// Per J: the spectrum peaks against Z n, and the plots of the histories, the spectrum,
+/// the blade-load histories and the impact map.
+fn ice_flow_figures(md: &mut Markdown, points: &[IceFlowPoint]) {
+    let hz = |f: Option<f64>| f.map_or("-".to_string(), |f| format!("{f:.1}"));
+    let rows: Vec<Vec<String>> = points
+        .iter()
+        .map(|p| {
+            vec![
+                f3(p.j),
+                format!("{:.1}", p.blade_passing_hz),
+                hz(p.thrust_peak_hz),
+                hz(p.contact_peak_hz),
+            ]
+        })
+        .collect();
+    md.paragraph(
+        "Spectra after the run-in (seed Fig. 13). In the uniform inflow the actuator-line \
+         rotor's hydrodynamic thrust is steady up to grid noise, so a Z n line can only come \
+         from the ice: one blade after another crossing the stream from the injector.",
+    );
+    md.table(
+        &[
+            "J",
+            "Z n (Hz)",
+            "thrust peak (Hz)",
+            "contact-thrust peak (Hz)",
+        ],
+        &rows,
+    );
+    for p in points {
+        let tag = crate::figures::tag(p.j);
+        md.paragraph(&format!("J = {}:", p.j));
+        md.image("thrust", &format!("thrust_{tag}.svg"));
+        md.image("spectrum", &format!("spectrum_{tag}.svg"));
+        md.image("blade strip loads", &format!("blade_loads_{tag}.svg"));
+        if p.impacts > 0 {
+            md.image("impact map", &format!("impacts_{tag}.svg"));
+        }
+    }
+}
+
 /// The seed's three safety factors beside Brash's same cases (7 strips and full field).
 fn safety_factor_table(md: &mut Markdown, results: &RunResults, seed: &SeedSafetyFactors) {
     let find = |name: &str| results.strength.iter().find(|c| c.case == name);
@@ -203,7 +244,12 @@ fn safety_factor_table(md: &mut Markdown, results: &RunResults, seed: &SeedSafet
     })
     .collect();
     md.table(
-        &["case", "seed SF (7 strips)", "Brash SF, 7 strips", "Brash SF, full field"],
+        &[
+            "case",
+            "seed SF (7 strips)",
+            "Brash SF, 7 strips",
+            "Brash SF, full field",
+        ],
         &rows,
     );
 }
@@ -221,7 +267,7 @@ fn trends(md: &mut Markdown, results: &RunResults) {
         .iter()
         .map(|p| format!("{:.2} % at J = {}", 100.0 * p.eta_drop, p.j))
         .collect();
-    let grows = ice.windows(2).all(|w| w[1].eta_drop > w[0].eta_drop);
+    let grows = ice.len() > 1 && ice.windows(2).all(|w| w[1].eta_drop > w[0].eta_drop);
     let kq_up_kt_down: Vec<String> = ice
         .iter()
         .map(|p| {
@@ -250,7 +296,11 @@ fn trends(md: &mut Markdown, results: &RunResults) {
             vec![
                 "the eta drop grows with J".into(),
                 drops.join("; "),
-                verdict(grows).into(),
+                if ice.len() > 1 {
+                    verdict(grows).into()
+                } else {
+                    "needs two J or more".into()
+                },
             ],
             vec![
                 "in ice, KQ rises and KT falls".into(),
@@ -268,14 +318,16 @@ fn trends(md: &mut Markdown, results: &RunResults) {
             ],
         ],
     );
-    md.paragraph(&format!(
-        "The ice mass matters for the first two: this run released {released} of the \
-         {requested} spheres the injector rate asks for. The injector skips a lattice point \
-         still covered by an earlier sphere, and the seed's rate (9600 per second through \
-         the 0.9-1.0 R patch at the advance speed) would pack the patch more densely than \
-         spheres can be packed, so fewer spheres, and a smaller eta drop, are the honest \
-         outcome of the seed's own numbers (docs/workflow.md)."
-    ));
+    if released < requested {
+        md.paragraph(&format!(
+            "The ice mass matters for the first two: this run released {released} of the \
+             {requested} spheres the injector rate asks for. The injector skips a lattice \
+             point still covered by an earlier sphere, and the seed's rate (9600 per second \
+             through the 0.9-1.0 R patch at the advance speed) would pack the patch more \
+             densely than spheres can be packed, so fewer spheres, and a smaller eta drop, \
+             are the honest outcome of the seed's own numbers (docs/workflow.md)."
+        ));
+    }
 }
 
 /// Writes `report.md`: the plan, the seed's tables side by side with Brash's, the
@@ -364,6 +416,9 @@ pub fn write_report(
             &rows,
         );
     }
+    if !results.ice_flow.is_empty() {
+        ice_flow_figures(&mut md, &results.ice_flow);
+    }
     md.heading("Strength (seed section 4.4, eq. 19)");
     let rows: Vec<Vec<String>> = results
         .strength
@@ -407,6 +462,20 @@ pub fn write_report(
         })
         .collect();
     md.table(&["case", "max von Mises (MPa)", "SF (required 1.5)"], &rows);
+    if let Some((governing, beam)) = &results.uri3_governing {
+        let governing_case = results.uri3.iter().find(|c| &c.case == governing);
+        if let Some(g) = governing_case {
+            let sigma_ref = g.safety_factor * g.max_von_mises_mpa;
+            let ratio = g.max_von_mises_mpa / beam;
+            md.paragraph(&format!(
+                "Governing: {governing}, SF {:.2}. The rule's own simplified root stress \
+                 (I3.6.3, sigma_st = C1 M_bl / (100 c t^2), C1 = 1.6) on the same root \
+                 section gives {beam:.1} MPa, SF {:.2}; the FEM peak is {ratio:.2} times it.",
+                g.safety_factor,
+                sigma_ref / beam
+            ));
+        }
+    }
     md.heading("Missing");
     if results.missing.is_empty() {
         md.paragraph("Every stage completed.");

@@ -195,7 +195,8 @@ pub fn ice_volume_loading(scenario: &Scenario, prop: &Propeller) -> f64 {
     let ice_volume = particles * std::f64::consts::PI / 6.0 * d.powi(3);
     let diameter = prop.diameter();
     let j = scenario.operation.ice_j.iter().copied().fold(0.0, f64::max);
-    let speed = (j * scenario.operation.rps * diameter).max(0.1 * scenario.operation.rps * diameter);
+    let speed =
+        (j * scenario.operation.rps * diameter).max(0.1 * scenario.operation.rps * diameter);
     let tube = std::f64::consts::PI / 4.0 * diameter.powi(2) * speed * (t1 - t0);
     ice_volume / tube
 }
@@ -230,7 +231,10 @@ fn ice_flow_step(
         .iter()
         .copied()
         .chain(scenario.operation.bollard.then_some(0.0))
+        .filter(|&j| j >= crate::scene::MIN_ICE_FLOW_J)
         .collect();
+    let skipped =
+        scenario.operation.ice_j.len() + usize::from(scenario.operation.bollard) - js.len();
     let coupling = if two_way { "two-way" } else { "one-way" };
     let sizes: Result<Vec<SceneSizes>, BrashError> = js
         .iter()
@@ -273,7 +277,16 @@ fn ice_flow_step(
             "the ice must be carried by the rotor's flow; ice volume loading {loading:.1e} \
              (two-way above {TWO_WAY_LOADING:.0e} or beyond quick fidelity); the fluid step \
              lets the blade tip sweep one cell; the DEM step is dem-hertz's critical step \
-             (Rayleigh and Hertz times)"
+             (Rayleigh and Hertz times){}",
+            if skipped > 0 {
+                format!(
+                    "; {skipped} point(s) below J = {} not run (the actuator line diverges \
+                     at bollard)",
+                    crate::scene::MIN_ICE_FLOW_J
+                )
+            } else {
+                String::new()
+            }
         ),
         estimated_s: total / threads,
     }
@@ -330,7 +343,12 @@ mod tests {
     fn no_ice_means_no_ice_flow_step() {
         let mut s = Scenario::seed_default();
         s.ice = None;
-        let plan = Plan::new(&s, &seed_propeller(), Fidelity::Quick, &UnitCosts::default());
+        let plan = Plan::new(
+            &s,
+            &seed_propeller(),
+            Fidelity::Quick,
+            &UnitCosts::default(),
+        );
         assert!(plan.steps.iter().all(|p| p.step != "crushed-ice flow"));
         assert!(!plan.two_way);
     }
@@ -338,7 +356,12 @@ mod tests {
     #[test]
     fn seed_case_plans_every_step_with_finite_costs() {
         let s = Scenario::seed_default();
-        let plan = Plan::new(&s, &seed_propeller(), Fidelity::Quick, &UnitCosts::default());
+        let plan = Plan::new(
+            &s,
+            &seed_propeller(),
+            Fidelity::Quick,
+            &UnitCosts::default(),
+        );
         assert_eq!(plan.steps.len(), 4);
         assert!(plan.estimated_total_s.is_finite() && plan.estimated_total_s > 0.0);
         assert!(plan.to_text().contains("crushed-ice flow"));

@@ -121,6 +121,25 @@ impl RunFolder {
         Ok(path)
     }
 
+    /// Writes `name` through `write`, which gets a temporary path with the same extension
+    /// (writers such as vtkio choose the format by it), then renames: a reader never sees
+    /// a half-written file.
+    pub fn write_via<E: std::fmt::Display>(
+        &self,
+        name: &str,
+        write: impl FnOnce(&Path) -> Result<(), E>,
+    ) -> Result<PathBuf, ReportError> {
+        let path = self.path(name);
+        let tmp = self.path(&format!(".partial.{name}"));
+        let io = |source| ReportError::Io {
+            path: path.clone(),
+            source,
+        };
+        write(&tmp).map_err(|e| io(std::io::Error::other(e.to_string())))?;
+        std::fs::rename(&tmp, &path).map_err(io)?;
+        Ok(path)
+    }
+
     /// Writes `value` as pretty JSON.
     pub fn write_json<T: Serialize>(&self, name: &str, value: &T) -> Result<PathBuf, ReportError> {
         let text = serde_json::to_string_pretty(value).map_err(|e| ReportError::Serialise {

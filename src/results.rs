@@ -61,6 +61,8 @@ pub struct IceFlowPoint {
     /// Frequency of the largest thrust oscillation after the run-in, Hz (the FFT peak;
     /// seed Fig. 13 finds Z n).
     pub thrust_peak_hz: Option<f64>,
+    /// Frequency of the largest oscillation of the contact thrust alone, Hz.
+    pub contact_peak_hz: Option<f64>,
     /// Most spheres in the scene at once. The injector skips a lattice point still covered
     /// by an earlier sphere, so a rate the patch cannot pass at the release speed is not met.
     pub particles_released: usize,
@@ -96,6 +98,9 @@ pub struct RunResults {
     pub strength: Vec<StrengthCase>,
     /// UR I3 load cases on the same blade at full scale.
     pub uri3: Vec<StrengthCase>,
+    /// The UR I3 check's governing case and the rule's own beam estimate of the root
+    /// stress on the same blade, MPa.
+    pub uri3_governing: Option<(String, f64)>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.

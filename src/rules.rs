@@ -33,6 +33,10 @@ pub struct RuleCheck {
     pub governing_case: String,
     /// Required SF (1.5).
     pub required_safety_factor: f64,
+    /// The rule's own simplified root stress sigma_st = C1 M_bl / (100 c t^2) with the
+    /// default C1 = 1.6 (I3.6.3) on the same blade's root section, MPa: the beam estimate
+    /// the FEM peak is judged against.
+    pub beam_root_stress_mpa: f64,
 }
 
 /// Inputs of the rule check.
@@ -101,6 +105,15 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         });
         pressures.push(p_mpa);
     }
+    let root = full.section(full.hub_ratio());
+    let beam_root_stress_mpa =
+        uri3_rules::RootSection::new(full.hub_ratio(), root.chord_m, root.thickness_max_m)?
+            .simplified_stress_mpa(
+                edition,
+                0.5 * inputs.diameter_m,
+                loads.fb_kn.abs().max(loads.ff_kn),
+                None,
+            )?;
     let governing = cases
         .iter()
         .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
@@ -117,6 +130,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         patch_pressure_mpa: pressures,
         governing_case: governing,
         required_safety_factor: edition.tables().strength.required_sf,
+        beam_root_stress_mpa,
     })
 }
 

@@ -72,6 +72,11 @@ pub struct RotorFlow {
 }
 
 impl RotorFlow {
+    /// The flow solver.
+    pub fn solver(&self) -> &FlowSolver {
+        self.inner.solver()
+    }
+
     /// Relative circulation error of the rotor's last trim step against tier 1.
     pub fn trim_error(&self) -> f64 {
         self.trim_error
@@ -174,9 +179,16 @@ fn flow_solver(
     dt_max: f64,
 ) -> Result<FlowSolver, BrashError> {
     let inflow = [v_a, 0.0, 0.0];
+    // At bollard a velocity inlet at rest would be a wall: the rotor would pump a closed
+    // tube. The upstream face is then open (p = 0, zero-gradient velocity), as downstream.
+    let upstream = if v_a > 0.0 {
+        BoundaryCondition::Inlet { velocity: inflow }
+    } else {
+        BoundaryCondition::Outlet(OutletKind::ZeroGradient)
+    };
     let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(
         0,
-        BoundaryCondition::Inlet { velocity: inflow },
+        upstream,
         BoundaryCondition::Outlet(OutletKind::ZeroGradient),
     );
     let mut cfg = FlowConfig {
@@ -272,9 +284,7 @@ impl DemScene {
             .map_err(dem)?;
         let m = &scenario.material;
         let blade_mat = materials
-            .add_wall_material(
-                Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?,
-            )
+            .add_wall_material(Material::new(m.density, m.youngs_modulus, m.poisson).map_err(dem)?)
             .map_err(dem)?;
         materials
             .set_contact(ice_mat, ice_mat, contact(&ice.particle_particle)?)
@@ -318,8 +328,7 @@ impl DemScene {
     /// The assembled DEM simulation at step `dt` and the propeller wall's index.
     fn build(&self, dt: f64) -> Result<(dem_hertz::Simulation, usize), BrashError> {
         let config = SimConfig { dt, ..self.config };
-        let mut sim =
-            dem_hertz::Simulation::new(config, self.materials.clone()).map_err(dem)?;
+        let mut sim = dem_hertz::Simulation::new(config, self.materials.clone()).map_err(dem)?;
         let wall_id = sim.add_wall(self.wall.clone()).map_err(dem)?;
         sim.add_injector(self.release).map_err(dem)?;
         Ok((sim, wall_id))
@@ -330,6 +339,31 @@ impl DemScene {
     fn critical_step(&self) -> Result<f64, BrashError> {
         Ok(self.build(1.0)?.0.time_step_report().critical)
     }
+}
+
+/// Lowest advance coefficient the coupled scene runs at.
+///
+/// Below it the actuator line in the finite-volume box has no stable answer: at J = 0
+/// (bollard) the line's linear lift (no stall) and the jet recirculating between the
+/// free-slip sides of a 1.6 D box feed each other, and the flow accelerates until the ice
+/// leaves the coupling's speed limit (measured on the quick grid: thrust swinging from -1
+/// to +4 kN after 0.4 s, fluid speeds near 100 m/s at 0.57 s). Tier 1 still answers the
+/// open-water bollard point.
+pub const MIN_ICE_FLOW_J: f64 = 0.1;
+
+fn check_advance(j: f64) -> Result<(), BrashError> {
+    if j < MIN_ICE_FLOW_J {
+        return Err(BrashError::stage(
+            "ice flow",
+            format!(
+                "J = {j} is below {MIN_ICE_FLOW_J}: the actuator line in the finite-volume box \
+                 diverges at bollard (linear lift without stall, recirculating jet in a \
+                 closed-side box); the bollard ice case needs a stall model and a wider open \
+                 box, which Brash does not have"
+            ),
+        ));
+    }
+    Ok(())
 }
 
 /// The sizes of the ice-flow scene at one J: what [`simulate`] runs and what the planner
@@ -408,6 +442,7 @@ pub fn simulate(
     let ice = scenario
         .active_ice()
         .ok_or_else(|| BrashError::stage("ice flow", "the scenario has no ice"))?;
+    check_advance(j)?;
     let (n, d) = (scenario.operation.rps, prop.diameter());
     let v_a = j * n * d;
     let sizes = SceneSizes::new(scenario, &plan.resolution, prop, j, tier1.point.kt)?;
@@ -469,12 +504,16 @@ pub fn simulate(
         time = info.time;
         let rotor = sim.flow().rotor_forces().cloned();
         let loads = sim.particles().sim().walls()[wall_id].loads();
+        let peak_before = tracker.peak_time;
         let (contact_thrust, contact_torque) = tracker.step(
             info.time,
             info.dt,
             &loads.triangle_impulse,
             info.time > run_in,
         );
+        if tracker.peak_time != peak_before {
+            write_snapshot(folder, &sim, j)?;
+        }
         let (thrust, torque) = rotor.as_ref().map_or((0.0, 0.0), |r| (r.thrust, r.torque));
         history.push(HistorySample {
             time: info.time,
@@ -497,6 +536,9 @@ pub fn simulate(
     }
     if let Some(b) = bar {
         b.finish_and_clear();
+    }
+    if tracker.peak_time.is_none() {
+        write_snapshot(folder, &sim, j)?;
     }
     let wall = &sim.particles().sim().walls()[wall_id];
     let impacts = wall
@@ -702,7 +744,10 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
             face_share: face / hits,
             leading_edge_share: le / hits,
             blade_passing_hz: s.blades as f64 * n,
-            thrust_peak_hz: thrust_peak(&s.history, s.open_water_window()[0]),
+            thrust_peak_hz: spectral_peak(&s.history, s.open_water_window()[0], |h| h.thrust),
+            contact_peak_hz: spectral_peak(&s.history, s.open_water_window()[0], |h| {
+                h.contact_thrust
+            }),
             particles_requested: s.particles_requested,
             particles_released: s.history.iter().map(|h| h.particles).max().unwrap_or(0),
         },
@@ -734,14 +779,20 @@ pub fn mean_step(history: &[&HistorySample]) -> Option<f64> {
     }
 }
 
-/// The FFT peak of the thrust after `from`, Hz.
-fn thrust_peak(history: &[HistorySample], from: f64) -> Option<f64> {
+/// The FFT peak of `signal` after `from`, Hz.
+fn spectral_peak(
+    history: &[HistorySample],
+    from: f64,
+    signal: fn(&HistorySample) -> f64,
+) -> Option<f64> {
     let after: Vec<&HistorySample> = history.iter().filter(|h| h.time >= from).collect();
     let dt = mean_step(&after)?;
-    let thrust: Vec<f64> = after.iter().map(|h| h.thrust).collect();
+    let thrust: Vec<f64> = after.iter().map(|h| signal(h)).collect();
     let spectrum = cfd_core::rotor::Spectrum::of(&thrust, dt).ok()?;
     // Above the lowest resolved frequencies, where the slow drift of the mean sits.
-    spectrum.dominant(2.0 / (thrust.len() as f64 * dt)).map(|(f, _)| f)
+    spectrum
+        .dominant(2.0 / (thrust.len() as f64 * dt))
+        .map(|(f, _)| f)
 }
 
 /// Per strip: the blade's load at the critical instant over its open-water mean (the mean
@@ -841,6 +892,34 @@ fn critical_step(s: &Summary<'_>) -> (usize, usize) {
         }
     }
     (best.0, best.1)
+}
+
+/// ParaView files of the scene at the critical instant (the blades' largest contact load
+/// so far, or the end without contact): the ice spheres as VTP, and the flow on the plane
+/// through the shaft and blade 0 (x-z) and on the propeller plane (y-z) as VTR.
+fn write_snapshot(
+    folder: &RunFolder,
+    sim: &Simulation<RotorFlow, DemParticles>,
+    j: f64,
+) -> Result<(), BrashError> {
+    let tag = crate::figures::tag(j);
+    let particles = sim.particles().sim().particles();
+    folder.write_via(&format!("particles_{tag}.vtp"), |p| {
+        dem_hertz::write_particles_vtp(particles, p)
+    })?;
+    let solver = sim.flow().solver();
+    let grid = solver.grid();
+    let plane = |axis: usize| {
+        let x = grid.origin()[axis];
+        let index = ((0.0 - x) / grid.spacing()[axis]).floor().max(0.0) as usize;
+        index.min(grid.cells()[axis] - 1)
+    };
+    for (name, axis) in [("xz", 1), ("yz", 0)] {
+        folder.write_via(&format!("flow_{tag}_{name}.vtr"), |p| {
+            cfd_core::fv::output::write_vtk_plane(solver, axis, plane(axis), p)
+        })?;
+    }
+    Ok(())
 }
 
 /// Axial speed induced at the disc by the thrust of `kt` (momentum theory), m/s.

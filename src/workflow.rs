@@ -15,7 +15,6 @@
 //! A stage that fails is recorded in [`RunResults::missing`]; the stages after it that do
 //! not need it still run, and every file already written stays valid.
 
-use rayon::prelude::*;
 use crate::blade::BladeFem;
 use crate::error::BrashError;
 use crate::ice::{self, IceFlowOutcome};
@@ -27,6 +26,7 @@ use crate::scenario::{Fidelity, Scenario};
 use cfd_core::potential::{self, BladeDescription, Conditions, PressureField, vlm};
 use fem_tet::{ElementOrder, Material};
 use propeller_geom::{BoundaryTag, Propeller};
+use rayon::prelude::*;
 use std::path::Path;
 use std::time::Instant;
 
@@ -194,6 +194,7 @@ pub fn run(
         ice_flow: Vec::new(),
         strength: Vec::new(),
         uri3: Vec::new(),
+        uri3_governing: None,
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
@@ -205,7 +206,13 @@ pub fn run(
     // The operating points are independent scenes: one task each, in parallel (on two
     // cores this beats splitting each scene's small grid loops across threads).
     let bollard = scenario.operation.bollard.then_some(0.0);
-    let js: Vec<f64> = scenario.operation.ice_j.iter().copied().chain(bollard).collect();
+    let js: Vec<f64> = scenario
+        .operation
+        .ice_j
+        .iter()
+        .copied()
+        .chain(bollard)
+        .collect();
     let bars = progress.then(indicatif::MultiProgress::new);
     let outcomes: Vec<_> = js
         .par_iter()
@@ -249,6 +256,8 @@ pub fn run(
         Ok(check) => {
             folder.write_json("uri3.json", &check)?;
             results.uri3 = check.cases.clone();
+            results.uri3_governing =
+                Some((check.governing_case.clone(), check.beam_root_stress_mpa));
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }

@@ -15,8 +15,8 @@ fn small_scenario() -> Scenario {
 fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     let scenario = small_scenario();
     let out = std::env::temp_dir().join(format!("brash-e2e-{}", std::process::id()));
-    let results = workflow::run(&scenario, scenario.fidelity.level, &out, false)
-        .expect("the workflow runs");
+    let results =
+        workflow::run(&scenario, scenario.fidelity.level, &out, false).expect("the workflow runs");
     assert!(results.missing.is_empty(), "missing: {:?}", results.missing);
 
     // Open water is tier 1 itself: the table's KT, KQ and eta are those of a direct
@@ -69,7 +69,10 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     assert!(!results.strength.is_empty());
     for c in &results.strength {
         assert!(c.equilibrium_residual < 1e-8, "{c:?}");
-        assert!(c.safety_factor.is_finite() && c.safety_factor > 0.0, "{c:?}");
+        assert!(
+            c.safety_factor.is_finite() && c.safety_factor > 0.0,
+            "{c:?}"
+        );
         assert!(c.max_von_mises_mpa > 0.0, "{c:?}");
     }
     // The strip method and the full field carry the same total load.
@@ -80,7 +83,10 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     // UR I3: five load cases, each with a finite positive safety factor.
     assert_eq!(results.uri3.len(), 5);
     for c in &results.uri3 {
-        assert!(c.safety_factor.is_finite() && c.safety_factor > 0.0, "{c:?}");
+        assert!(
+            c.safety_factor.is_finite() && c.safety_factor > 0.0,
+            "{c:?}"
+        );
     }
 
     // The run folder: the report, the tables as JSON, the histories, the ParaView file.
@@ -93,11 +99,14 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         "history_j0_50.csv",
         "blade_stress.vtu",
     ] {
-        assert!(out.join(file).is_file(), "{file} missing in {}", out.display());
+        assert!(
+            out.join(file).is_file(),
+            "{file} missing in {}",
+            out.display()
+        );
     }
     let json: serde_json::Value =
-        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap())
-            .unwrap();
+        serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
     assert!(json["wall_time_s"].as_f64().unwrap() > 0.0);
     std::fs::remove_dir_all(&out).ok();
 }
@@ -108,7 +117,10 @@ fn an_unknown_key_in_a_scenario_is_an_error_that_names_it() {
         Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.toml"),
     )
     .unwrap()
-    .replace("cells_per_diameter = 10", "cells_per_diameter = 10\ncell_size = 3");
+    .replace(
+        "cells_per_diameter = 10",
+        "cells_per_diameter = 10\ncell_size = 3",
+    );
     let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
     assert!(err.contains("cell_size"), "{err}");
 }

@@ -37,8 +37,7 @@ pub fn run(args: Args) -> CliResult {
         .clone()
         .unwrap_or_else(|| PathBuf::from("runs").join(&scenario.name));
     let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec)?;
-    let plan =
-        crate::plan::Plan::new(&scenario, &prop, level, &crate::plan::UnitCosts::default());
+    let plan = crate::plan::Plan::new(&scenario, &prop, level, &crate::plan::UnitCosts::default());
     eprint!("{}", plan.to_text());
     if args.plan_only {
         if args.json {
