@@ -34,9 +34,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         "neighbour_builds": sim.neighbour_builds(),
         "contact_pairs_end": sim.contact_count(),
         "floor_force_z_n": sim.walls()[0].loads().force[2],
+        "floor_impulse_z_n_s": sim.walls()[0].loads().impulse[2],
+        "kinetic_energy_j": sim.particles().kinetic_energy(),
+        "mean_height_m": mean_height(sim.particles().positions()),
     });
     println!("{}", serde_json::to_string_pretty(&json)?);
     Ok(())
+}
+
+/// Mean centre height of the spheres \[m\] (a state check: equal runs give equal values).
+fn mean_height(positions: &[[f64; 3]]) -> f64 {
+    positions.iter().map(|x| x[2]).sum::<f64>() / positions.len().max(1) as f64
 }
 
 /// User + system CPU time of this process from /proc/self/stat (Linux; 0 elsewhere). On a

@@ -14,10 +14,9 @@ pub(crate) struct ContactInput {
     pub r_eff: f64,
     /// Effective mass m*.
     pub m_eff: f64,
-    /// Velocity of i's contact point minus the other body's (drives the damping).
+    /// Velocity of i's contact point minus the other body's, at the half step (as LIGGGHTS
+    /// `nve/sphere`): it drives the damping and the tangential spring.
     pub v_rel: Vec3,
-    /// The same relative velocity at the half step (drives the tangential spring).
-    pub v_rel_half: Vec3,
     /// Angular velocity of i minus the other body's (rolling resistance).
     pub w_rel: Vec3,
     /// Sum of inverse moments of inertia (limits the rolling torque).
@@ -47,31 +46,31 @@ pub(crate) struct ContactForce {
 ///   `C_fs |K_n delta|`.
 /// - Rolling resistance: constant directional torque `-mu_r R* |K_n delta| w_rel/|w_rel|`,
 ///   limited so that it cannot reverse `w_rel` within one step.
+///
+/// Cost: `K_t / K_n = 6 G* / E*` is a constant of the pair, so both dampers share one
+/// `sqrt(K_n m*)` ([`PairLaw::damp_t_n`]); with the square roots of `R* delta`, of the spring
+/// rescaling and (sliding only) of the trial force's length, a contact takes three or four.
 #[inline]
 pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3) -> ContactForce {
     let n = c.normal;
     let sqrt_rd = (c.r_eff * c.overlap).sqrt();
-    let k_n = 4.0 / 3.0 * law.e_star * sqrt_rd;
+    let k_n = law.k_n_coef * sqrt_rd;
     let v_n = c.v_rel.dot(n);
     let f_elastic = k_n * c.overlap;
-    let mut f_n = f_elastic - law.damp_n * (k_n * c.m_eff).sqrt() * v_n;
+    let root_kn_m = (k_n * c.m_eff).sqrt();
+    let mut f_n = f_elastic - law.damp_n * root_kn_m * v_n;
     if law.clip && f_n < 0.0 {
         f_n = 0.0;
     }
     let v_t = c.v_rel - n * v_n;
-    let v_t_half = c.v_rel_half - n * c.v_rel_half.dot(n);
-    let k_t = 8.0 * law.g_star * sqrt_rd;
-    let n_t = law.damp_t * (k_t * c.m_eff).sqrt();
-    let f_t = tangential_force(
-        history,
-        n,
-        [v_t, v_t_half],
-        k_t,
-        n_t,
-        law.friction * f_elastic,
-        c.dt,
-    );
-    let rolling_torque = rolling_torque(law.rolling * c.r_eff * f_elastic, c);
+    let k_t = law.k_t_coef * sqrt_rd;
+    let n_t = law.damp_t_n * root_kn_m;
+    let f_t = tangential_force(history, n, v_t, k_t, n_t, law.friction * f_elastic, c.dt);
+    let rolling_torque = if law.rolling > 0.0 {
+        rolling_torque(law.rolling * c.r_eff * f_elastic, c)
+    } else {
+        Vec3::ZERO
+    };
     ContactForce {
         force: n * f_n + f_t,
         tangential: f_t,
@@ -80,12 +79,12 @@ pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3)
 }
 
 /// Mindlin spring with history, damping and the Coulomb cap (seed eq. 10).
-/// `history` is the tangential displacement; `v_t = [force time, half step]`.
+/// `history` is the tangential displacement, `v_t` the tangential relative velocity.
 #[inline]
 fn tangential_force(
     history: &mut Vec3,
     n: Vec3,
-    v_t: [Vec3; 2],
+    v_t: Vec3,
     k_t: f64,
     n_t: f64,
     f_cap: f64,
@@ -102,12 +101,13 @@ fn tangential_force(
             Vec3::ZERO
         };
     }
-    *history += v_t[1] * dt;
-    let damping = v_t[0] * n_t;
+    *history += v_t * dt;
+    let damping = v_t * n_t;
     let trial = -(*history * k_t) - damping;
-    let magnitude = trial.length();
-    if magnitude > f_cap {
-        let capped = trial * (f_cap / magnitude);
+    // |trial| > cap, compared squared: the square root is only needed when sliding.
+    let magnitude2 = trial.length_squared();
+    if magnitude2 > f_cap * f_cap {
+        let capped = trial * (f_cap / magnitude2.sqrt());
         // Sliding: shorten the spring so that spring + damper equal the cap.
         *history = if k_t > 0.0 {
             -(capped + damping) / k_t
@@ -122,8 +122,11 @@ fn tangential_force(
 
 #[inline]
 fn rolling_torque(limit: f64, c: &ContactInput) -> Vec3 {
+    if limit <= 0.0 {
+        return Vec3::ZERO;
+    }
     let w = c.w_rel.length();
-    if limit <= 0.0 || w == 0.0 {
+    if w == 0.0 {
         return Vec3::ZERO;
     }
     // Largest torque that only stops the relative rotation within this step.

@@ -21,8 +21,9 @@
 //! - Integration: velocity Verlet for translation and rotation.
 //! - Neighbours: cell grid (counting sort) and Verlet lists with a skin, O(N). Walls: parry
 //!   `TriMesh` BVH queried in the wall's body frame.
-//! - Forces are computed per pair in parallel (rayon) and summed in a fixed order, so results
-//!   are identical for every thread count.
+//! - Forces are computed per pair in parallel (rayon, the default `rayon` feature) and summed
+//!   in a fixed order, so results are identical for every thread count. On one thread the
+//!   loops run inline and pair forces go straight into the particles (same order, same bits).
 //!
 //! Verified against Hertz theory and the Chung & Ooi (2011) benchmarks (see `tests/`).
 //!
@@ -109,6 +110,8 @@ mod material;
 mod math;
 mod neighbor;
 mod output;
+#[cfg(feature = "rayon")]
+mod par;
 mod particles;
 pub mod scenes;
 mod sim;

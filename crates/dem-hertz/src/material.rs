@@ -294,6 +294,13 @@ pub(crate) struct PairLaw {
     pub damp_t: f64,
     /// Whether F_n is clipped at zero.
     pub clip: bool,
+    /// `4/3 E*`: `K_n = k_n_coef sqrt(R* delta)` (seed eq. 7).
+    pub k_n_coef: f64,
+    /// `8 G*`: `K_t = k_t_coef sqrt(R* delta)` (seed eq. 11).
+    pub k_t_coef: f64,
+    /// `damp_t sqrt(K_t / K_n) = damp_t sqrt(6 G* / E*)`, so that
+    /// `N_t = damp_t sqrt(K_t m*) = damp_t_n sqrt(K_n m*)` shares the normal square root.
+    pub damp_t_n: f64,
 }
 
 impl PairLaw {
@@ -318,14 +325,20 @@ impl PairLaw {
                 true,
             ),
         };
+        let damp_t = 5f64.sqrt() * seed_damping_ratio(p.restitution_tangential);
+        let k_n_coef = 4.0 / 3.0 * e_star;
+        let k_t_coef = 8.0 * g_star;
         Self {
             e_star,
             g_star,
             friction: p.friction,
             rolling: p.rolling_friction,
             damp_n,
-            damp_t: 5f64.sqrt() * seed_damping_ratio(p.restitution_tangential),
+            damp_t,
             clip,
+            k_n_coef,
+            k_t_coef,
+            damp_t_n: damp_t * (k_t_coef / k_n_coef).sqrt(),
         }
     }
 }

@@ -4,6 +4,7 @@
 use crate::error::{DemError, Result};
 use crate::math::{Vec3, v3};
 use crate::sim::Domain;
+#[cfg(feature = "rayon")]
 use rayon::prelude::*;
 
 /// Displacement `d` reduced to its minimum image on the periodic axes (`period\[k\] = 0` if the
@@ -138,43 +139,62 @@ impl CellGrid {
 }
 
 /// Half Verlet list: every pair (i, j), i < j, closer than `r_i + r_j + skin`, sorted by
-/// (i, j). Built in parallel; the result does not depend on the thread count.
+/// (i, j), written into `out` (cleared first, capacity reused). Built in parallel on a pool of
+/// several threads; the result does not depend on the thread count.
 pub(crate) fn build_pairs(
     grid: &CellGrid,
     positions: &[[f64; 3]],
     radii: &[f64],
     skin: f64,
     period: &[f64; 3],
-) -> (Vec<u32>, Vec<u32>) {
-    let lists: Vec<Vec<u32>> = (0..positions.len())
-        .into_par_iter()
-        .with_min_len(256)
-        .map_init(Vec::new, |cells, i| {
-            grid.neighbour_cells(positions[i], cells);
-            let xi = v3(positions[i]);
-            let mut js = Vec::new();
-            for &c in cells.iter() {
-                for &j in grid.cell(c) {
-                    if j as usize <= i {
-                        continue;
-                    }
-                    let d = min_image(v3(positions[j as usize]) - xi, period);
-                    let cut = radii[i] + radii[j as usize] + skin;
-                    if d.length_squared() < cut * cut {
-                        js.push(j);
-                    }
+    out: (&mut Vec<u32>, &mut Vec<u32>),
+) {
+    let (pi, pj) = out;
+    pi.clear();
+    pj.clear();
+    // The partners j > i of particle i, sorted, appended to `js`.
+    let partners = |cells: &mut Vec<usize>, i: usize, js: &mut Vec<u32>| {
+        let start = js.len();
+        grid.neighbour_cells(positions[i], cells);
+        let xi = v3(positions[i]);
+        for &c in cells.iter() {
+            for &j in grid.cell(c) {
+                if j as usize <= i {
+                    continue;
+                }
+                let d = min_image(v3(positions[j as usize]) - xi, period);
+                let cut = radii[i] + radii[j as usize] + skin;
+                if d.length_squared() < cut * cut {
+                    js.push(j);
                 }
             }
-            js.sort_unstable();
-            js
-        })
-        .collect();
-    let total = lists.iter().map(Vec::len).sum();
-    let mut pi = Vec::with_capacity(total);
-    let mut pj = Vec::with_capacity(total);
-    for (i, js) in lists.iter().enumerate() {
-        pi.extend(std::iter::repeat_n(i as u32, js.len()));
-        pj.extend_from_slice(js);
+        }
+        js[start..].sort_unstable();
+    };
+    #[cfg(feature = "rayon")]
+    if crate::par::parallel() {
+        let lists: Vec<Vec<u32>> = (0..positions.len())
+            .into_par_iter()
+            .with_min_len(256)
+            .map_init(Vec::new, |cells, i| {
+                let mut js = Vec::new();
+                partners(cells, i, &mut js);
+                js
+            })
+            .collect();
+        let total = lists.iter().map(Vec::len).sum();
+        pi.reserve(total);
+        pj.reserve(total);
+        for (i, js) in lists.iter().enumerate() {
+            pi.extend(std::iter::repeat_n(i as u32, js.len()));
+            pj.extend_from_slice(js);
+        }
+        return;
     }
-    (pi, pj)
+    let mut cells = Vec::with_capacity(27);
+    for i in 0..positions.len() {
+        let before = pj.len();
+        partners(&mut cells, i, pj);
+        pi.extend(std::iter::repeat_n(i as u32, pj.len() - before));
+    }
 }

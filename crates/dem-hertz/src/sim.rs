@@ -6,8 +6,11 @@ use crate::injector::Injector;
 use crate::material::{DampingModel, MaterialRole, MaterialTable, PairLaw};
 use crate::math::{Vec3, v3};
 use crate::neighbor::{CellGrid, build_pairs, min_image};
+#[cfg(feature = "rayon")]
+use crate::par;
 use crate::particles::{Particles, SphereSpec};
 use crate::wall::{Impact, Wall};
+#[cfg(feature = "rayon")]
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -246,6 +249,8 @@ pub struct Simulation {
     touched: Vec<Vec<u32>>,
     ext_force: Vec<[f64; 3]>,
     ext_torque: Vec<[f64; 3]>,
+    /// Gravity and buoyancy per particle slot, `m (1 - rho_f / rho_p) g` (set at list builds).
+    body_force: Vec<[f64; 3]>,
     neighbour_builds: u64,
 }
 
@@ -286,6 +291,7 @@ impl Simulation {
             touched: Vec::new(),
             ext_force: Vec::new(),
             ext_torque: Vec::new(),
+            body_force: Vec::new(),
             neighbour_builds: 0,
         };
         sim.laws = sim.particle_laws();
@@ -526,58 +532,155 @@ impl Simulation {
 
     fn kick_and_drift(&mut self) {
         let dt = self.config.dt;
+        let half = 0.5 * dt;
         let domain = self.config.domain;
         let period = domain.period();
+        // Box bounds of the exits (infinite on periodic axes, which never exit).
+        let lo: [f64; 3] = std::array::from_fn(|k| {
+            if period[k] > 0.0 {
+                f64::NEG_INFINITY
+            } else {
+                domain.min[k]
+            }
+        });
+        let hi: [f64; 3] = std::array::from_fn(|k| {
+            if period[k] > 0.0 {
+                f64::INFINITY
+            } else {
+                domain.max[k]
+            }
+        });
         let p = &mut self.particles;
-        let (force, torque, inv_m, inv_i) = (&p.force, &p.torque, &p.inv_mass, &p.inv_inertia);
-        let reference = &self.reference_positions;
-        let (disp, exits) = p
-            .position
-            .par_iter_mut()
-            .zip(p.velocity.par_iter_mut())
-            .zip(p.angular_velocity.par_iter_mut())
-            .enumerate()
-            .with_min_len(1024)
-            .map(|(i, ((x, v), w))| {
-                for k in 0..3 {
-                    v[k] += 0.5 * dt * force[i][k] * inv_m[i];
-                    w[k] += 0.5 * dt * torque[i][k] * inv_i[i];
-                    x[k] += dt * v[k];
-                    if period[k] > 0.0 {
-                        if x[k] < domain.min[k] {
-                            x[k] += period[k];
-                        } else if x[k] >= domain.max[k] {
-                            x[k] -= period[k];
-                        }
+        let n = p.len();
+        let (force, torque) = (&p.force[..n], &p.torque[..n]);
+        let (inv_m, inv_i) = (&p.inv_mass[..n], &p.inv_inertia[..n]);
+        let reference = &mut self.reference_positions[..n];
+        // Half kick and drift of particle i; returns its squared displacement since the last
+        // list build and whether it left the domain. A particle wrapped across a periodic face
+        // takes its reference position along, so x - reference is the true displacement.
+        #[inline(always)]
+        #[allow(clippy::too_many_arguments)]
+        fn one(
+            (f, t, im, ii): ([f64; 3], [f64; 3], f64, f64),
+            x: &mut [f64; 3],
+            v: &mut [f64; 3],
+            w: &mut [f64; 3],
+            r: &mut [f64; 3],
+            (dt, half): (f64, f64),
+            domain: &Domain,
+            period: &[f64; 3],
+            (lo, hi): (&[f64; 3], &[f64; 3]),
+        ) -> (f64, bool) {
+            let mut d2 = 0.0;
+            let mut inside = true;
+            for k in 0..3 {
+                v[k] += half * f[k] * im;
+                w[k] += half * t[k] * ii;
+                x[k] += dt * v[k];
+                if period[k] > 0.0 {
+                    if x[k] < domain.min[k] {
+                        x[k] += period[k];
+                        r[k] += period[k];
+                    } else if x[k] >= domain.max[k] {
+                        x[k] -= period[k];
+                        r[k] -= period[k];
                     }
                 }
-                let d = min_image(v3(*x) - v3(reference[i]), &period).length_squared();
-                (d, !domain.contains(*x))
-            })
-            .reduce(|| (0.0, false), |a, b| (a.0.max(b.0), a.1 || b.1));
+                let d = x[k] - r[k];
+                d2 += d * d;
+                inside &= x[k] >= lo[k] && x[k] <= hi[k];
+            }
+            (d2, !inside)
+        }
+        #[cfg(feature = "rayon")]
+        if par::parallel() {
+            let (disp, exits) = p
+                .position
+                .par_iter_mut()
+                .zip(p.velocity.par_iter_mut())
+                .zip(p.angular_velocity.par_iter_mut())
+                .zip(reference.par_iter_mut())
+                .enumerate()
+                .with_min_len(1024)
+                .map(|(i, (((x, v), w), r))| {
+                    let a = (force[i], torque[i], inv_m[i], inv_i[i]);
+                    one(a, x, v, w, r, (dt, half), &domain, &period, (&lo, &hi))
+                })
+                .reduce(|| (0.0, false), |a, b| (a.0.max(b.0), a.1 || b.1));
+            self.max_displacement = disp.sqrt();
+            self.exits = exits;
+            return;
+        }
+        let (mut disp, mut exits) = (0.0f64, false);
+        let (xs, vs, ws) = (
+            &mut p.position[..n],
+            &mut p.velocity[..n],
+            &mut p.angular_velocity[..n],
+        );
+        for i in 0..n {
+            let a = (force[i], torque[i], inv_m[i], inv_i[i]);
+            let (d, e) = one(
+                a,
+                &mut xs[i],
+                &mut vs[i],
+                &mut ws[i],
+                &mut reference[i],
+                (dt, half),
+                &domain,
+                &period,
+                (&lo, &hi),
+            );
+            disp = disp.max(d);
+            exits |= e;
+        }
         self.max_displacement = disp.sqrt();
         self.exits = exits;
     }
 
     /// Second half kick; returns the largest squared speed (NaN counted as infinite).
     fn kick(&mut self) -> f64 {
-        let dt = self.config.dt;
+        let half = 0.5 * self.config.dt;
         let p = &mut self.particles;
-        let (force, torque, inv_m, inv_i) = (&p.force, &p.torque, &p.inv_mass, &p.inv_inertia);
-        p.velocity
-            .par_iter_mut()
-            .zip(p.angular_velocity.par_iter_mut())
-            .enumerate()
-            .with_min_len(1024)
-            .map(|(i, (v, w))| {
-                for k in 0..3 {
-                    v[k] += 0.5 * dt * force[i][k] * inv_m[i];
-                    w[k] += 0.5 * dt * torque[i][k] * inv_i[i];
-                }
-                let s = v3(*v).length_squared();
-                if s.is_nan() { f64::INFINITY } else { s }
-            })
-            .reduce(|| 0.0, f64::max)
+        let n = p.len();
+        let (force, torque) = (&p.force[..n], &p.torque[..n]);
+        let (inv_m, inv_i) = (&p.inv_mass[..n], &p.inv_inertia[..n]);
+        #[inline(always)]
+        fn one(
+            (f, t, im, ii): ([f64; 3], [f64; 3], f64, f64),
+            v: &mut [f64; 3],
+            w: &mut [f64; 3],
+            half: f64,
+        ) -> f64 {
+            for k in 0..3 {
+                v[k] += half * f[k] * im;
+                w[k] += half * t[k] * ii;
+            }
+            let s = v[0] * v[0] + v[1] * v[1] + v[2] * v[2];
+            if s.is_nan() { f64::INFINITY } else { s }
+        }
+        #[cfg(feature = "rayon")]
+        if par::parallel() {
+            return p
+                .velocity
+                .par_iter_mut()
+                .zip(p.angular_velocity.par_iter_mut())
+                .enumerate()
+                .with_min_len(1024)
+                .map(|(i, (v, w))| one((force[i], torque[i], inv_m[i], inv_i[i]), v, w, half))
+                .reduce(|| 0.0, f64::max);
+        }
+        let mut max2 = 0.0f64;
+        let (vs, ws) = (&mut p.velocity[..n], &mut p.angular_velocity[..n]);
+        for i in 0..n {
+            let s = one(
+                (force[i], torque[i], inv_m[i], inv_i[i]),
+                &mut vs[i],
+                &mut ws[i],
+                half,
+            );
+            max2 = max2.max(s);
+        }
+        max2
     }
 
     fn check_speeds(&self, max2: f64) -> Result<()> {
@@ -662,26 +765,36 @@ impl Simulation {
         let r_max = p.radius.iter().copied().fold(0.0, f64::max);
         let grid = CellGrid::build(&self.config.domain, &p.position, 2.0 * r_max + skin)?;
         let period = self.config.domain.period();
-        let (pi, pj) = build_pairs(&grid, &p.position, &p.radius, skin, &period);
-        self.pair_history = pi
-            .iter()
-            .zip(&pj)
-            .map(|(&i, &j)| {
+        build_pairs(
+            &grid,
+            &p.position,
+            &p.radius,
+            skin,
+            &period,
+            (&mut self.pair_i, &mut self.pair_j),
+        );
+        self.pair_history.clear();
+        self.pair_history
+            .extend(self.pair_i.iter().zip(&self.pair_j).map(|(&i, &j)| {
                 let key = (p.id[i as usize], p.id[j as usize]);
                 saved_pairs
                     .binary_search_by(|probe| probe.0.cmp(&key))
                     .map_or(Vec3::ZERO, |k| saved_pairs[k].1)
-            })
-            .collect();
-        self.pair_out = vec![PairOut::default(); pi.len()];
-        self.pair_active = vec![false; pi.len()];
-        self.pair_i = pi;
-        self.pair_j = pj;
+            }));
+        let n_pairs = self.pair_i.len();
+        self.pair_out.clear();
+        self.pair_out.resize(n_pairs, PairOut::default());
+        self.pair_active.clear();
+        self.pair_active.resize(n_pairs, false);
         self.groups = self.build_wall_groups(&saved_walls);
         self.reference_positions
             .clone_from(&self.particles.position);
-        self.ext_force = vec![[0.0; 3]; self.particles.len()];
-        self.ext_torque = vec![[0.0; 3]; self.particles.len()];
+        let n = self.particles.len();
+        self.ext_force.clear();
+        self.ext_force.resize(n, [0.0; 3]);
+        self.ext_torque.clear();
+        self.ext_torque.resize(n, [0.0; 3]);
+        self.update_body_forces();
         self.build_time = self.time;
         self.max_displacement = 0.0;
         self.exits = false;
@@ -744,51 +857,69 @@ impl Simulation {
         let p = &self.particles;
         let skin = self.config.skin;
         let walls = &self.walls;
-        let groups: Vec<Option<WallGroup>> = (0..p.len())
-            .into_par_iter()
-            .with_min_len(256)
-            .map_init(Vec::new, |tris, i| {
-                let x = v3(p.position[i]);
-                let mut candidates = Vec::new();
-                for (w, wall) in walls.iter().enumerate() {
-                    tris.clear();
-                    wall.candidates(wall.world_to_body(x), p.radius[i] + skin, tris);
-                    tris.sort_unstable();
-                    for &t in tris.iter() {
-                        let key = (p.id[i], w as u32, t);
-                        let found = saved.binary_search_by(|s| s.0.cmp(&key)).ok();
-                        candidates.push(WallCandidate {
-                            wall: w as u32,
-                            triangle: t,
-                            history: found.map_or(Vec3::ZERO, |k| saved[k].1),
-                            was_active: found.is_some(),
-                            active: found.is_some(),
-                            distance: 0.0,
-                            point_body: Vec3::ZERO,
-                            normal_body: Vec3::ZERO,
-                            force: Vec3::ZERO,
-                            point: Vec3::ZERO,
-                            normal_speed: 0.0,
-                        });
-                    }
+        let group_of = |tris: &mut Vec<u32>, i: usize| {
+            let x = v3(p.position[i]);
+            let mut candidates = Vec::new();
+            for (w, wall) in walls.iter().enumerate() {
+                tris.clear();
+                wall.candidates(wall.world_to_body(x), p.radius[i] + skin, tris);
+                tris.sort_unstable();
+                for &t in tris.iter() {
+                    let key = (p.id[i], w as u32, t);
+                    let found = saved.binary_search_by(|s| s.0.cmp(&key)).ok();
+                    candidates.push(WallCandidate {
+                        wall: w as u32,
+                        triangle: t,
+                        history: found.map_or(Vec3::ZERO, |k| saved[k].1),
+                        was_active: found.is_some(),
+                        active: found.is_some(),
+                        distance: 0.0,
+                        point_body: Vec3::ZERO,
+                        normal_body: Vec3::ZERO,
+                        force: Vec3::ZERO,
+                        point: Vec3::ZERO,
+                        normal_speed: 0.0,
+                    });
                 }
-                (!candidates.is_empty()).then_some(WallGroup {
-                    particle: i as u32,
-                    candidates,
-                    force: Vec3::ZERO,
-                    torque: Vec3::ZERO,
-                    overlap_ratio: 0.0,
-                })
+            }
+            (!candidates.is_empty()).then_some(WallGroup {
+                particle: i as u32,
+                candidates,
+                force: Vec3::ZERO,
+                torque: Vec3::ZERO,
+                overlap_ratio: 0.0,
             })
-            .collect();
-        groups.into_iter().flatten().collect()
+        };
+        #[cfg(feature = "rayon")]
+        if par::parallel() {
+            let groups: Vec<Option<WallGroup>> = (0..p.len())
+                .into_par_iter()
+                .with_min_len(256)
+                .map_init(Vec::new, group_of)
+                .collect();
+            return groups.into_iter().flatten().collect();
+        }
+        let mut tris = Vec::new();
+        (0..p.len())
+            .filter_map(|i| group_of(&mut tris, i))
+            .collect()
     }
 
     /// Contact, body and external forces at the current positions.
+    ///
+    /// Each particle's force starts from its body force; the pair contacts are then added in
+    /// list order (Newton's third law: one evaluation per pair of the half list), the wall
+    /// contacts in particle order, and the external hook last. On one thread the pair forces
+    /// go straight into the particles; on several, each pair's output is stored and summed
+    /// afterwards in the same order, so the result is bit-identical.
     fn compute_forces(&mut self, external: &mut dyn ExternalForces) -> Result<()> {
-        self.pair_forces();
+        let p = &mut self.particles;
+        debug_assert_eq!(self.body_force.len(), p.len());
+        p.force.copy_from_slice(&self.body_force);
+        p.torque.fill([0.0; 3]);
+        let mut worst = self.pair_forces();
         self.wall_forces();
-        let worst = self.reduce_forces();
+        self.reduce_wall_loads(&mut worst);
         if worst > self.config.max_overlap_ratio || worst.is_nan() {
             return Err(self.unstable(format!(
                 "overlap / radius = {worst:.3e} exceeds max_overlap_ratio {} \
@@ -796,73 +927,90 @@ impl Simulation {
                 self.config.max_overlap_ratio
             )));
         }
-        self.add_body_forces();
         self.add_external(external);
         self.forces_valid = true;
         Ok(())
     }
 
-    fn pair_forces(&mut self) {
-        let p = &self.particles;
-        let n_mat = self.materials.len();
-        let (laws, dt, period) = (&self.laws, self.config.dt, self.config.domain.period());
-        let (pi, pj) = (&self.pair_i, &self.pair_j);
-        self.pair_history
-            .par_iter_mut()
-            .zip(self.pair_out.par_iter_mut())
-            .zip(self.pair_active.par_iter_mut())
-            .enumerate()
-            .with_min_len(2048)
-            .for_each(|(k, ((history, out), active))| {
-                let (i, j) = (pi[k] as usize, pj[k] as usize);
-                let d = min_image(v3(p.position[i]) - v3(p.position[j]), &period);
-                let (ri, rj) = (p.radius[i], p.radius[j]);
-                let sum = ri + rj;
-                let dist2 = d.length_squared();
-                if dist2 >= sum * sum {
-                    if *active {
-                        *history = Vec3::ZERO;
-                        *active = false;
+    /// Particle-particle contact forces added to the particles; returns the largest overlap
+    /// ratio.
+    fn pair_forces(&mut self) -> f64 {
+        let p = &mut self.particles;
+        let view = PairView {
+            position: &p.position,
+            velocity: &p.velocity,
+            angular_velocity: &p.angular_velocity,
+            radius: &p.radius,
+            material: &p.material,
+            inv_mass: &p.inv_mass,
+            inv_inertia: &p.inv_inertia,
+            laws: &self.laws,
+            n_mat: self.materials.len(),
+            period: self.config.domain.period(),
+            dt: self.config.dt,
+        };
+        let (force, torque) = (&mut p.force, &mut p.torque);
+        let (pi, pj) = (&self.pair_i[..], &self.pair_j[..]);
+        let n_pairs = pi.len();
+        let (history, active) = (
+            &mut self.pair_history[..n_pairs],
+            &mut self.pair_active[..n_pairs],
+        );
+        let mut worst: f64 = 0.0;
+        #[cfg(feature = "rayon")]
+        if par::parallel() {
+            history
+                .par_iter_mut()
+                .zip(self.pair_out.par_iter_mut())
+                .zip(active.par_iter_mut())
+                .enumerate()
+                .with_min_len(2048)
+                .for_each(|(k, ((h, out), a))| {
+                    match view.contact(pi[k] as usize, pj[k] as usize, h) {
+                        Some(o) => {
+                            *out = o;
+                            *a = true;
+                        }
+                        None => {
+                            if *a {
+                                *h = Vec3::ZERO;
+                                *a = false;
+                            }
+                        }
                     }
-                    return;
+                });
+            for k in 0..n_pairs {
+                if active[k] {
+                    let (i, j) = (pi[k] as usize, pj[k] as usize);
+                    accumulate(force, torque, i, j, &self.pair_out[k]);
+                    worst = worst.max(self.pair_out[k].overlap_ratio);
                 }
-                *active = true;
-                let dist = dist2.sqrt();
-                let n = d / dist;
-                let overlap = sum - dist;
-                let (ai, aj) = (ri - 0.5 * overlap, rj - 0.5 * overlap);
-                let (wi, wj) = (v3(p.angular_velocity[i]), v3(p.angular_velocity[j]));
-                let v_rel_half =
-                    v3(p.velocity[i]) - v3(p.velocity[j]) - wi.cross(n) * ai - wj.cross(n) * aj;
-                // Half-step velocities (as LIGGGHTS nve/sphere): measured to give smaller
-                // restitution errors than velocities predicted to the force time.
-                let v_rel = v_rel_half;
-                let law = &laws[p.material[i] as usize * n_mat + p.material[j] as usize];
-                let input = ContactInput {
-                    normal: n,
-                    overlap,
-                    r_eff: ri * rj / sum,
-                    m_eff: 1.0 / (p.inv_mass[i] + p.inv_mass[j]),
-                    v_rel,
-                    v_rel_half,
-                    w_rel: wi - wj,
-                    inv_inertia_sum: p.inv_inertia[i] + p.inv_inertia[j],
-                    dt,
-                };
-                let f: ContactForce = hertz_mindlin(law, &input, history);
-                *out = PairOut {
-                    force: f.force,
-                    torque_i: (n * -ai).cross(f.tangential) + f.rolling_torque,
-                    torque_j: (n * aj).cross(-f.tangential) - f.rolling_torque,
-                    overlap_ratio: overlap / ri.min(rj),
-                };
-            });
+            }
+            return worst;
+        }
+        for k in 0..n_pairs {
+            let (i, j) = (pi[k] as usize, pj[k] as usize);
+            match view.contact(i, j, &mut history[k]) {
+                Some(o) => {
+                    active[k] = true;
+                    accumulate(force, torque, i, j, &o);
+                    worst = worst.max(o.overlap_ratio);
+                }
+                None => {
+                    if active[k] {
+                        history[k] = Vec3::ZERO;
+                        active[k] = false;
+                    }
+                }
+            }
+        }
+        worst
     }
 
     fn wall_forces(&mut self) {
         let p = &self.particles;
         let (walls, laws, dt) = (&self.walls, &self.wall_laws, self.config.dt);
-        self.groups.par_iter_mut().with_min_len(64).for_each(|g| {
+        let one = |g: &mut WallGroup| {
             let i = g.particle as usize;
             let x = v3(p.position[i]);
             let r = p.radius[i];
@@ -882,17 +1030,15 @@ impl Simulation {
                 let lever = r - 0.5 * overlap;
                 let point = x - n * lever;
                 let surface = wall.point_velocity(point);
-                let w_half = v3(p.angular_velocity[i]);
-                let v_rel_half = v3(p.velocity[i]) - w_half.cross(n) * lever - surface;
-                let w = w_half;
-                let v_rel = v_rel_half;
+                let w = v3(p.angular_velocity[i]);
+                // Half-step velocities, as for the particle pairs.
+                let v_rel = v3(p.velocity[i]) - w.cross(n) * lever - surface;
                 let input = ContactInput {
                     normal: n,
                     overlap,
                     r_eff: r,
                     m_eff: p.mass[i],
                     v_rel,
-                    v_rel_half,
                     w_rel: w - v3(wall.motion.angular_velocity),
                     inv_inertia_sum: p.inv_inertia[i],
                     dt,
@@ -914,30 +1060,13 @@ impl Simulation {
                     c.history = Vec3::ZERO;
                 }
             }
-        });
-    }
-
-    /// Sums the contact outputs into particle forces and wall loads in a fixed order (so the
-    /// result does not depend on the thread count). Returns the largest overlap ratio.
-    fn reduce_forces(&mut self) -> f64 {
-        let p = &mut self.particles;
-        p.force.fill([0.0; 3]);
-        p.torque.fill([0.0; 3]);
-        let mut worst: f64 = 0.0;
-        for k in 0..self.pair_out.len() {
-            if !self.pair_active[k] {
-                continue;
-            }
-            let o = &self.pair_out[k];
-            let (i, j) = (self.pair_i[k] as usize, self.pair_j[k] as usize);
-            add(&mut p.force[i], o.force);
-            add(&mut p.force[j], -o.force);
-            add(&mut p.torque[i], o.torque_i);
-            add(&mut p.torque[j], o.torque_j);
-            worst = worst.max(o.overlap_ratio);
+        };
+        #[cfg(feature = "rayon")]
+        if par::parallel() {
+            self.groups.par_iter_mut().with_min_len(64).for_each(one);
+            return;
         }
-        self.reduce_wall_loads(&mut worst);
-        worst
+        self.groups.iter_mut().for_each(one);
     }
 
     fn reduce_wall_loads(&mut self, worst: &mut f64) {
@@ -1000,16 +1129,18 @@ impl Simulation {
         }
     }
 
-    fn add_body_forces(&mut self) {
+    /// Gravity and buoyancy of every particle: `m g - rho_f V g = m (1 - rho_f / rho_p) g`
+    /// (seed eq. 3).
+    fn update_body_forces(&mut self) {
         let g = v3(self.config.gravity);
         let rho_f = self.config.fluid_density;
         let mats = self.materials.materials();
-        let p = &mut self.particles;
-        for i in 0..p.len() {
-            // m g - rho_f V g = m (1 - rho_f / rho_p) g (gravity and buoyancy, seed eq. 3).
+        let p = &self.particles;
+        self.body_force.clear();
+        self.body_force.extend((0..p.len()).map(|i| {
             let rho_p = mats[p.material[i] as usize].density;
-            add(&mut p.force[i], g * (p.mass[i] * (1.0 - rho_f / rho_p)));
-        }
+            (g * (p.mass[i] * (1.0 - rho_f / rho_p))).to_array()
+        }));
     }
 
     fn add_external(&mut self, external: &mut dyn ExternalForces) {
@@ -1037,6 +1168,80 @@ fn add(a: &mut [f64; 3], b: Vec3) {
     a[0] += b.x;
     a[1] += b.y;
     a[2] += b.z;
+}
+
+/// Adds one pair's output to both particles (Newton's third law for the force).
+#[inline(always)]
+fn accumulate(force: &mut [[f64; 3]], torque: &mut [[f64; 3]], i: usize, j: usize, o: &PairOut) {
+    add(&mut force[i], o.force);
+    add(&mut force[j], -o.force);
+    add(&mut torque[i], o.torque_i);
+    add(&mut torque[j], o.torque_j);
+}
+
+/// The particle data the pair loop reads.
+struct PairView<'a> {
+    position: &'a [[f64; 3]],
+    velocity: &'a [[f64; 3]],
+    angular_velocity: &'a [[f64; 3]],
+    radius: &'a [f64],
+    material: &'a [u32],
+    inv_mass: &'a [f64],
+    inv_inertia: &'a [f64],
+    laws: &'a [PairLaw],
+    n_mat: usize,
+    period: [f64; 3],
+    dt: f64,
+}
+
+impl PairView<'_> {
+    /// The contact of pair (i, j), advancing its tangential spring `history`; `None` if the
+    /// spheres do not touch (the history is then left to the caller).
+    #[inline(always)]
+    fn contact(&self, i: usize, j: usize, history: &mut Vec3) -> Option<PairOut> {
+        let d = min_image(v3(self.position[i]) - v3(self.position[j]), &self.period);
+        let (ri, rj) = (self.radius[i], self.radius[j]);
+        let sum = ri + rj;
+        let dist2 = d.length_squared();
+        if dist2 >= sum * sum {
+            return None;
+        }
+        Some(self.touching(i, j, d, dist2, history))
+    }
+
+    /// The forces of a touching pair, `d = x_i - x_j`, `dist2 = |d|^2 < (r_i + r_j)^2`.
+    #[inline(never)]
+    fn touching(&self, i: usize, j: usize, d: Vec3, dist2: f64, history: &mut Vec3) -> PairOut {
+        let (ri, rj) = (self.radius[i], self.radius[j]);
+        let sum = ri + rj;
+        let dist = dist2.sqrt();
+        let n = d / dist;
+        let overlap = sum - dist;
+        let (ai, aj) = (ri - 0.5 * overlap, rj - 0.5 * overlap);
+        let (wi, wj) = (v3(self.angular_velocity[i]), v3(self.angular_velocity[j]));
+        // Half-step velocities (as LIGGGHTS nve/sphere): measured to give smaller restitution
+        // errors than velocities predicted to the force time.
+        let v_rel =
+            v3(self.velocity[i]) - v3(self.velocity[j]) - wi.cross(n) * ai - wj.cross(n) * aj;
+        let law = &self.laws[self.material[i] as usize * self.n_mat + self.material[j] as usize];
+        let input = ContactInput {
+            normal: n,
+            overlap,
+            r_eff: ri * rj / sum,
+            m_eff: 1.0 / (self.inv_mass[i] + self.inv_mass[j]),
+            v_rel,
+            w_rel: wi - wj,
+            inv_inertia_sum: self.inv_inertia[i] + self.inv_inertia[j],
+            dt: self.dt,
+        };
+        let f: ContactForce = hertz_mindlin(law, &input, history);
+        PairOut {
+            force: f.force,
+            torque_i: (n * -ai).cross(f.tangential) + f.rolling_torque,
+            torque_j: (n * aj).cross(-f.tangential) - f.rolling_torque,
+            overlap_ratio: overlap / ri.min(rj),
+        }
+    }
 }
 
 /// Finds which wall candidates touch the sphere at `x` (world frame) of radius `r`.
