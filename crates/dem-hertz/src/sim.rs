@@ -233,6 +233,11 @@ pub struct Simulation {
     steps: u64,
     // Verlet lists.
     pair_i: Vec<u32>,
+    /// Pairs of particle i are `pair_start[i]..pair_start[i + 1]` (the list is sorted by i).
+    pair_start: Vec<u32>,
+    /// Bound on the distance of listed partners while the list is valid:
+    /// `2 r_max + skin` at the build plus `skin / 2` of travel for each.
+    pair_reach: f64,
     pair_j: Vec<u32>,
     pair_history: Vec<Vec3>,
     pair_out: Vec<PairOut>,
@@ -276,6 +281,8 @@ impl Simulation {
             time: 0.0,
             steps: 0,
             pair_i: Vec::new(),
+            pair_start: Vec::new(),
+            pair_reach: 0.0,
             pair_j: Vec::new(),
             pair_history: Vec::new(),
             pair_out: Vec::new(),
@@ -630,7 +637,11 @@ impl Simulation {
                 &period,
                 (&lo, &hi),
             );
-            disp = disp.max(d);
+            // A predictable branch instead of `f64::max`, whose NaN handling makes a
+            // dependency chain across iterations (a NaN position exits anyway).
+            if d > disp {
+                disp = d;
+            }
             exits |= e;
         }
         self.max_displacement = disp.sqrt();
@@ -678,7 +689,10 @@ impl Simulation {
                 &mut ws[i],
                 half,
             );
-            max2 = max2.max(s);
+            // `one` maps NaN to infinity; a branch keeps the maximum off the critical path.
+            if s > max2 {
+                max2 = s;
+            }
         }
         max2
     }
@@ -764,6 +778,8 @@ impl Simulation {
         let skin = self.config.skin;
         let r_max = p.radius.iter().copied().fold(0.0, f64::max);
         let grid = CellGrid::build(&self.config.domain, &p.position, 2.0 * r_max + skin)?;
+        // 1 % over 2 r_max + 2 skin against rounding.
+        self.pair_reach = 1.01 * (2.0 * r_max + 2.0 * skin);
         let period = self.config.domain.period();
         build_pairs(
             &grid,
@@ -782,6 +798,15 @@ impl Simulation {
                     .map_or(Vec3::ZERO, |k| saved_pairs[k].1)
             }));
         let n_pairs = self.pair_i.len();
+        let n = self.particles.len();
+        self.pair_start.clear();
+        self.pair_start.resize(n + 1, 0);
+        for &i in &self.pair_i {
+            self.pair_start[i as usize + 1] += 1;
+        }
+        for i in 0..n {
+            self.pair_start[i + 1] += self.pair_start[i];
+        }
         self.pair_out.clear();
         self.pair_out.resize(n_pairs, PairOut::default());
         self.pair_active.clear();
@@ -789,7 +814,6 @@ impl Simulation {
         self.groups = self.build_wall_groups(&saved_walls);
         self.reference_positions
             .clone_from(&self.particles.position);
-        let n = self.particles.len();
         self.ext_force.clear();
         self.ext_force.resize(n, [0.0; 3]);
         self.ext_torque.clear();
@@ -988,21 +1012,32 @@ impl Simulation {
             }
             return worst;
         }
-        for k in 0..n_pairs {
-            let (i, j) = (pi[k] as usize, pj[k] as usize);
-            match view.contact(i, j, &mut history[k]) {
-                Some(o) => {
-                    active[k] = true;
-                    accumulate(force, torque, i, j, &o);
-                    worst = worst.max(o.overlap_ratio);
-                }
-                None => {
-                    if active[k] {
-                        history[k] = Vec3::ZERO;
-                        active[k] = false;
-                    }
-                }
-            }
+        // One thread: walk the list particle by particle (x_i, r_i loaded once), same
+        // arithmetic as `PairView::contact`, forces added in list order.
+        //
+        // A listed partner is within `pair_reach` of i (list cut-off plus the skin that both
+        // may have moved). If i is farther than that from the faces of every periodic axis,
+        // the stored x_j is its nearest image and `min_image` would change nothing: skip it.
+        let n = view.position.len();
+        let start = &self.pair_start[..=n];
+        let domain = &self.config.domain;
+        let reach = self.pair_reach;
+        let interior = |x: [f64; 3]| {
+            (0..3).all(|k| {
+                view.period[k] == 0.0
+                    || (x[k] - domain.min[k] > reach && domain.max[k] - x[k] > reach)
+            })
+        };
+        for i in 0..n {
+            let range = start[i] as usize..start[i + 1] as usize;
+            let (h, a) = (&mut history[range.clone()], &mut active[range.clone()]);
+            let js = &pj[range];
+            let w = if interior(view.position[i]) {
+                pairs_of::<false>(&view, i, js, h, a, force, torque)
+            } else {
+                pairs_of::<true>(&view, i, js, h, a, force, torque)
+            };
+            worst = worst.max(w);
         }
         worst
     }
@@ -1179,6 +1214,46 @@ fn accumulate(force: &mut [[f64; 3]], torque: &mut [[f64; 3]], i: usize, j: usiz
     add(&mut torque[j], o.torque_j);
 }
 
+/// The contacts of particle `i` with its list partners `js` (one thread), added to the
+/// particles; returns the largest overlap ratio. `WRAP`: reduce to the minimum image.
+#[inline(always)]
+fn pairs_of<const WRAP: bool>(
+    view: &PairView<'_>,
+    i: usize,
+    js: &[u32],
+    history: &mut [Vec3],
+    active: &mut [bool],
+    force: &mut [[f64; 3]],
+    torque: &mut [[f64; 3]],
+) -> f64 {
+    let xi = v3(view.position[i]);
+    let ri = view.radius[i];
+    let mut worst: f64 = 0.0;
+    for ((&j, h), a) in js.iter().zip(history.iter_mut()).zip(active.iter_mut()) {
+        let j = j as usize;
+        let raw = xi - v3(view.position[j]);
+        let d = if WRAP {
+            min_image(raw, &view.period)
+        } else {
+            raw
+        };
+        let sum = ri + view.radius[j];
+        let dist2 = d.length_squared();
+        if dist2 >= sum * sum {
+            if *a {
+                *h = Vec3::ZERO;
+                *a = false;
+            }
+            continue;
+        }
+        let o = view.touching(i, j, d, dist2, h);
+        *a = true;
+        accumulate(force, torque, i, j, &o);
+        worst = worst.max(o.overlap_ratio);
+    }
+    worst
+}
+
 /// The particle data the pair loop reads.
 struct PairView<'a> {
     position: &'a [[f64; 3]],
@@ -1254,6 +1329,7 @@ fn find_wall_contacts(cands: &mut [WallCandidate], walls: &[Wall], x: Vec3, r: f
     const COS_MERGE: f64 = 0.939_692_620_785_908_4; // cos 20 deg
     let mut body = Vec3::ZERO;
     let mut last_wall = u32::MAX;
+    let far2 = r * r * (1.0 + 1e-9);
     for c in cands.iter_mut() {
         let wall = &walls[c.wall as usize];
         if c.wall != last_wall {
@@ -1262,14 +1338,22 @@ fn find_wall_contacts(cands: &mut [WallCandidate], walls: &[Wall], x: Vec3, r: f
         }
         let q = wall.closest_point(c.triangle, body);
         let d = body - q;
-        c.distance = d.length();
+        let d2 = d.length_squared();
         c.point_body = q;
+        c.active = false;
+        if d2 > far2 {
+            // Clearly out of reach (the margin covers the rounding of sqrt and r^2): no
+            // square root or division for the distance and normal, which are not used.
+            c.distance = f64::INFINITY;
+            c.normal_body = Vec3::ZERO;
+            continue;
+        }
+        c.distance = d2.sqrt();
         c.normal_body = if c.distance > 0.0 {
             d / c.distance
         } else {
             Vec3::ZERO
         };
-        c.active = false;
     }
     let tol = 1e-9 * r;
     loop {
