@@ -1,7 +1,8 @@
 //! fem-tet against CalculiX on the same Gmsh C3D10 cantilever mesh (the peer case of
 //! ../shared/peers/calculix: L = 1 m, 0.1 × 0.1 m, NAB, 1 kN uniform tip shear).
 //!
-//! `cargo run --release -p fem-tet --example ccx_compare -- MESH.msh [--inp OUT.inp]`
+//! `cargo run --release -p fem-tet --example ccx_compare -- MESH.msh [--inp OUT.inp]
+//! [--ordering nd|amd] [--precision mixed|double]`
 //!
 //! MESH may also be `box:NXxNYxNZ`, a structured TET10 mesh of the same beam.
 //! MESH.msh is `gmsh -3 beam.geo -setnumber lc 0.0104 -format msh41` (197,568 DOF). The
@@ -13,7 +14,10 @@
 use std::time::Instant;
 
 use fem_tet::io::{InpModel, read_msh, write_inp};
-use fem_tet::{Dirichlet, Load, Material, StaticAnalysis, probe};
+use fem_tet::{
+    Dirichlet, FactorPrecision, Load, Material, OrderingMethod, SolverOptions, StaticAnalysis,
+    probe,
+};
 
 fn peak_rss_mib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
@@ -34,6 +38,26 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .iter()
         .position(|a| a == "--inp")
         .and_then(|i| args.get(i + 1));
+    let ordering = match args
+        .iter()
+        .position(|a| a == "--ordering")
+        .and_then(|i| args.get(i + 1))
+        .map(String::as_str)
+    {
+        None | Some("nd") => OrderingMethod::NestedDissection,
+        Some("amd") => OrderingMethod::Amd,
+        Some(other) => return Err(format!("--ordering nd|amd, got {other}").into()),
+    };
+    let precision = match args
+        .iter()
+        .position(|a| a == "--precision")
+        .and_then(|i| args.get(i + 1))
+        .map(String::as_str)
+    {
+        None | Some("mixed") => FactorPrecision::Mixed,
+        Some("double") => FactorPrecision::Double,
+        Some(other) => return Err(format!("--precision mixed|double, got {other}").into()),
+    };
     let t0 = Instant::now();
     let mut mesh = match msh.strip_prefix("box:") {
         // Structured TET10 box mesh "box:NXxNYxNZ" of the same beam.
@@ -59,14 +83,20 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         group: "tip".into(),
         traction: [0.0, 0.0, -1000.0 / (b * h)],
     }];
-    let analysis = StaticAnalysis::new(&mesh, nab, &bcs)?;
+    let options = SolverOptions {
+        ordering,
+        precision,
+    };
+    let analysis = StaticAnalysis::with_options(&mesh, nab, &bcs, options)?;
     let s = analysis.solve(&loads)?;
     let w = -probe(&mesh, &s, [hi[0], lo[1] + b / 2.0, lo[2] + h / 2.0])?.displacement[2];
     let sigma = probe(&mesh, &s, [lo[0] + 0.1, lo[1] + b / 2.0, hi[2]])?;
     let wall = t0.elapsed().as_secs_f64();
     let st = analysis.stats();
     println!(
-        "{{\"dofs\": {}, \"free_dofs\": {}, \"elements\": {}, \"root_faces\": {root}, \"tip_faces\": {tip}, \"tip_w_m\": {w:.7e}, \"sigma_xx_probe_pa\": {:.6e}, \"von_mises_probe_pa\": {:.6e}, \"wall_s\": {wall:.3}, \"read_s\": {t_read:.3}, \"pattern_s\": {:.3}, \"assembly_s\": {:.3}, \"symbolic_s\": {:.3}, \"factor_s\": {:.3}, \"matrix_nnz\": {}, \"factor_nnz\": {}, \"factor_mib\": {:.1}, \"peak_rss_mib\": {:.1}, \"equilibrium_error\": {:.2e}}}",
+        "{{\"ordering\": \"{:?}\", \"precision\": \"{:?}\", \"dofs\": {}, \"free_dofs\": {}, \"elements\": {}, \"root_faces\": {root}, \"tip_faces\": {tip}, \"tip_w_m\": {w:.7e}, \"sigma_xx_probe_pa\": {:.6e}, \"von_mises_probe_pa\": {:.6e}, \"wall_s\": {wall:.3}, \"read_s\": {t_read:.3}, \"pattern_s\": {:.3}, \"assembly_s\": {:.3}, \"symbolic_s\": {:.3}, \"factor_s\": {:.3}, \"matrix_nnz\": {}, \"factor_nnz\": {}, \"factor_mib\": {:.1}, \"peak_rss_mib\": {:.1}, \"equilibrium_error\": {:.2e}}}",
+        st.ordering,
+        st.precision,
         st.dofs,
         st.free_dofs,
         mesh.num_cells(),

@@ -120,6 +120,29 @@ impl DofMap {
     pub fn num_free(&self) -> usize {
         self.free_to_global.len()
     }
+
+    /// Nodes with at least one free dof.
+    pub fn active_nodes(&self) -> Vec<bool> {
+        self.free_index
+            .chunks(3)
+            .map(|c| c.iter().any(|&f| f != NOT_FREE))
+            .collect()
+    }
+
+    /// Renumbers the free dofs node by node in `node_order` (which lists every active
+    /// node once), keeping the components of a node consecutive.
+    pub fn renumber(&mut self, node_order: &[u32]) {
+        self.free_to_global.clear();
+        for &v in node_order {
+            for c in 0..3 {
+                let g = 3 * v as usize + c;
+                if self.free_index[g] != NOT_FREE {
+                    self.free_index[g] = self.free_to_global.len() as u32;
+                    self.free_to_global.push(g);
+                }
+            }
+        }
+    }
 }
 
 /// Lower triangle (row >= column) of a symmetric matrix over the free dofs, compressed by
@@ -132,9 +155,9 @@ pub(crate) struct Pattern {
 }
 
 impl Pattern {
-    /// Pattern of the element connectivity restricted to the free dofs.
-    pub fn new(mesh: &TetMesh, dofs: &DofMap) -> Result<Self> {
-        let adjacency = node_adjacency(mesh);
+    /// Pattern of the element connectivity (node neighbour lists of [`node_adjacency`])
+    /// restricted to the free dofs; rows sorted in every column.
+    pub fn from_adjacency(adjacency: &[Vec<u32>], dofs: &DofMap) -> Result<Self> {
         let n = dofs.num_free();
         let mut col_ptr = Vec::with_capacity(n + 1);
         let mut row_idx: Vec<u32> = Vec::new();
@@ -149,6 +172,8 @@ impl Pattern {
                     }
                 }
             }
+            let first = *col_ptr.last().unwrap_or(&0) as usize;
+            row_idx[first..].sort_unstable();
             if row_idx.len() >= u32::MAX as usize {
                 return Err(FemError::Factorisation(
                     "matrix has more than 2^32 - 1 entries".into(),
@@ -161,6 +186,28 @@ impl Pattern {
             col_ptr,
             row_idx,
         })
+    }
+
+    /// The same matrix stored as its upper triangle (the transpose of the lower
+    /// pattern), compressed by columns: (column pointers, row indices), rows sorted.
+    pub fn transpose(&self) -> (Vec<u32>, Vec<u32>) {
+        let mut col_ptr = vec![0u32; self.n + 1];
+        for &r in &self.row_idx {
+            col_ptr[r as usize + 1] += 1;
+        }
+        for i in 0..self.n {
+            col_ptr[i + 1] += col_ptr[i];
+        }
+        let mut fill: Vec<u32> = col_ptr[..self.n].to_vec();
+        let mut row_idx = vec![0u32; self.row_idx.len()];
+        for j in 0..self.n {
+            for k in self.col_ptr[j] as usize..self.col_ptr[j + 1] as usize {
+                let r = self.row_idx[k] as usize;
+                row_idx[fill[r] as usize] = j as u32;
+                fill[r] += 1;
+            }
+        }
+        (col_ptr, row_idx)
     }
 
     /// Number of stored entries.
@@ -201,7 +248,7 @@ impl Pattern {
 }
 
 /// Sorted neighbour lists (including the node itself) of every node.
-fn node_adjacency(mesh: &TetMesh) -> Vec<Vec<u32>> {
+pub(crate) fn node_adjacency(mesh: &TetMesh) -> Vec<Vec<u32>> {
     let npc = mesh.order().nodes_per_cell();
     let n = mesh.num_nodes();
     let mut start = vec![0usize; n + 1];

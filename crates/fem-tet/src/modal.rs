@@ -11,7 +11,8 @@ use crate::assembly::{
 use crate::error::{FemError, Result, positive};
 use crate::material::Material;
 use crate::mesh::TetMesh;
-use crate::solver::{Cholesky, Symbolic};
+use crate::ordering::OrderingMethod;
+use crate::solver::{Cholesky, Symbolic, number_dofs};
 use crate::statics::check_rigid_modes;
 
 /// Options of the eigen iteration.
@@ -69,11 +70,11 @@ impl MassStiffness {
         check_rigid: bool,
     ) -> Result<Self> {
         positive("density", material.density())?;
-        let dofs = DofMap::new(mesh, constraints)?;
         if check_rigid {
-            check_rigid_modes(mesh, &dofs)?;
+            check_rigid_modes(mesh, &DofMap::new(mesh, constraints)?)?;
         }
-        let pattern = Pattern::new(mesh, &dofs)?;
+        let ordering = OrderingMethod::default();
+        let (dofs, pattern) = number_dofs(mesh, constraints, ordering)?;
         let npc = mesh.order().nodes_per_cell();
         let (k_rule, m_rule) = rules(mesh.order());
         let (kt, mt) = (Tabulated::new(&k_rule, npc), Tabulated::new(&m_rule, npc));
@@ -85,7 +86,7 @@ impl MassStiffness {
             element_mass(x, &mt, material.density(), me)
         })
         .values;
-        let symbolic = Symbolic::new(&pattern)?;
+        let symbolic = Symbolic::new(&pattern, ordering)?;
         Ok(Self {
             dofs,
             pattern,

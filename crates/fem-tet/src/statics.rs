@@ -1,6 +1,7 @@
 //! Linear static analysis: assemble and factor the stiffness once, solve any number of
 //! load cases, recover stresses, reactions and strain energy.
 
+use std::sync::OnceLock;
 use std::time::Instant;
 
 use faer::{Mat, Side};
@@ -15,7 +16,8 @@ use crate::error::{FemError, Result};
 use crate::loads::{Load, load_vector};
 use crate::material::{Material, principal_stresses, strain_from_gradient, von_mises};
 use crate::mesh::TetMesh;
-use crate::solver::{Cholesky, Symbolic};
+use crate::ordering::OrderingMethod;
+use crate::solver::{Cholesky, Symbolic, number_dofs};
 
 /// Relative residual ‖K u − f‖ / ‖f‖ above which a solve is rejected.
 const RESIDUAL_LIMIT: f64 = 1e-6;
@@ -33,11 +35,15 @@ pub struct SetupStats {
     pub factor_nnz: usize,
     /// Bytes of the factor values.
     pub factor_bytes: usize,
-    /// Pattern construction \[s\].
+    /// Fill-reducing ordering used for the factorisation.
+    pub ordering: OrderingMethod,
+    /// Precision of the factor held ([`FactorPrecision::Double`] after a fallback).
+    pub precision: FactorPrecision,
+    /// Dof numbering, nested-dissection ordering (if used) and pattern construction \[s\].
     pub pattern_s: f64,
     /// Numeric assembly of K \[s\].
     pub assembly_s: f64,
-    /// Symbolic analysis (ordering) \[s\].
+    /// Symbolic analysis (with the AMD ordering, if used) \[s\].
     pub symbolic_s: f64,
     /// Numeric factorisation \[s\].
     pub factor_s: f64,
@@ -53,28 +59,106 @@ pub struct StaticAnalysis<'m> {
     pub(crate) stiffness: Assembled,
     pub(crate) symbolic: Symbolic,
     factor: Cholesky,
+    /// Double-precision factor, made on demand if the mixed-precision solve falls back.
+    double: OnceLock<Cholesky>,
+    options: SolverOptions,
     stats: SetupStats,
 }
 
+/// Factors K in `precision`; a failed single-precision factorisation (a pivot lost to
+/// rounding) falls back to double precision.
+fn factor_stiffness(
+    symbolic: &Symbolic,
+    pattern: &Pattern,
+    values: &[f64],
+    dofs: &DofMap,
+    precision: FactorPrecision,
+) -> Result<Cholesky> {
+    match precision {
+        FactorPrecision::Double => Cholesky::new(symbolic, pattern, values, dofs),
+        FactorPrecision::Mixed => Cholesky::new_single(symbolic, pattern, values, dofs)
+            .or_else(|_| Cholesky::new(symbolic, pattern, values, dofs)),
+    }
+}
+
+fn factor_precision(factor: &Cholesky) -> FactorPrecision {
+    if factor.is_double() {
+        FactorPrecision::Double
+    } else {
+        FactorPrecision::Mixed
+    }
+}
+
+/// Precision of the stiffness factorisation.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum FactorPrecision {
+    /// Double-precision Cholesky factor: each solve is a direct solve.
+    Double,
+    /// Single-precision Cholesky factor (half the memory and about half the factorisation
+    /// time) used as the preconditioner of conjugate gradients on K in double precision,
+    /// iterated to the relative residual [`MIXED_TOLERANCE`]: mixed-precision refinement
+    /// of a direct solver (Carson & Higham, SIAM J. Sci. Comput. 40 (2018) A817). With the
+    /// factor's relative error δ ≈ κ(K)·2⁻²⁴, each iteration gains about −log₁₀ δ digits.
+    /// If the single-precision factorisation fails or CG does not converge within
+    /// [`MIXED_MAX_ITERATIONS`], the analysis falls back to the double-precision factor.
+    #[default]
+    Mixed,
+}
+
+/// Relative residual ‖K u − f‖ / ‖f‖ to which [`FactorPrecision::Mixed`] iterates.
+pub const MIXED_TOLERANCE: f64 = 1e-12;
+
+/// Conjugate-gradient iterations after which [`FactorPrecision::Mixed`] gives up on the
+/// single-precision factor and falls back to the double-precision one.
+pub const MIXED_MAX_ITERATIONS: usize = 60;
+
+/// How the stiffness is ordered and factored.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct SolverOptions {
+    /// Fill-reducing ordering.
+    pub ordering: OrderingMethod,
+    /// Factor precision.
+    pub precision: FactorPrecision,
+}
+
 impl<'m> StaticAnalysis<'m> {
-    /// Assembles and factors K. Errors: constraints that leave a rigid-body mode free in any
-    /// connected part ([`FemError::Unconstrained`]), a non-positive pivot, unknown group names.
+    /// Assembles and factors K with the default [`SolverOptions`] (nested dissection,
+    /// mixed precision). Errors: constraints that leave a rigid-body mode free in any
+    /// connected part ([`FemError::Unconstrained`]), a non-positive pivot, unknown group
+    /// names.
     pub fn new(mesh: &'m TetMesh, material: Material, constraints: &[Dirichlet]) -> Result<Self> {
+        Self::with_options(mesh, material, constraints, SolverOptions::default())
+    }
+
+    /// As [`StaticAnalysis::new`], with the ordering and precision of `options`.
+    pub fn with_options(
+        mesh: &'m TetMesh,
+        material: Material,
+        constraints: &[Dirichlet],
+        options: SolverOptions,
+    ) -> Result<Self> {
         let t0 = Instant::now();
-        let dofs = DofMap::new(mesh, constraints)?;
-        check_rigid_modes(mesh, &dofs)?;
-        let pattern = Pattern::new(mesh, &dofs)?;
+        check_rigid_modes(mesh, &DofMap::new(mesh, constraints)?)?;
+        let (dofs, pattern) = number_dofs(mesh, constraints, options.ordering)?;
         let t1 = Instant::now();
         let tab = Tabulated::new(&rules(mesh.order()).0, mesh.order().nodes_per_cell());
         let stiffness = assemble(mesh, &dofs, &pattern, |x, ke| {
             element_stiffness(x, &tab, &material, ke)
         });
         let t2 = Instant::now();
-        let symbolic = Symbolic::new(&pattern)?;
+        let symbolic = Symbolic::new(&pattern, options.ordering)?;
         let t3 = Instant::now();
-        let factor = Cholesky::new(&symbolic, &pattern, &stiffness.values, &dofs)?;
+        let factor = factor_stiffness(
+            &symbolic,
+            &pattern,
+            &stiffness.values,
+            &dofs,
+            options.precision,
+        )?;
         let t4 = Instant::now();
         let stats = SetupStats {
+            ordering: options.ordering,
+            precision: factor_precision(&factor),
             dofs: 3 * mesh.num_nodes(),
             free_dofs: dofs.num_free(),
             matrix_nnz: pattern.nnz(),
@@ -93,6 +177,8 @@ impl<'m> StaticAnalysis<'m> {
             stiffness,
             symbolic,
             factor,
+            double: OnceLock::new(),
+            options,
             stats,
         })
     }
@@ -109,13 +195,17 @@ impl<'m> StaticAnalysis<'m> {
             element_stiffness(x, &tab, &material, ke)
         });
         let t1 = Instant::now();
-        self.factor = Cholesky::new(
+        self.double = OnceLock::new();
+        self.factor = factor_stiffness(
             &self.symbolic,
             &self.pattern,
             &self.stiffness.values,
             &self.dofs,
+            self.options.precision,
         )?;
         self.material = material;
+        self.stats.precision = factor_precision(&self.factor);
+        self.stats.factor_bytes = self.factor.factor_bytes();
         self.stats.assembly_s = (t1 - t0).as_secs_f64();
         self.stats.factor_s = t1.elapsed().as_secs_f64();
         self.stats.symbolic_s = 0.0;
@@ -139,14 +229,95 @@ impl<'m> StaticAnalysis<'m> {
         for (r, p) in rhs.iter_mut().zip(&self.stiffness.prescribed_rhs) {
             *r += p;
         }
-        let mut u_free = rhs.clone();
-        self.factor.solve_vec(&mut u_free);
+        let u_free = self.solve_free(&rhs)?.0;
         self.check_residual(&u_free, &rhs)?;
         let mut u = self.dofs.prescribed.clone();
         for (k, &g) in self.dofs.free_to_global.iter().enumerate() {
             u[g] = u_free[k];
         }
         Ok(recover(self.mesh, &self.material, &self.dofs, &u, &f_ext))
+    }
+
+    /// K u = rhs on the free dofs, and the conjugate-gradient iterations it took (0 for a
+    /// direct solve).
+    fn solve_free(&self, rhs: &[f64]) -> Result<(Vec<f64>, usize)> {
+        if self.factor.is_double() {
+            let mut u = rhs.to_vec();
+            self.factor.solve_vec(&mut u);
+            return Ok((u, 0));
+        }
+        if let Some(result) = self.preconditioned_cg(rhs) {
+            return Ok(result);
+        }
+        let double = match self.double.get() {
+            Some(f) => f,
+            None => {
+                let f = Cholesky::new(
+                    &self.symbolic,
+                    &self.pattern,
+                    &self.stiffness.values,
+                    &self.dofs,
+                )?;
+                self.double.get_or_init(|| f)
+            }
+        };
+        let mut u = rhs.to_vec();
+        double.solve_vec(&mut u);
+        Ok((u, 0))
+    }
+
+    /// Conjugate gradients on K (double precision) preconditioned by the single-precision
+    /// factor (Golub & Van Loan, *Matrix Computations*, 4th ed., Alg. 11.5.1), from
+    /// u₀ = M⁻¹ f. `None` if the relative residual does not reach [`MIXED_TOLERANCE`]
+    /// within [`MIXED_MAX_ITERATIONS`].
+    fn preconditioned_cg(&self, f: &[f64]) -> Option<(Vec<f64>, usize)> {
+        let n = f.len();
+        let dot = |a: &[f64], b: &[f64]| a.iter().zip(b).map(|(x, y)| x * y).sum::<f64>();
+        let f_norm = dot(f, f).sqrt();
+        if f_norm == 0.0 {
+            return Some((vec![0.0; n], 0));
+        }
+        let mut u = f.to_vec();
+        self.factor.solve_vec(&mut u);
+        let mut ku = vec![0.0; n];
+        self.pattern.sym_mul(&self.stiffness.values, &u, &mut ku);
+        let mut r: Vec<f64> = f.iter().zip(&ku).map(|(a, b)| a - b).collect();
+        let mut z = r.clone();
+        self.factor.solve_vec(&mut z);
+        let mut p = z.clone();
+        let mut rz = dot(&r, &z);
+        let mut kp = ku;
+        for iteration in 0..=MIXED_MAX_ITERATIONS {
+            let r_norm = dot(&r, &r).sqrt();
+            if !r_norm.is_finite() {
+                return None;
+            }
+            if r_norm <= MIXED_TOLERANCE * f_norm {
+                return Some((u, iteration));
+            }
+            if iteration == MIXED_MAX_ITERATIONS {
+                break;
+            }
+            self.pattern.sym_mul(&self.stiffness.values, &p, &mut kp);
+            let pkp = dot(&p, &kp);
+            if pkp.is_nan() || pkp <= 0.0 {
+                return None;
+            }
+            let alpha = rz / pkp;
+            for i in 0..n {
+                u[i] += alpha * p[i];
+                r[i] -= alpha * kp[i];
+            }
+            z.copy_from_slice(&r);
+            self.factor.solve_vec(&mut z);
+            let rz_next = dot(&r, &z);
+            let beta = rz_next / rz;
+            rz = rz_next;
+            for i in 0..n {
+                p[i] = z[i] + beta * p[i];
+            }
+        }
+        None
     }
 
     fn check_residual(&self, u: &[f64], rhs: &[f64]) -> Result<()> {

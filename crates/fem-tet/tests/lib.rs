@@ -10,3 +10,4 @@ mod io;
 mod le10;
 mod patch;
 mod properties;
+mod solver;

@@ -1,0 +1,73 @@
+//! Solver options: the nested-dissection and AMD orderings, double and mixed precision,
+//! give the same solution; mixed precision holds a single-precision factor.
+
+use fem_tet::{
+    Dirichlet, ElementOrder, FactorPrecision, Load, Material, OrderingMethod, SolverOptions,
+    StaticAnalysis,
+};
+
+use crate::common::*;
+
+fn tip_load() -> Load {
+    Load::Traction {
+        group: "x1".into(),
+        traction: [0.0, 0.0, -P / 0.01],
+    }
+}
+
+/// Every ordering and precision solves the 4.9k-DOF TET10 cantilever to the same tip
+/// deflection and peak von Mises stress. Double-precision direct solves with two orderings
+/// differ only by rounding, ~κ(K)·ε ≈ 1e-16·1e6; mixed precision iterates to a relative
+/// residual of 1e-12, below which the double-precision residual itself cannot go (the
+/// true residual of either is ~1e-10 here). 1e-9 relative bounds both.
+#[test]
+fn orderings_and_precisions_agree() {
+    let mesh = cantilever_mesh([16, 3, 3], ElementOrder::Quadratic);
+    let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
+    let mut reference = None;
+    for ordering in [OrderingMethod::Amd, OrderingMethod::NestedDissection] {
+        for precision in [FactorPrecision::Double, FactorPrecision::Mixed] {
+            let options = SolverOptions {
+                ordering,
+                precision,
+            };
+            let a = StaticAnalysis::with_options(&mesh, nab, &[Dirichlet::fixed("x0")], options)
+                .unwrap();
+            let st = a.stats();
+            assert_eq!(st.ordering, ordering);
+            assert_eq!(st.precision, precision);
+            let bytes = match precision {
+                FactorPrecision::Double => 8,
+                FactorPrecision::Mixed => 4,
+            };
+            assert_eq!(st.factor_bytes, bytes * st.factor_nnz);
+            let s = a.solve(&[tip_load()]).unwrap();
+            let (w, vm) = (tip_w(&mesh, &s), s.max_von_mises().0);
+            eprintln!(
+                "{ordering:?} {precision:?}: {} DOF, L {} values, tip w {w:.10e} m, max σ_vM {vm:.10e} Pa",
+                st.free_dofs, st.factor_nnz
+            );
+            assert!(s.equilibrium_error < 1e-9);
+            let (w0, vm0) = *reference.get_or_insert((w, vm));
+            assert!(rel(w, w0).abs() < 1e-9, "tip w {w} vs {w0}");
+            assert!(rel(vm, vm0).abs() < 1e-9, "σ_vM {vm} vs {vm0}");
+        }
+    }
+}
+
+/// Re-factoring for twice the Young's modulus (same ν) halves every displacement exactly
+/// (K scales with E): the mixed-precision path reuses the symbolic analysis and still
+/// solves to 1e-9.
+#[test]
+fn mixed_precision_refactor_scales_with_young_modulus() {
+    let mesh = cantilever_mesh([12, 2, 2], ElementOrder::Quadratic);
+    let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
+    let mut a = StaticAnalysis::new(&mesh, nab, &[Dirichlet::fixed("x0")]).unwrap();
+    assert_eq!(a.stats().precision, FactorPrecision::Mixed);
+    assert_eq!(a.stats().ordering, OrderingMethod::NestedDissection);
+    let w1 = tip_w(&mesh, &a.solve(&[tip_load()]).unwrap());
+    a.update_material(Material::new(2.0 * E_NAB, NU_NAB, 7600.0).unwrap())
+        .unwrap();
+    let w2 = tip_w(&mesh, &a.solve(&[tip_load()]).unwrap());
+    assert!(rel(2.0 * w2, w1).abs() < 1e-9, "{w1} vs 2 × {w2}");
+}
