@@ -47,9 +47,9 @@ pub(crate) struct ContactForce {
 /// - Rolling resistance: constant directional torque `-mu_r R* |K_n delta| w_rel/|w_rel|`,
 ///   limited so that it cannot reverse `w_rel` within one step.
 ///
-/// Cost: `K_t / K_n = 6 G* / E*` is a constant of the pair, so both dampers share one
-/// `sqrt(K_n m*)` ([`PairLaw::damp_t_n`]); with the square roots of `R* delta`, of the spring
-/// rescaling and (sliding only) of the trial force's length, a contact takes three or four.
+/// Cost: the pair constants `4/3 E*` and `8 G*` are precomputed ([`PairLaw`]); the Coulomb
+/// test compares squared magnitudes, so the trial force's length is only taken when sliding,
+/// and rolling resistance costs nothing when its coefficient is zero.
 #[inline]
 pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3) -> ContactForce {
     let n = c.normal;
@@ -64,7 +64,7 @@ pub(crate) fn hertz_mindlin(law: &PairLaw, c: &ContactInput, history: &mut Vec3)
     }
     let v_t = c.v_rel - n * v_n;
     let k_t = law.k_t_coef * sqrt_rd;
-    let n_t = law.damp_t_n * root_kn_m;
+    let n_t = law.damp_t * (k_t * c.m_eff).sqrt();
     let f_t = tangential_force(history, n, v_t, k_t, n_t, law.friction * f_elastic, c.dt);
     let rolling_torque = if law.rolling > 0.0 {
         rolling_torque(law.rolling * c.r_eff * f_elastic, c)

@@ -298,9 +298,6 @@ pub(crate) struct PairLaw {
     pub k_n_coef: f64,
     /// `8 G*`: `K_t = k_t_coef sqrt(R* delta)` (seed eq. 11).
     pub k_t_coef: f64,
-    /// `damp_t sqrt(K_t / K_n) = damp_t sqrt(6 G* / E*)`, so that
-    /// `N_t = damp_t sqrt(K_t m*) = damp_t_n sqrt(K_n m*)` shares the normal square root.
-    pub damp_t_n: f64,
 }
 
 impl PairLaw {
@@ -338,7 +335,6 @@ impl PairLaw {
             clip,
             k_n_coef,
             k_t_coef,
-            damp_t_n: damp_t * (k_t_coef / k_n_coef).sqrt(),
         }
     }
 }

@@ -256,6 +256,8 @@ pub struct Simulation {
     ext_torque: Vec<[f64; 3]>,
     /// Gravity and buoyancy per particle slot, `m (1 - rho_f / rho_p) g` (set at list builds).
     body_force: Vec<[f64; 3]>,
+    /// The particle forces still lack the body force (added by the closing half kick).
+    body_pending: bool,
     neighbour_builds: u64,
 }
 
@@ -299,6 +301,7 @@ impl Simulation {
             ext_force: Vec::new(),
             ext_torque: Vec::new(),
             body_force: Vec::new(),
+            body_pending: false,
             neighbour_builds: 0,
         };
         sim.laws = sim.particle_laws();
@@ -520,7 +523,7 @@ impl Simulation {
         }
         if !self.forces_valid {
             self.rebuild_lists()?;
-            self.compute_forces(external)?;
+            self.compute_forces(external, false)?;
         }
         self.kick_and_drift();
         self.time += self.config.dt;
@@ -532,7 +535,7 @@ impl Simulation {
         if self.needs_rebuild() {
             self.rebuild_lists()?;
         }
-        self.compute_forces(external)?;
+        self.compute_forces(external, true)?;
         let max2 = self.kick();
         self.check_speeds(max2)
     }
@@ -650,19 +653,31 @@ impl Simulation {
 
     /// Second half kick; returns the largest squared speed (NaN counted as infinite).
     fn kick(&mut self) -> f64 {
+        if std::mem::take(&mut self.body_pending) {
+            self.kick_with::<true>()
+        } else {
+            self.kick_with::<false>()
+        }
+    }
+
+    /// The half kick; `BODY`: first add the body force to the particle force.
+    fn kick_with<const BODY: bool>(&mut self) -> f64 {
         let half = 0.5 * self.config.dt;
         let p = &mut self.particles;
         let n = p.len();
-        let (force, torque) = (&p.force[..n], &p.torque[..n]);
+        let body = &self.body_force[..n];
         let (inv_m, inv_i) = (&p.inv_mass[..n], &p.inv_inertia[..n]);
         #[inline(always)]
-        fn one(
-            (f, t, im, ii): ([f64; 3], [f64; 3], f64, f64),
+        fn one<const BODY: bool>(
+            (f, b, t, im, ii): (&mut [f64; 3], [f64; 3], [f64; 3], f64, f64),
             v: &mut [f64; 3],
             w: &mut [f64; 3],
             half: f64,
         ) -> f64 {
             for k in 0..3 {
+                if BODY {
+                    f[k] += b[k];
+                }
                 v[k] += half * f[k] * im;
                 w[k] += half * t[k] * ii;
             }
@@ -671,24 +686,25 @@ impl Simulation {
         }
         #[cfg(feature = "rayon")]
         if par::parallel() {
+            let torque = &p.torque[..n];
             return p
                 .velocity
                 .par_iter_mut()
                 .zip(p.angular_velocity.par_iter_mut())
+                .zip(p.force.par_iter_mut())
                 .enumerate()
                 .with_min_len(1024)
-                .map(|(i, (v, w))| one((force[i], torque[i], inv_m[i], inv_i[i]), v, w, half))
+                .map(|(i, ((v, w), f))| {
+                    one::<BODY>((f, body[i], torque[i], inv_m[i], inv_i[i]), v, w, half)
+                })
                 .reduce(|| 0.0, f64::max);
         }
         let mut max2 = 0.0f64;
         let (vs, ws) = (&mut p.velocity[..n], &mut p.angular_velocity[..n]);
+        let (force, torque) = (&mut p.force[..n], &p.torque[..n]);
         for i in 0..n {
-            let s = one(
-                (force[i], torque[i], inv_m[i], inv_i[i]),
-                &mut vs[i],
-                &mut ws[i],
-                half,
-            );
+            let a = (&mut force[i], body[i], torque[i], inv_m[i], inv_i[i]);
+            let s = one::<BODY>(a, &mut vs[i], &mut ws[i], half);
             // `one` maps NaN to infinity; a branch keeps the maximum off the critical path.
             if s > max2 {
                 max2 = s;
@@ -931,15 +947,21 @@ impl Simulation {
 
     /// Contact, body and external forces at the current positions.
     ///
-    /// Each particle's force starts from its body force; the pair contacts are then added in
-    /// list order (Newton's third law: one evaluation per pair of the half list), the wall
-    /// contacts in particle order, and the external hook last. On one thread the pair forces
+    /// Each particle's force is the sum of its pair contacts in (Newton's third law: one evaluation per pair of the half list), the wall
+    /// contacts in particle order, the body force and the external hook last. On one thread the pair forces
     /// go straight into the particles; on several, each pair's output is stored and summed
     /// afterwards in the same order, so the result is bit-identical.
-    fn compute_forces(&mut self, external: &mut dyn ExternalForces) -> Result<()> {
+    ///
+    /// `body_in_kick`: the next consumer is [`Simulation::kick`], which may add the body force
+    /// itself.
+    fn compute_forces(
+        &mut self,
+        external: &mut dyn ExternalForces,
+        body_in_kick: bool,
+    ) -> Result<()> {
         let p = &mut self.particles;
         debug_assert_eq!(self.body_force.len(), p.len());
-        p.force.copy_from_slice(&self.body_force);
+        p.force.fill([0.0; 3]);
         p.torque.fill([0.0; 3]);
         let mut worst = self.pair_forces();
         self.wall_forces();
@@ -950,6 +972,15 @@ impl Simulation {
                  (energy blow-up; reduce dt)",
                 self.config.max_overlap_ratio
             )));
+        }
+        // The body force comes after the contacts. Without a hook reading the forces, the
+        // closing half kick adds it on its way (one pass less over the particles).
+        self.body_pending = body_in_kick && !external.is_active();
+        if !self.body_pending {
+            let p = &mut self.particles;
+            for (f, b) in p.force.iter_mut().zip(&self.body_force) {
+                add(f, v3(*b));
+            }
         }
         self.add_external(external);
         self.forces_valid = true;
