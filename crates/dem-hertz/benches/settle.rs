@@ -2,9 +2,15 @@
 //! 10k (25 x 25 x 16) and 50k (50 x 50 x 20) spheres, dt = 1e-6 s. The bed is first run 2000
 //! steps so that contacts have formed; each sample is then 50 further steps.
 //! Compare on one thread: `RAYON_NUM_THREADS=1 cargo bench -p dem-hertz`.
+//!
+//! `empty/*`: one step of a system with no particle yet, only a rotating triangle-mesh wall
+//! (2 k or 200 k triangles) and an injector waiting to start: it should cost the same for both
+//! meshes. `cargo bench -p dem-hertz --bench settle -- empty`
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use dem_hertz::scenes::settling_box;
+use dem_hertz::{Domain, Injector, Material, MaterialTable, SimConfig, Simulation, Wall};
+use dem_hertz::{WallMotion, scenes::grid_plate};
 
 fn settle(c: &mut Criterion) {
     let mut group = c.benchmark_group("settle");
@@ -22,5 +28,56 @@ fn settle(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, settle);
+/// A system waiting for its injector: a plate of `2 cells^2` triangles spinning at 100 rad/s.
+fn waiting(cells: usize) -> Simulation {
+    let mut materials = MaterialTable::new();
+    let ice = materials
+        .add_particle_material(Material::seed_ice())
+        .expect("ice");
+    let steel = materials
+        .add_wall_material(Material::new(7850.0, 2.0e11, 0.3).expect("steel"))
+        .expect("steel");
+    let domain = Domain::new([-0.5; 3], [0.5; 3], [false; 3]).expect("domain");
+    let mut sim = Simulation::new(SimConfig::new(1e-6, domain), materials).expect("sim");
+    let (vertices, triangles) = grid_plate(0.4, cells);
+    let wall = Wall::from_mesh(vertices, triangles, steel)
+        .expect("mesh")
+        .with_motion(WallMotion {
+            angular_velocity: [0.0, 0.0, 100.0],
+            ..Default::default()
+        })
+        .expect("motion");
+    sim.add_wall(wall).expect("wall");
+    sim.add_injector(Injector {
+        origin: [-0.1, -0.1, 0.2],
+        edge_u: [0.2, 0.0, 0.0],
+        edge_v: [0.0, 0.2, 0.0],
+        count_u: 4,
+        count_v: 30,
+        radius: 2.5e-3,
+        material: ice,
+        velocity: [0.0, 0.0, -1.0],
+        rate: 1e5,
+        // Far beyond the steps the benchmark takes.
+        start: 1e3,
+        end: 2e3,
+    })
+    .expect("injector");
+    sim
+}
+
+fn empty(c: &mut Criterion) {
+    let mut group = c.benchmark_group("empty");
+    for cells in [32, 316] {
+        let mut sim = waiting(cells);
+        sim.run(10).expect("first steps");
+        let triangles = 2 * cells * cells;
+        group.bench_function(format!("{triangles}_triangles_1_step"), |b| {
+            b.iter(|| sim.step().expect("step"))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, settle, empty);
 criterion_main!(benches);

@@ -64,3 +64,28 @@ impl SplitMix64 {
         (z >> 11) as f64 / (1u64 << 53) as f64
     }
 }
+
+/// A flat square plate of side `size` centred at the origin in the plane z = 0, split into
+/// `cells x cells` squares of two triangles each: vertices and triangles for
+/// [`Wall::from_mesh`](crate::Wall::from_mesh).
+pub fn grid_plate(size: f64, cells: usize) -> (Vec<[f64; 3]>, Vec<[u32; 3]>) {
+    let cells = cells.max(1);
+    let h = size / cells as f64;
+    let m = cells + 1;
+    let vertices = (0..m * m)
+        .map(|k| {
+            let (i, j) = (k % m, k / m);
+            [i as f64 * h - 0.5 * size, j as f64 * h - 0.5 * size, 0.0]
+        })
+        .collect();
+    let mut triangles = Vec::with_capacity(2 * cells * cells);
+    for j in 0..cells {
+        for i in 0..cells {
+            let a = (j * m + i) as u32;
+            let (b, c, d) = (a + 1, a + 1 + m as u32, a + m as u32);
+            triangles.push([a, b, c]);
+            triangles.push([a, c, d]);
+        }
+    }
+    (vertices, triangles)
+}

@@ -736,6 +736,11 @@ impl Simulation {
         if !self.lists_valid || self.exits {
             return true;
         }
+        if self.particles.is_empty() {
+            // Nothing to list: a moving wall alone does not make the (empty) lists stale, so
+            // a system waiting for its injectors steps in O(walls), whatever their meshes.
+            return false;
+        }
         let skin = self.config.skin;
         let wall_travel = self
             .walls
