@@ -2,7 +2,7 @@
 //! ../shared/peers/calculix: L = 1 m, 0.1 × 0.1 m, NAB, 1 kN uniform tip shear).
 //!
 //! `cargo run --release -p fem-tet --example ccx_compare -- MESH.msh [--inp OUT.inp]
-//! [--ordering nd|amd] [--precision mixed|double]`
+//! [--ordering nd|amd] [--precision auto|mixed|double]`
 //!
 //! MESH may also be `box:NXxNYxNZ`, a structured TET10 mesh of the same beam.
 //! MESH.msh is `gmsh -3 beam.geo -setnumber lc 0.0104 -format msh41` (197,568 DOF). The
@@ -54,9 +54,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .and_then(|i| args.get(i + 1))
         .map(String::as_str)
     {
-        None | Some("mixed") => FactorPrecision::Mixed,
+        None | Some("auto") => FactorPrecision::Auto,
+        Some("mixed") => FactorPrecision::Mixed,
         Some("double") => FactorPrecision::Double,
-        Some(other) => return Err(format!("--precision mixed|double, got {other}").into()),
+        Some(other) => return Err(format!("--precision auto|mixed|double, got {other}").into()),
     };
     let t0 = Instant::now();
     let mut mesh = match msh.strip_prefix("box:") {

@@ -37,7 +37,8 @@ pub struct SetupStats {
     pub factor_bytes: usize,
     /// Fill-reducing ordering used for the factorisation.
     pub ordering: OrderingMethod,
-    /// Precision of the factor held ([`FactorPrecision::Double`] after a fallback).
+    /// Precision of the factor held: [`FactorPrecision::Double`] or
+    /// [`FactorPrecision::Mixed`] (never `Auto`; `Double` after a fallback).
     pub precision: FactorPrecision,
     /// Dof numbering, nested-dissection ordering (if used) and pattern construction \[s\].
     pub pattern_s: f64,
@@ -74,10 +75,16 @@ fn factor_stiffness(
     dofs: &DofMap,
     precision: FactorPrecision,
 ) -> Result<Cholesky> {
-    match precision {
-        FactorPrecision::Double => Cholesky::new(symbolic, pattern, values, dofs),
-        FactorPrecision::Mixed => Cholesky::new_single(symbolic, pattern, values, dofs)
-            .or_else(|_| Cholesky::new(symbolic, pattern, values, dofs)),
+    let mixed = match precision {
+        FactorPrecision::Double => false,
+        FactorPrecision::Mixed => true,
+        FactorPrecision::Auto => symbolic.factor_len() >= AUTO_MIXED_MIN_VALUES,
+    };
+    if mixed {
+        Cholesky::new_single(symbolic, pattern, values, dofs)
+            .or_else(|_| Cholesky::new(symbolic, pattern, values, dofs))
+    } else {
+        Cholesky::new(symbolic, pattern, values, dofs)
     }
 }
 
@@ -92,6 +99,16 @@ fn factor_precision(factor: &Cholesky) -> FactorPrecision {
 /// Precision of the stiffness factorisation.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum FactorPrecision {
+    /// [`FactorPrecision::Mixed`] when the factor has at least [`AUTO_MIXED_MIN_VALUES`]
+    /// values, else [`FactorPrecision::Double`]. Measured on the Gmsh C3D10 beam
+    /// (nested dissection, one load case): at 20k DOF (6.3 M factor values) mixed precision
+    /// saves 25 MiB and no time; at 107k DOF (69 M values) it takes 0.83 × the wall time
+    /// and 0.60 × the peak memory of double precision, at 198k DOF (164 M values) 0.83 × and
+    /// 0.59 ×. Each mixed solve costs 5–20 preconditioned iterations instead of one pair of
+    /// triangular solves, so below the threshold, where memory is no concern, double
+    /// precision is the faster choice for several load cases.
+    #[default]
+    Auto,
     /// Double-precision Cholesky factor: each solve is a direct solve.
     Double,
     /// Single-precision Cholesky factor (half the memory and about half the factorisation
@@ -101,9 +118,12 @@ pub enum FactorPrecision {
     /// factor's relative error δ ≈ κ(K)·2⁻²⁴, each iteration gains about −log₁₀ δ digits.
     /// If the single-precision factorisation fails or CG does not converge within
     /// [`MIXED_MAX_ITERATIONS`], the analysis falls back to the double-precision factor.
-    #[default]
     Mixed,
 }
+
+/// Factor size (stored values) from which [`FactorPrecision::Auto`] chooses mixed
+/// precision: 50 M values, 381 MiB in double precision.
+pub const AUTO_MIXED_MIN_VALUES: usize = 50_000_000;
 
 /// Relative residual ‖K u − f‖ / ‖f‖ to which [`FactorPrecision::Mixed`] iterates.
 pub const MIXED_TOLERANCE: f64 = 1e-12;
@@ -123,7 +143,7 @@ pub struct SolverOptions {
 
 impl<'m> StaticAnalysis<'m> {
     /// Assembles and factors K with the default [`SolverOptions`] (nested dissection,
-    /// mixed precision). Errors: constraints that leave a rigid-body mode free in any
+    /// precision chosen by factor size). Errors: constraints that leave a rigid-body mode free in any
     /// connected part ([`FemError::Unconstrained`]), a non-positive pivot, unknown group
     /// names.
     pub fn new(mesh: &'m TetMesh, material: Material, constraints: &[Dirichlet]) -> Result<Self> {

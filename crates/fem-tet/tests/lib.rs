@@ -2,6 +2,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod beam;
+mod blade;
 mod centrifugal;
 mod common;
 mod dynamics;

@@ -17,9 +17,9 @@ fn tip_load() -> Load {
 
 /// Every ordering and precision solves the 4.9k-DOF TET10 cantilever to the same tip
 /// deflection and peak von Mises stress. Double-precision direct solves with two orderings
-/// differ only by rounding, ~κ(K)·ε ≈ 1e-16·1e6; mixed precision iterates to a relative
-/// residual of 1e-12, below which the double-precision residual itself cannot go (the
-/// true residual of either is ~1e-10 here). 1e-9 relative bounds both.
+/// differ only by rounding, ~κ(K)·ε ≈ 1e-16·1e6; mixed precision iterates until the CG
+/// residual is 1e-12 of the load, below the ~1e-10 true residual that rounding leaves in
+/// either solve. 1e-9 relative bounds both.
 #[test]
 fn orderings_and_precisions_agree() {
     let mesh = cantilever_mesh([16, 3, 3], ElementOrder::Quadratic);
@@ -36,9 +36,10 @@ fn orderings_and_precisions_agree() {
             let st = a.stats();
             assert_eq!(st.ordering, ordering);
             assert_eq!(st.precision, precision);
-            let bytes = match precision {
-                FactorPrecision::Double => 8,
-                FactorPrecision::Mixed => 4,
+            let bytes = if precision == FactorPrecision::Mixed {
+                4
+            } else {
+                8
             };
             assert_eq!(st.factor_bytes, bytes * st.factor_nnz);
             let s = a.solve(&[tip_load()]).unwrap();
@@ -55,6 +56,17 @@ fn orderings_and_precisions_agree() {
     }
 }
 
+/// The default precision is chosen by factor size: a small model gets the direct
+/// double-precision solve.
+#[test]
+fn auto_precision_is_double_for_small_factors() {
+    let mesh = cantilever_mesh([8, 2, 2], ElementOrder::Quadratic);
+    let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
+    let a = StaticAnalysis::new(&mesh, nab, &[Dirichlet::fixed("x0")]).unwrap();
+    assert!(a.stats().factor_nnz < fem_tet::statics::AUTO_MIXED_MIN_VALUES);
+    assert_eq!(a.stats().precision, FactorPrecision::Double);
+}
+
 /// Re-factoring for twice the Young's modulus (same ν) halves every displacement exactly
 /// (K scales with E): the mixed-precision path reuses the symbolic analysis and still
 /// solves to 1e-9.
@@ -62,7 +74,12 @@ fn orderings_and_precisions_agree() {
 fn mixed_precision_refactor_scales_with_young_modulus() {
     let mesh = cantilever_mesh([12, 2, 2], ElementOrder::Quadratic);
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
-    let mut a = StaticAnalysis::new(&mesh, nab, &[Dirichlet::fixed("x0")]).unwrap();
+    let options = SolverOptions {
+        precision: FactorPrecision::Mixed,
+        ..Default::default()
+    };
+    let mut a =
+        StaticAnalysis::with_options(&mesh, nab, &[Dirichlet::fixed("x0")], options).unwrap();
     assert_eq!(a.stats().precision, FactorPrecision::Mixed);
     assert_eq!(a.stats().ordering, OrderingMethod::NestedDissection);
     let w1 = tip_w(&mesh, &a.solve(&[tip_load()]).unwrap());
