@@ -3,16 +3,61 @@
 //! steps so that contacts have formed; each sample is then 50 further steps.
 //! Compare on one thread: `RAYON_NUM_THREADS=1 cargo bench -p dem-hertz`.
 //!
+//! Times are CPU time of the process (user + system, all threads), not wall time: on a shared
+//! machine wall time also counts waiting for a core. On one thread the two agree when the
+//! machine is idle.
+//!
 //! `empty/*`: one step of a system with no particle yet, only a rotating triangle-mesh wall
 //! (2 k or 200 k triangles) and an injector waiting to start: it should cost the same for both
 //! meshes. `cargo bench -p dem-hertz --bench settle -- empty`
 
+use criterion::measurement::{Measurement, ValueFormatter, WallTime};
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use dem_hertz::scenes::settling_box;
 use dem_hertz::{Domain, Injector, Material, MaterialTable, SimConfig, Simulation, Wall};
 use dem_hertz::{WallMotion, scenes::grid_plate};
 
-fn settle(c: &mut Criterion) {
+/// CPU time of the whole process, in nanoseconds (`clock_gettime(CLOCK_PROCESS_CPUTIME_ID)`).
+struct ProcessCpuTime;
+
+fn cpu_ns() -> u64 {
+    let mut t = libc::timespec {
+        tv_sec: 0,
+        tv_nsec: 0,
+    };
+    // SAFETY: `t` is a valid, writable timespec; the clock id is a constant libc defines.
+    let rc = unsafe { libc::clock_gettime(libc::CLOCK_PROCESS_CPUTIME_ID, &mut t) };
+    assert_eq!(rc, 0, "clock_gettime(CLOCK_PROCESS_CPUTIME_ID) failed");
+    t.tv_sec as u64 * 1_000_000_000 + t.tv_nsec as u64
+}
+
+/// Formats nanoseconds like criterion's wall time.
+static NANOSECONDS: WallTime = WallTime;
+
+impl Measurement for ProcessCpuTime {
+    type Intermediate = u64;
+    type Value = u64;
+    fn start(&self) -> u64 {
+        cpu_ns()
+    }
+    fn end(&self, start: u64) -> u64 {
+        cpu_ns().saturating_sub(start)
+    }
+    fn add(&self, a: &u64, b: &u64) -> u64 {
+        a + b
+    }
+    fn zero(&self) -> u64 {
+        0
+    }
+    fn to_f64(&self, v: &u64) -> f64 {
+        *v as f64
+    }
+    fn formatter(&self) -> &dyn ValueFormatter {
+        NANOSECONDS.formatter()
+    }
+}
+
+fn settle(c: &mut Criterion<ProcessCpuTime>) {
     let mut group = c.benchmark_group("settle");
     group.sample_size(10);
     for (nx, ny, nz) in [(25, 25, 16), (50, 50, 20)] {
@@ -66,7 +111,7 @@ fn waiting(cells: usize) -> Simulation {
     sim
 }
 
-fn empty(c: &mut Criterion) {
+fn empty(c: &mut Criterion<ProcessCpuTime>) {
     let mut group = c.benchmark_group("empty");
     for cells in [32, 316] {
         let mut sim = waiting(cells);
@@ -79,5 +124,9 @@ fn empty(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, settle, empty);
+criterion_group! {
+    name = benches;
+    config = Criterion::default().with_measurement(ProcessCpuTime);
+    targets = settle, empty
+}
 criterion_main!(benches);
