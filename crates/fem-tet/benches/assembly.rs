@@ -1,13 +1,19 @@
 //! Assembly and factorisation of the TET10 cantilever stiffness at about 20k, 100k and
-//! 300k DOF (box meshes [11n, n, n], n = 4, 7, 10), with the memory of the Cholesky factor
-//! and the process peak RSS printed per size. The 300k case runs when
-//! `FEM_BENCH_LARGE=1` is set (each sample takes tens of seconds on 2 cores).
+//! 300k DOF (box meshes [11n, n, n], n = 4, 7, 10), with the size and memory of the
+//! Cholesky factor and the peak RSS of each set-up printed per size, for the default solver
+//! options (nested dissection, precision by factor size) and for AMD with a double-precision
+//! factor. Criterion then times the default set-up; at 300k DOF only the full set-up (each
+//! sample takes several seconds on 2 cores). `FEM_BENCH_QUICK=1` skips the 300k point.
 //!
-//! `cargo bench -p fem-tet -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p fem-tet --bench assembly -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use fem_tet::{Dirichlet, ElementOrder, Material, StaticAnalysis, generate};
+use fem_tet::{
+    Dirichlet, ElementOrder, FactorPrecision, Material, OrderingMethod, SolverOptions,
+    StaticAnalysis, TetMesh, generate,
+};
 
+/// Peak resident set size since the last [`reset_peak_rss`] \[MiB\].
 fn peak_rss_mib() -> f64 {
     let status = std::fs::read_to_string("/proc/self/status").unwrap_or_default();
     status
@@ -18,9 +24,38 @@ fn peak_rss_mib() -> f64 {
         .map_or(f64::NAN, |kb| kb / 1024.0)
 }
 
+/// Resets the kernel's peak-RSS mark to the current RSS (Linux `clear_refs` value 5).
+fn reset_peak_rss() {
+    let _ = std::fs::write("/proc/self/clear_refs", "5");
+}
+
+fn report(mesh: &TetMesh, options: SolverOptions, label: &str) {
+    let nab = Material::new(117.6e9, 0.34, 7600.0).unwrap();
+    reset_peak_rss();
+    let before = peak_rss_mib();
+    let analysis =
+        StaticAnalysis::with_options(mesh, nab, &[Dirichlet::fixed("x0")], options).unwrap();
+    let st = analysis.stats();
+    eprintln!(
+        "{} DOF, {label} ({:?}): pattern+ordering {:.3} s, assembly {:.3} s, symbolic {:.3} s, numeric factor {:.3} s; K nnz {} ({:.1} MiB), L nnz {} ({:.1} MiB); peak RSS {:.0} MiB (mesh and earlier data {:.0} MiB)",
+        st.dofs,
+        st.precision,
+        st.pattern_s,
+        st.assembly_s,
+        st.symbolic_s,
+        st.factor_s,
+        st.matrix_nnz,
+        st.matrix_nnz as f64 * 12.0 / 1048576.0,
+        st.factor_nnz,
+        st.factor_bytes as f64 / 1048576.0,
+        peak_rss_mib(),
+        before
+    );
+}
+
 fn bench(c: &mut Criterion) {
     let mut sizes = vec![4, 7];
-    if std::env::var("FEM_BENCH_LARGE").is_ok_and(|v| v == "1") {
+    if !std::env::var("FEM_BENCH_QUICK").is_ok_and(|v| v == "1") {
         sizes.push(10);
     }
     let nab = Material::new(117.6e9, 0.34, 7600.0).unwrap();
@@ -32,19 +67,14 @@ fn bench(c: &mut Criterion) {
         let mesh =
             generate::box_mesh([1.0, 0.1, 0.1], [11 * n, n, n], ElementOrder::Quadratic).unwrap();
         let dofs = 3 * mesh.num_nodes();
-        let mut analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
-        let st = analysis.stats();
-        eprintln!(
-            "{dofs} DOF: pattern {:.3} s, assembly {:.3} s, symbolic {:.3} s, numeric factor {:.3} s; K nnz {} ({:.1} MiB), L nnz {} ({:.1} MiB); peak RSS {:.0} MiB",
-            st.pattern_s,
-            st.assembly_s,
-            st.symbolic_s,
-            st.factor_s,
-            st.matrix_nnz,
-            st.matrix_nnz as f64 * 12.0 / 1048576.0,
-            st.factor_nnz,
-            st.factor_bytes as f64 / 1048576.0,
-            peak_rss_mib()
+        report(&mesh, SolverOptions::default(), "default");
+        report(
+            &mesh,
+            SolverOptions {
+                ordering: OrderingMethod::Amd,
+                precision: FactorPrecision::Double,
+            },
+            "AMD",
         );
         group.bench_with_input(
             BenchmarkId::new("assemble_and_factor", dofs),
@@ -58,11 +88,14 @@ fn bench(c: &mut Criterion) {
                 })
             },
         );
-        group.bench_with_input(
-            BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs),
-            &(),
-            |b, _| b.iter(|| analysis.update_material(stiffer).unwrap()),
-        );
+        if n < 10 {
+            let mut analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
+            group.bench_with_input(
+                BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs),
+                &(),
+                |b, _| b.iter(|| analysis.update_material(stiffer).unwrap()),
+            );
+        }
     }
     group.finish();
 }

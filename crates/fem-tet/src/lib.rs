@@ -4,7 +4,10 @@
 //! with 4-node (TET4) or 10-node (TET10) isoparametric tetrahedra:
 //!
 //! * statics K u = f with the stiffness assembled once in parallel and factored by faer's
-//!   sparse supernodal Cholesky, whose symbolic analysis is reused ([`StaticAnalysis`]);
+//!   sparse supernodal Cholesky, whose symbolic analysis is reused ([`StaticAnalysis`]),
+//!   after a geometric nested-dissection (or AMD) fill-reducing ordering ([`ordering`]); large
+//!   factors are held in single precision and refined by preconditioned conjugate gradients
+//!   to double-precision accuracy ([`FactorPrecision`]);
 //! * loads: surface pressure and traction (consistent TRI3/TRI6 nodal loads), gravity,
 //!   centrifugal ρ ω² r⊥ about an axis, nodal forces ([`Load`]); Dirichlet conditions on
 //!   face groups or node sets ([`Dirichlet`]);

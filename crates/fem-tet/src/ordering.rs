@@ -8,7 +8,7 @@
 //!   dissected recursively and numbered before the separator. Sub-graphs of at most
 //!   [`LEAF_NODES`] nodes are ordered by approximate minimum degree (faer's AMD, Amestoy,
 //!   Davis & Duff 1996). The three dofs of a node stay consecutive (node-blocked), so the
-//!   supernodes of the factor are at least 3 wide. For 3-D meshes of n nodes nested
+//!   supernodes of the factor are at least 3 wide. On regular 3-D grids of n nodes nested
 //!   dissection gives O(n^{4/3}) factor entries and O(n²) flops (George & Liu 1981, §8),
 //!   against the larger fill that minimum degree leaves on long, regular meshes.
 //! * [`OrderingMethod::Amd`]: faer's approximate minimum degree on the dof graph.
