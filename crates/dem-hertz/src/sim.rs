@@ -828,8 +828,8 @@ impl Simulation {
         for i in 0..n {
             self.pair_start[i + 1] += self.pair_start[i];
         }
+        // Per-pair outputs are only used by the parallel loop, which sizes them.
         self.pair_out.clear();
-        self.pair_out.resize(n_pairs, PairOut::default());
         self.pair_active.clear();
         self.pair_active.resize(n_pairs, false);
         self.groups = self.build_wall_groups(&saved_walls);
@@ -1019,6 +1019,7 @@ impl Simulation {
         let mut worst: f64 = 0.0;
         #[cfg(feature = "rayon")]
         if par::parallel() {
+            self.pair_out.resize(n_pairs, PairOut::default());
             history
                 .par_iter_mut()
                 .zip(self.pair_out.par_iter_mut())
