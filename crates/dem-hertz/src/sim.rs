@@ -1309,6 +1309,7 @@ struct PairView<'a> {
 impl PairView<'_> {
     /// The contact of pair (i, j), advancing its tangential spring `history`; `None` if the
     /// spheres do not touch (the history is then left to the caller).
+    #[cfg(feature = "rayon")]
     #[inline(always)]
     fn contact(&self, i: usize, j: usize, history: &mut Vec3) -> Option<PairOut> {
         let d = min_image(v3(self.position[i]) - v3(self.position[j]), &self.period);
