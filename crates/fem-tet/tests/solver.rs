@@ -3,7 +3,7 @@
 
 use fem_tet::{
     Dirichlet, ElementOrder, FactorPrecision, Load, Material, OrderingMethod, SolverOptions,
-    StaticAnalysis,
+    StaticAnalysis, generate,
 };
 
 use crate::common::*;
@@ -87,4 +87,37 @@ fn mixed_precision_refactor_scales_with_young_modulus() {
         .unwrap();
     let w2 = tip_w(&mesh, &a.solve(&[tip_load()]).unwrap());
     assert!(rel(2.0 * w2, w1).abs() < 1e-9, "{w1} vs 2 × {w2}");
+}
+
+/// An ill-conditioned case: a 1 m cantilever of 0.01 m square section (L/h = 100, 60
+/// TET10 cells along it). κ(K) ≈ λ_max/λ_min ≈ E h / (3 E I / L³) ≈ 6e8 / 0.3 ≈ 2e9, so
+/// κ·2⁻²⁴ ≫ 1 and the f32 factor is a rough preconditioner; either solution carries a
+/// forward error up to κ·ε₆₄ ≈ 2e-7 (measured difference 2e-8). Forced mixed precision
+/// must agree with the f64 direct solve to 1e-6, through CG or through the fallback to the
+/// f64 factor.
+#[test]
+fn mixed_precision_on_a_slender_beam_matches_double() {
+    let mesh = generate::box_mesh([1.0, 0.01, 0.01], [60, 1, 1], ElementOrder::Quadratic).unwrap();
+    let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
+    let load = Load::Traction {
+        group: "x1".into(),
+        traction: [0.0, 0.0, -1e4],
+    };
+    let tip = |precision| {
+        let options = SolverOptions {
+            precision,
+            ..Default::default()
+        };
+        let a =
+            StaticAnalysis::with_options(&mesh, nab, &[Dirichlet::fixed("x0")], options).unwrap();
+        let s = a.solve(std::slice::from_ref(&load)).unwrap();
+        eprintln!(
+            "slender beam, {precision:?} requested, {:?} held: max |u| {:.10e} m",
+            a.stats().precision,
+            s.max_displacement().0
+        );
+        s.max_displacement().0
+    };
+    let (double, mixed) = (tip(FactorPrecision::Double), tip(FactorPrecision::Mixed));
+    assert!(rel(mixed, double).abs() < 1e-6, "{mixed} vs {double}");
 }
