@@ -810,15 +810,17 @@ impl Simulation {
             &period,
             (&mut self.pair_i, &mut self.pair_j),
         );
+        // A pair with a saved spring counts as in contact, so that the spring is cleared if
+        // the spheres are found apart (not kept stale until they touch again).
         self.pair_history.clear();
-        self.pair_history
-            .extend(self.pair_i.iter().zip(&self.pair_j).map(|(&i, &j)| {
-                let key = (p.id[i as usize], p.id[j as usize]);
-                saved_pairs
-                    .binary_search_by(|probe| probe.0.cmp(&key))
-                    .map_or(Vec3::ZERO, |k| saved_pairs[k].1)
-            }));
-        let n_pairs = self.pair_i.len();
+        self.pair_active.clear();
+        for (&i, &j) in self.pair_i.iter().zip(&self.pair_j) {
+            let key = (p.id[i as usize], p.id[j as usize]);
+            let found = saved_pairs.binary_search_by(|probe| probe.0.cmp(&key)).ok();
+            self.pair_history
+                .push(found.map_or(Vec3::ZERO, |k| saved_pairs[k].1));
+            self.pair_active.push(found.is_some());
+        }
         let n = self.particles.len();
         self.pair_start.clear();
         self.pair_start.resize(n + 1, 0);
@@ -830,8 +832,6 @@ impl Simulation {
         }
         // Per-pair outputs are only used by the parallel loop, which sizes them.
         self.pair_out.clear();
-        self.pair_active.clear();
-        self.pair_active.resize(n_pairs, false);
         self.groups = self.build_wall_groups(&saved_walls);
         self.reference_positions
             .clone_from(&self.particles.position);
