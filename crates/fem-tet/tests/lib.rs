@@ -2,6 +2,7 @@
 #![allow(clippy::needless_range_loop)]
 
 mod beam;
+mod blade;
 mod centrifugal;
 mod common;
 mod dynamics;
@@ -10,3 +11,4 @@ mod io;
 mod le10;
 mod patch;
 mod properties;
+mod solver;
