@@ -41,20 +41,20 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     }
 
     // Ice flow: the open-water window of the coupled run carries tier 1's load (the
-    // actuator line is trimmed to tier 1's circulation during the run-in). 10 % covers
-    // the trim's residual on this coarse 10-cells-per-diameter grid and the blade-passage
-    // ripple over a short window; the drag and the Kutta-Joukowski details differ too.
+    // actuator line is trimmed to tier 1's strip thrusts and torques during the run-in,
+    // then frozen). 3 % covers the trim's residual at the freeze (1.8 % of the largest
+    // strip load on this coarse grid) and the ripple over a short window.
     assert_eq!(results.ice_flow.len(), 1);
     let p = &results.ice_flow[0];
     let kt1 = ow.kt[1];
     let kq1 = ow.kq[1];
     assert!(
-        (p.kt_open_water / kt1 - 1.0).abs() < 0.10,
+        (p.kt_open_water / kt1 - 1.0).abs() < 0.03,
         "FV open-water KT {} vs tier 1 {kt1}",
         p.kt_open_water
     );
     assert!(
-        (p.kq_open_water / kq1 - 1.0).abs() < 0.10,
+        (p.kq_open_water / kq1 - 1.0).abs() < 0.03,
         "FV open-water KQ {} vs tier 1 {kq1}",
         p.kq_open_water
     );
