@@ -27,6 +27,9 @@ struct Args {
     /// Courant number.
     #[arg(long, default_value_t = 1.0)]
     cfl: f64,
+    /// Viscous number `dt nu sum 1/h^2` (RK3 limit 0.6, RK2 0.5).
+    #[arg(long, default_value_t = 0.4)]
+    viscous: f64,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -53,14 +56,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     };
     s.steady_tolerance = args.steady_tol;
     s.cfl = args.cfl;
+    s.viscous_number = args.viscous;
     let r = run_cavity(&s)?;
-    let err = ghia(args.re.round() as u32).ok().map(|g| r.max_error(&g));
+    let reference = ghia(args.re.round() as u32).ok();
+    let err = reference.as_ref().map(|g| r.max_error(g));
+    let err_u = reference.as_ref().map(|g| r.max_u_error(g));
     if args.json {
         let value = serde_json::json!({
             "re": r.re, "n": r.n, "y": r.y, "u": r.u, "x": r.x, "v": r.v,
             "steps": r.steps, "wall_time_s": r.wall_time_s, "time": r.time,
             "steady": r.steady, "poisson_iterations": r.poisson_iterations,
-            "max_error_vs_ghia": err,
+            "max_error_vs_ghia": err, "max_u_error_vs_ghia": err_u,
         });
         println!("{}", serde_json::to_string_pretty(&value)?);
     } else {
@@ -74,8 +80,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             r.wall_time_s,
             r.poisson_iterations
         );
-        if let Some(e) = err {
+        if let (Some(e), Some(eu)) = (err, err_u) {
             println!("max |error| vs Ghia et al. (1982) over the 34 centreline points: {e:.4}");
+            println!("max |error| of u over the 17 vertical-centreline points: {eu:.4}");
         }
     }
     Ok(())

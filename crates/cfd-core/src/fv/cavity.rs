@@ -83,6 +83,8 @@ pub struct CavitySettings {
     pub t_max: f64,
     /// Target Courant number.
     pub cfl: f64,
+    /// Target viscous number `dt nu sum_a 1 / h_a^2` (the RK3 limit is 0.6).
+    pub viscous_number: f64,
     /// Pressure solve settings.
     pub poisson: PoissonConfig,
 }
@@ -98,6 +100,7 @@ impl CavitySettings {
             steady_tolerance: 1e-3,
             t_max: 200.0,
             cfl: 1.0,
+            viscous_number: 0.4,
             poisson: PoissonConfig {
                 tolerance: 1e-7,
                 relative_tolerance: 1e-4,
@@ -141,6 +144,16 @@ impl CavityResult {
         let ev = self.v.iter().zip(&reference.v).map(|(a, b)| (a - b).abs());
         eu.chain(ev).fold(0.0, f64::max)
     }
+
+    /// Largest |u - u_Ghia| over the 17 points of the vertical centreline (Table I alone:
+    /// the measure the icoFoam comparison reports).
+    pub fn max_u_error(&self, reference: &GhiaProfile) -> f64 {
+        self.u
+            .iter()
+            .zip(&reference.u)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    }
 }
 
 /// The cavity as a flow problem: `n x n x 1` cells, z periodic, lid `u = 1` at `y = 1`.
@@ -160,6 +173,7 @@ pub fn cavity_solver(s: &CavitySettings) -> Result<FlowSolver, FlowError> {
         poisson: s.poisson,
         time_step: TimeStepControl {
             cfl: s.cfl,
+            viscous_number: s.viscous_number,
             ..TimeStepControl::default()
         },
         ..FlowConfig::default()

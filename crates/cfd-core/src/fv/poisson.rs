@@ -16,7 +16,9 @@ use serde::{Deserialize, Serialize};
 
 use super::error::{FlowError, positive};
 use super::grid::Grid;
-use super::layout::{Layout, Range3, SharedMut, cell_range, for_rows, max_rows, sum_rows};
+use super::layout::{
+    Layout, Range3, SharedMut, cell_range, for_rows, map_all, max_rows, parallel, sum_rows,
+};
 
 /// Boundary type of the pressure equation on one face of the box.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -138,7 +140,7 @@ impl Level {
         let ptr = SharedMut(x.as_mut_ptr());
         let l = self.l;
         let (c, diag, b) = (&self.c, &self.diag, &self.b);
-        (0..l.rows()).into_par_iter().with_min_len(4).for_each(|r| {
+        let sweep_row = |r: usize| {
             let (j, k) = l.row_jk(r);
             if j < 0 || k < 0 || j >= l.n[1] as isize || k >= l.n[2] as isize {
                 return;
@@ -164,7 +166,15 @@ impl Level {
                 }
                 i += 2;
             }
-        });
+        };
+        if parallel(&l) {
+            (0..l.rows())
+                .into_par_iter()
+                .with_min_len(4)
+                .for_each(sweep_row);
+        } else {
+            (0..l.rows()).for_each(sweep_row);
+        }
         self.x = x;
     }
 
@@ -206,33 +216,48 @@ fn apply_at(l: &Layout, c: &[Vec<f64>; 3], diag: &[f64], x: &[f64], p: usize) ->
     diag[p] * x[p] - off
 }
 
-/// Fills one ghost layer of a cell-centred scalar: periodic wrap, `-x` (Dirichlet on the
+/// Fills the ghost layers of a cell-centred scalar: periodic wrap, `-x` (Dirichlet on the
 /// face) or `x` (Neumann). Inactive axes are left alone.
 /// Ghost entries along an inactive axis must stay finite (they are multiplied by 0).
+///
+/// An active periodic axis of one cell (a 2D problem one cell thick) makes every plane
+/// along it a copy of the interior plane; it is filled last, by whole-plane copies, and the
+/// other axes only fill their ghosts on the interior plane, so such an axis costs a few
+/// `memcpy`s instead of a loop over the padded volume.
 pub(crate) fn fill_scalar_ghosts(
     l: &Layout,
     kinds: &[[PoissonBoundary; 2]; 3],
     active: &[bool; 3],
     x: &mut [f64],
 ) {
+    let g = l.g as isize;
+    let slab: [bool; 3] = std::array::from_fn(|a| {
+        active[a] && l.n[a] == 1 && kinds[a][0] == PoissonBoundary::Periodic
+    });
+    // Extent of the loops along each axis: the interior for inactive and slab axes, the
+    // padded band otherwise (so edges and corners are filled too).
+    let extent: [(isize, isize); 3] = std::array::from_fn(|a| {
+        if !active[a] || slab[a] {
+            (0, l.n[a] as isize)
+        } else {
+            (-g, l.n[a] as isize + g)
+        }
+    });
     for a in 0..3 {
-        if !active[a] {
+        if !active[a] || slab[a] {
             continue;
         }
         let (b, c) = ((a + 1) % 3, (a + 2) % 3);
         let n = l.n[a] as isize;
-        // Whole padded extent of the other axes, so edges and corners are filled too.
-        let g = l.g as isize;
-        for kk in -g..l.n[c] as isize + g {
-            for jj in -g..l.n[b] as isize + g {
-                let at = |ia: isize| {
-                    let mut q = [0isize; 3];
-                    q[a] = ia;
-                    q[b] = jj;
-                    q[c] = kk;
-                    l.at(q[0], q[1], q[2])
-                };
-                for m in 1..=l.g as isize {
+        let sa = l.s[a] as isize;
+        for kk in extent[c].0..extent[c].1 {
+            for jj in extent[b].0..extent[b].1 {
+                let mut q = [0isize; 3];
+                q[b] = jj;
+                q[c] = kk;
+                let base = l.at(q[0], q[1], q[2]) as isize;
+                let at = |ia: isize| (base + ia * sa) as usize;
+                for m in 1..=g {
                     let (lo_g, hi_g) = (at(-m), at(n - 1 + m));
                     let (lo_in, hi_in) = (at(m - 1), at(n - m));
                     x[lo_g] = match kinds[a][0] {
@@ -245,6 +270,54 @@ pub(crate) fn fill_scalar_ghosts(
                         PoissonBoundary::Dirichlet => -x[hi_in],
                         PoissonBoundary::Neumann => x[hi_in],
                     };
+                }
+            }
+        }
+    }
+    for a in 0..3 {
+        if slab[a] {
+            copy_slab(l, a, 1..=1, x);
+        }
+    }
+}
+
+/// Copies the interior plane (index 0) along axis `a` of a one-cell axis to the planes
+/// `-m` and `m` for `m` in `planes`, over the whole padded extent of the other two axes.
+pub(crate) fn copy_slab(
+    l: &Layout,
+    a: usize,
+    planes: std::ops::RangeInclusive<usize>,
+    x: &mut [f64],
+) {
+    let g = l.g;
+    if a == 2 {
+        let plane = l.s[2];
+        let src = g * plane;
+        for m in planes {
+            if m <= g {
+                x.copy_within(src..src + plane, (g - m) * plane);
+            }
+            if g + m < l.dims[2] {
+                x.copy_within(src..src + plane, (g + m) * plane);
+            }
+        }
+        return;
+    }
+    let (b, c) = ((a + 1) % 3, (a + 2) % 3);
+    let sa = l.s[a];
+    for kc in 0..l.dims[c] {
+        for jb in 0..l.dims[b] {
+            let mut q = [0usize; 3];
+            q[a] = g;
+            q[b] = jb;
+            q[c] = kc;
+            let src = q[0] + q[1] * l.s[1] + q[2] * l.s[2];
+            for m in planes.clone() {
+                if m <= g {
+                    x[src - m * sa] = x[src];
+                }
+                if g + m < l.dims[a] {
+                    x[src + m * sa] = x[src];
                 }
             }
         }
@@ -462,7 +535,8 @@ impl Multigrid {
 
 fn vcycle(levels: &mut [Level], sweeps: usize) {
     let (fine, rest) = levels.split_first_mut().expect("at least one level");
-    fine.x.par_iter_mut().for_each(|v| *v = 0.0);
+    let lf = fine.l;
+    map_all(&lf, &mut fine.x, |_| 0.0);
     if rest.is_empty() {
         let n = fine.l.n.iter().copied().max().unwrap_or(1);
         for _ in 0..(2 * n).clamp(4, 64) {

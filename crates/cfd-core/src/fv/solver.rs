@@ -14,14 +14,12 @@
 //! `(eps^{n+1} - eps^n) / dt` over the step. With `eps = 1` every factor is exactly 1.0 and
 //! the scheme is the ordinary incompressible Navier-Stokes projection method.
 
-use rayon::prelude::*;
-
 use super::bc::{Boundaries, BoundaryCondition, OutletKind};
 use super::config::{ConvectionScheme, FlowConfig, StepReport, Turbulence};
 use super::error::{FlowError, positive};
 use super::grid::Grid;
-use super::layout::{Layout, Range3, cell_range, for_rows, max_rows, sum_rows};
-use super::poisson::{Multigrid, PoissonBoundary, PoissonStats, fill_scalar_ghosts};
+use super::layout::{Layout, Range3, cell_range, for_rows, map_all, max_rows, sum_rows};
+use super::poisson::{Multigrid, PoissonBoundary, PoissonStats, copy_slab, fill_scalar_ghosts};
 
 /// Ghost layers of the flow fields (the limited schemes reach two cells upwind).
 const GHOSTS: usize = 2;
@@ -59,6 +57,9 @@ pub struct FlowSolver {
     steps: u64,
     /// `prepare_step` already ran for the coming step.
     prepared: bool,
+    /// Per component: zero and undriven along an axis without derivatives, so the
+    /// stages skip it (set at the start of each step).
+    inert: [bool; 3],
 }
 
 impl FlowSolver {
@@ -97,6 +98,7 @@ impl FlowSolver {
             time: 0.0,
             steps: 0,
             prepared: false,
+            inert: [false; 3],
             l,
         };
         s.apply_velocity_bcs(0.0);
@@ -320,8 +322,9 @@ impl FlowSolver {
 
     /// Zeroes the momentum-source field (call once per step before the models add to it).
     pub fn clear_sources(&mut self) {
+        let l = self.l;
         for f in &mut self.source {
-            f.par_iter_mut().for_each(|v| *v = 0.0);
+            map_all(&l, f, |_| 0.0);
         }
     }
 
@@ -443,6 +446,17 @@ impl FlowSolver {
             });
         }
         self.store_start_flux();
+        let g = self.cfg.gravity;
+        for a in 0..3 {
+            // The component along an axis without derivatives (a 2D problem one cell
+            // thick) that is zero with nothing to drive it has an exactly zero right-hand
+            // side (every term is a product with u_a or a difference of u_a), so it stays
+            // zero through the step without evaluating the stencil.
+            self.inert[a] = !self.active[a]
+                && g[a] == 0.0
+                && self.u[a].iter().all(|&v| v == 0.0)
+                && self.source[a].iter().all(|&v| v == 0.0);
+        }
         let mut iterations = 0;
         let mut max_divergence = 0.0;
         let (weights, times) = (scheme.weights(), scheme.stage_times());
@@ -480,15 +494,12 @@ impl FlowSolver {
         let l = self.l;
         for a in 0..3 {
             let (u, ef) = (&self.u[a], &self.eps_face_new[a]);
-            self.qs[a]
-                .par_iter_mut()
-                .enumerate()
-                .for_each(|(p, q)| *q = ef[p] * u[p]);
-            let _ = l;
+            map_all(&l, &mut self.qs[a], |p| ef[p] * u[p]);
         }
         self.sync_periodic_faces();
         self.build_rhs(None);
-        self.mg.phi.par_iter_mut().for_each(|v| *v = 0.0);
+        let lm = self.mg.layout();
+        map_all(&lm, &mut self.mg.phi, |_| 0.0);
         let cfg = self.cfg.poisson;
         let stats = self.mg.solve(&cfg)?;
         self.correct_and_update(1.0);
@@ -506,11 +517,14 @@ impl FlowSolver {
             fill_scalar_ghosts(&l, &self.neumann_or_periodic(), &[true; 3], &mut eps);
             for a in 0..3 {
                 let s = l.s[a];
-                self.eps_face_new[a]
-                    .par_iter_mut()
-                    .enumerate()
-                    .skip(s)
-                    .for_each(|(p, e)| *e = 0.5 * (eps[p] + eps[p - s]));
+                // The first `s` entries have no low neighbour; they keep their initial 1.0.
+                map_all(&l, &mut self.eps_face_new[a], |p| {
+                    if p >= s {
+                        0.5 * (eps[p] + eps[p - s])
+                    } else {
+                        1.0
+                    }
+                });
             }
             self.eps_new = eps;
             if self.steps == 0 {
@@ -614,15 +628,23 @@ impl FlowSolver {
     }
 
     fn store_start_flux(&mut self) {
+        let l = self.l;
+        // Only faces inside the box are read from `qn` (the stage update, the boundary
+        // faces and the change rate).
         for a in 0..3 {
             let (u, ef) = (&self.u[a], &self.eps_face_old[a]);
+            let range = face_range(&l, a);
+            let (i0, i1) = (l.g, l.g + range[0].1 as usize);
             if self.eps_one {
-                self.qn[a].copy_from_slice(u);
+                for_rows(&l, &mut self.qn[a], &range, |start, row| {
+                    row[i0..i1].copy_from_slice(&u[start + i0..start + i1]);
+                });
             } else {
-                self.qn[a]
-                    .par_iter_mut()
-                    .enumerate()
-                    .for_each(|(p, q)| *q = ef[p] * u[p]);
+                for_rows(&l, &mut self.qn[a], &range, |start, row| {
+                    for (i, v) in row.iter_mut().enumerate().take(i1).skip(i0) {
+                        *v = ef[start + i] * u[start + i];
+                    }
+                });
             }
         }
     }
@@ -634,8 +656,8 @@ impl FlowSolver {
         if !self.eps_one {
             for a in 0..3 {
                 let (u, eo, en) = (&self.u[a], &self.eps_face_old[a], &self.eps_face_new[a]);
-                self.mflux[a].par_iter_mut().enumerate().for_each(|(p, q)| {
-                    *q = (eo[p] + theta_prev * (en[p] - eo[p])) * u[p];
+                map_all(&l, &mut self.mflux[a], |p| {
+                    (eo[p] + theta_prev * (en[p] - eo[p])) * u[p]
                 });
             }
         }
@@ -653,19 +675,44 @@ impl FlowSolver {
         let g = self.cfg.gravity;
         for a in 0..3 {
             let range = updated_range(&l, &self.pkinds, a);
+            if self.inert[a] {
+                for_rows(&l, &mut self.qs[a], &range, |_, row| {
+                    let (i0, i1) = (l.g as isize + range[0].0, l.g as isize + range[0].1);
+                    row[i0 as usize..i1 as usize].fill(0.0);
+                });
+                continue;
+            }
             let (qn, mf, src) = (&self.qn[a], &ctx.mflux[a], &self.source[a]);
             let (eo, en) = (&self.eps_face_old[a], &self.eps_face_new[a]);
             let sa = l.s[a];
             let ctx = &ctx;
-            for_rows(&l, &mut self.qs[a], &range, |start, row| {
-                for i in range[0].0..range[0].1 {
-                    let p = start + l.g + i as usize;
-                    let eps_f = eo[p] + theta_prev * (en[p] - eo[p]);
-                    let body = 0.5 * (src[p] + src[p - sa]) * inv_rho + eps_f * g[a];
-                    let r = ctx.transport(a, p) + body;
-                    row[l.g + i as usize] = a_s * qn[p] + (1.0 - a_s) * (mf[p] + dt * r);
-                }
-            });
+            let q = &mut self.qs[a];
+            macro_rules! rows_with {
+                ($a:literal, $central:literal) => {
+                    for_rows(&l, q, &range, |start, row| {
+                        for i in range[0].0..range[0].1 {
+                            let p = start + l.g + i as usize;
+                            let eps_f = eo[p] + theta_prev * (en[p] - eo[p]);
+                            let body = 0.5 * (src[p] + src[p - sa]) * inv_rho + eps_f * g[a];
+                            let r = ctx.transport::<$a, $central>(p) + body;
+                            row[l.g + i as usize] = a_s * qn[p] + (1.0 - a_s) * (mf[p] + dt * r);
+                        }
+                    })
+                };
+            }
+            macro_rules! rows_for {
+                ($a:literal) => {
+                    match ctx.scheme {
+                        ConvectionScheme::Central => rows_with!($a, true),
+                        ConvectionScheme::Tvd(_) => rows_with!($a, false),
+                    }
+                };
+            }
+            match a {
+                0 => rows_for!(0),
+                1 => rows_for!(1),
+                _ => rows_for!(2),
+            }
         }
         self.predict_boundary_faces(dt, a_s, theta);
         self.sync_periodic_faces();
@@ -806,18 +853,11 @@ impl FlowSolver {
         fill_scalar_ghosts(&lm, &self.pkinds, &self.active, &mut phi);
         for a in 0..3 {
             if !self.active[a] {
-                let (q, eo, en) = (&self.qs[a], &self.eps_face_old[a], &self.eps_face_new[a]);
-                self.u[a].par_iter_mut().enumerate().for_each(|(p, u)| {
-                    *u = q[p] / (eo[p] + theta * (en[p] - eo[p]));
-                });
+                self.update_velocity(a, theta);
                 continue;
             }
             let rows = self.projected_range(a);
-            let (en, eo, q) = (
-                &self.eps_face_new[a],
-                &self.eps_face_old[a],
-                &mut self.qs[a],
-            );
+            let (en, q) = (&self.eps_face_new[a], &mut self.qs[a]);
             let (sm, ih) = (lm.s[a], 1.0 / h[a]);
             let phi = &phi;
             for_rows(&l, q, &rows, |start, row| {
@@ -829,12 +869,32 @@ impl FlowSolver {
                         en[start + l.g + i as usize] * (phi[pm] - phi[pm - sm]) * ih;
                 }
             });
-            let q = &self.qs[a];
-            self.u[a].par_iter_mut().enumerate().for_each(|(p, u)| {
-                *u = q[p] / (eo[p] + theta * (en[p] - eo[p]));
-            });
+            self.update_velocity(a, theta);
         }
         self.mg.phi = phi;
+    }
+
+    /// `u_a = qs_a / eps(theta)` on the faces inside the box. The ghost layers are not
+    /// touched: `apply_velocity_bcs` rebuilds all of them from these faces.
+    fn update_velocity(&mut self, a: usize, theta: f64) {
+        let l = self.l;
+        let range = face_range(&l, a);
+        let q = &self.qs[a];
+        let (i0, i1) = (l.g, l.g + range[0].1 as usize);
+        if self.eps_one {
+            // eps = 1 exactly: the division is the identity.
+            for_rows(&l, &mut self.u[a], &range, |start, row| {
+                row[i0..i1].copy_from_slice(&q[start + i0..start + i1]);
+            });
+            return;
+        }
+        let (eo, en) = (&self.eps_face_old[a], &self.eps_face_new[a]);
+        for_rows(&l, &mut self.u[a], &range, |start, row| {
+            for (i, v) in row.iter_mut().enumerate().take(i1).skip(i0) {
+                let p = start + i;
+                *v = q[p] / (eo[p] + theta * (en[p] - eo[p]));
+            }
+        });
     }
 
     /// Faces of component `a` that the projection corrects: the updated ones and outlets.
@@ -954,16 +1014,19 @@ struct RhsContext<'a> {
 
 impl RhsContext<'_> {
     /// `-div(eps u u_a) + div(eps nu_eff (grad u + grad u^T))_a` at face `p` of component `a`.
+    /// `A` is the component and `CENTRAL` whether the scheme is central, as constants so
+    /// that each of the six loops is compiled without the branches on them.
     #[inline(always)]
-    fn transport(&self, a: usize, p: usize) -> f64 {
+    fn transport<const A: usize, const CENTRAL: bool>(&self, p: usize) -> f64 {
         let mut acc = 0.0;
         for b in 0..3 {
             if !self.active[b] {
                 continue;
             }
             let sb = self.l.s[b];
-            let conv = self.convective_flux(a, b, p) - self.convective_flux(a, b, p - sb);
-            let visc = self.viscous_flux(a, b, p) - self.viscous_flux(a, b, p - sb);
+            let conv = self.convective_flux::<CENTRAL>(A, b, p)
+                - self.convective_flux::<CENTRAL>(A, b, p - sb);
+            let visc = self.viscous_flux(A, b, p) - self.viscous_flux(A, b, p - sb);
             acc += (visc - conv) * self.inv_h[b];
         }
         acc
@@ -971,7 +1034,7 @@ impl RhsContext<'_> {
 
     /// Flux of `u_a` through the control-volume face on the high `b` side of face `p`.
     #[inline(always)]
-    fn convective_flux(&self, a: usize, b: usize, p: usize) -> f64 {
+    fn convective_flux<const CENTRAL: bool>(&self, a: usize, b: usize, p: usize) -> f64 {
         let (sa, sb) = (self.l.s[a], self.l.s[b]);
         let m = if a == b {
             0.5 * (self.mflux[a][p] + self.mflux[a][p + sa])
@@ -980,6 +1043,7 @@ impl RhsContext<'_> {
         };
         let u = &self.u[a];
         let face = match self.scheme {
+            _ if CENTRAL => 0.5 * (u[p] + u[p + sb]),
             ConvectionScheme::Central => 0.5 * (u[p] + u[p + sb]),
             ConvectionScheme::Tvd(lim) => {
                 if m >= 0.0 {
@@ -1089,13 +1153,28 @@ fn fill_velocity_ghosts(
 ) {
     let g = l.g as isize;
     let (o, h) = (grid.origin(), grid.spacing());
+    // A periodic axis of one cell: every plane along it equals the interior one. It is
+    // filled last by plane copies; the other axes loop over its interior plane only.
+    let slab: [bool; 3] = std::array::from_fn(|b| {
+        l.n[b] == 1 && matches!(bcs.faces[b][0], BoundaryCondition::Periodic)
+    });
+    let extent: [(isize, isize); 3] = std::array::from_fn(|b| {
+        if slab[b] {
+            (0, 0)
+        } else {
+            (-g, l.n[b] as isize + g)
+        }
+    });
     for b in 0..3 {
+        if slab[b] {
+            continue;
+        }
         let n = l.n[b] as isize;
         let (pa, qa) = ((b + 1) % 3, (b + 2) % 3);
         let [low, high] = &bcs.faces[b];
         let periodic = matches!(low, BoundaryCondition::Periodic);
-        for iq in -g..=l.n[qa] as isize + g {
-            for ip in -g..=l.n[pa] as isize + g {
+        for iq in extent[qa].0..=extent[qa].1 {
+            for ip in extent[pa].0..=extent[pa].1 {
                 let at = |ib: isize| {
                     let mut v = [0isize; 3];
                     v[b] = ib;
@@ -1160,6 +1239,11 @@ fn fill_velocity_ghosts(
                     u[at(n + g)] = u[at(n + g - 1)];
                 }
             }
+        }
+    }
+    for b in 0..3 {
+        if slab[b] {
+            copy_slab(l, b, 1..=1, u);
         }
     }
 }
