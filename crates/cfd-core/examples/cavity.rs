@@ -30,6 +30,9 @@ struct Args {
     /// Viscous number `dt nu sum 1/h^2` (RK3 limit 0.6, RK2 0.5).
     #[arg(long, default_value_t = 0.4)]
     viscous: f64,
+    /// Grid sequencing: start from the steady state on n/2 (recursively, down to 16).
+    #[arg(long)]
+    sequencing: bool,
     /// Print JSON.
     #[arg(long)]
     json: bool,
@@ -57,6 +60,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     s.steady_tolerance = args.steady_tol;
     s.cfl = args.cfl;
     s.viscous_number = args.viscous;
+    s.sequencing = args.sequencing;
     let r = run_cavity(&s)?;
     let reference = ghia(args.re.round() as u32).ok();
     let err = reference.as_ref().map(|g| r.max_error(g));
@@ -66,6 +70,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "re": r.re, "n": r.n, "y": r.y, "u": r.u, "x": r.x, "v": r.v,
             "steps": r.steps, "wall_time_s": r.wall_time_s, "time": r.time,
             "steady": r.steady, "poisson_iterations": r.poisson_iterations,
+            "coarse_steps": r.coarse_steps,
             "max_error_vs_ghia": err, "max_u_error_vs_ghia": err_u,
         });
         println!("{}", serde_json::to_string_pretty(&value)?);

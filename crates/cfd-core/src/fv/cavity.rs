@@ -87,6 +87,11 @@ pub struct CavitySettings {
     pub viscous_number: f64,
     /// Pressure solve settings.
     pub poisson: PoissonConfig,
+    /// Grid sequencing: start from the steady solution on `n / 2` (itself sequenced, down
+    /// to 16 cells per side), interpolated and projected, instead of from rest. The steady
+    /// state and the stopping test are the same; the fine grid only has to remove the
+    /// coarse grid's discretisation error.
+    pub sequencing: bool,
 }
 
 impl CavitySettings {
@@ -106,6 +111,7 @@ impl CavitySettings {
                 relative_tolerance: 1e-4,
                 ..PoissonConfig::default()
             },
+            sequencing: false,
         }
     }
 }
@@ -135,6 +141,8 @@ pub struct CavityResult {
     pub steady: bool,
     /// Pressure iterations over the run.
     pub poisson_iterations: u64,
+    /// Time steps taken on the coarser grids of the sequence (0 without sequencing).
+    pub coarse_steps: u64,
 }
 
 impl CavityResult {
@@ -181,22 +189,15 @@ pub fn cavity_solver(s: &CavitySettings) -> Result<FlowSolver, FlowError> {
     FlowSolver::new(grid, bcs, cfg)
 }
 
-/// Runs the cavity from rest until steady (or `t_max`) and samples the centrelines.
+/// Runs the cavity from rest (or, with `sequencing`, from the coarser grid's steady state)
+/// until steady (or `t_max`) and samples the centrelines. `wall_time_s` includes the
+/// coarser grids.
 pub fn run_cavity(s: &CavitySettings) -> Result<CavityResult, FlowError> {
-    let mut flow = cavity_solver(s)?;
-    let points = ghia(100)?;
     let start = Instant::now();
-    let mut steady = false;
-    let mut iterations = 0u64;
-    while flow.time() < s.t_max {
-        let r = flow.step_adaptive()?;
-        iterations += r.poisson_iterations as u64;
-        if r.max_change_rate < s.steady_tolerance && flow.time() > 1.0 {
-            steady = true;
-            break;
-        }
-    }
+    let run = run_to_steady(s)?;
     let wall_time_s = start.elapsed().as_secs_f64();
+    let flow = &run.flow;
+    let points = ghia(100)?;
     let u = points
         .y
         .iter()
@@ -217,7 +218,51 @@ pub fn run_cavity(s: &CavitySettings) -> Result<CavityResult, FlowError> {
         steps: flow.steps(),
         wall_time_s,
         time: flow.time(),
+        steady: run.steady,
+        poisson_iterations: run.iterations,
+        coarse_steps: run.coarse_steps,
+    })
+}
+
+struct SteadyRun {
+    flow: FlowSolver,
+    steady: bool,
+    iterations: u64,
+    coarse_steps: u64,
+}
+
+/// Smallest grid of a sequence.
+const SEQUENCE_MIN_N: usize = 16;
+
+fn run_to_steady(s: &CavitySettings) -> Result<SteadyRun, FlowError> {
+    let mut flow = cavity_solver(s)?;
+    let mut iterations = 0u64;
+    let mut coarse_steps = 0u64;
+    // From rest the first instants are the impulsive start, not a steady state: require
+    // t > 1 (one lid transit). From a coarse steady state any t > 0 counts.
+    let mut t_min = 1.0;
+    if s.sequencing && s.n % 2 == 0 && s.n / 2 >= SEQUENCE_MIN_N {
+        let coarse = run_to_steady(&CavitySettings { n: s.n / 2, ..*s })?;
+        coarse_steps = coarse.coarse_steps + coarse.flow.steps();
+        iterations += coarse.iterations;
+        let c = &coarse.flow;
+        flow.set_velocity_with(|x| c.velocity_at(x).unwrap_or([0.0; 3]))?;
+        iterations += flow.project()?.iterations as u64;
+        t_min = 0.0;
+    }
+    let mut steady = false;
+    while flow.time() < s.t_max {
+        let r = flow.step_adaptive()?;
+        iterations += r.poisson_iterations as u64;
+        if r.max_change_rate < s.steady_tolerance && flow.time() > t_min {
+            steady = true;
+            break;
+        }
+    }
+    Ok(SteadyRun {
+        flow,
         steady,
-        poisson_iterations: iterations,
+        iterations,
+        coarse_steps,
     })
 }
