@@ -136,3 +136,23 @@ fn negative_density_is_rejected() {
     let msg = p.blade_mass(-1.0).unwrap_err().to_string();
     assert!(msg.contains("density"), "{msg}");
 }
+
+/// A corner-to-centre Jacobian ratio bound outside [0, 1] (or NaN) is rejected by name.
+#[test]
+fn jacobian_ratio_bound_out_of_range_is_rejected() {
+    let p = Propeller::from_toml_str(GOOD).unwrap();
+    let o = propeller_geom::SolidMeshOptions {
+        span: 3,
+        chord: 4,
+        thickness: 1,
+        order: propeller_geom::TetOrder::Quadratic,
+    };
+    for bad in [-0.1, 1.5, f64::NAN] {
+        let e = p.blade_solid_mesh_with_ratio(&o, bad).unwrap_err();
+        assert!(
+            matches!(&e, GeomError::InvalidField { field, .. } if field == "min_ratio"),
+            "{e}"
+        );
+    }
+    assert!(p.blade_solid_mesh_with_ratio(&o, 0.0).is_ok());
+}

@@ -3,8 +3,10 @@
 use crate::common::{assert_closed_oriented, b4_60, naca_left, volume_to};
 use propeller_geom::mesh::TIP_CUT_R_OVER_R;
 use propeller_geom::{
-    BoundaryTag, SolidMesh, SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions, TetOrder,
+    BoundaryTag, MIN_JACOBIAN_RATIO, SolidMesh, SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions,
+    TET10_EDGES, TetOrder,
 };
+use std::collections::HashSet;
 
 fn opts(span: usize, chord: usize, thickness: usize, order: TetOrder) -> SolidMeshOptions {
     SolidMeshOptions {
@@ -44,6 +46,130 @@ fn jacobians_positive_everywhere() {
             }
         }
     }
+}
+
+/// Independent corner-to-centre Jacobian ratio of TET10 element `t`: det J from the
+/// shape-function derivatives written out here (VTK node order), at the corners, the
+/// midside nodes, the 4-point rule (Keast 1986) and the 5-point rule, over det J at the
+/// centroid.
+fn ratio_of(points: &[[f64; 3]], t: &[usize]) -> f64 {
+    let det = |l: [f64; 4]| {
+        // dX/dL_i of X = sum_i L_i (2 L_i - 1) x_i + sum_edges 4 L_a L_b x_ab.
+        let mut d = [[0.0; 3]; 4];
+        for i in 0..4 {
+            for c in 0..3 {
+                d[i][c] += (4.0 * l[i] - 1.0) * points[t[i]][c];
+            }
+        }
+        for (m, [a, b]) in TET10_EDGES.iter().enumerate() {
+            for c in 0..3 {
+                d[*a][c] += 4.0 * l[*b] * points[t[4 + m]][c];
+                d[*b][c] += 4.0 * l[*a] * points[t[4 + m]][c];
+            }
+        }
+        let g = |k: usize| [0, 1, 2].map(|c| d[k][c] - d[0][c]);
+        let (u, v, w) = (g(1), g(2), g(3));
+        u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0])
+            + u[2] * (v[0] * w[1] - v[1] * w[0])
+    };
+    let (a, b) = (0.585_410_196_624_968_5, 0.138_196_601_125_010_5);
+    let mut pts = vec![
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+        [a, b, b, b],
+        [b, a, b, b],
+        [b, b, a, b],
+        [b, b, b, a],
+    ];
+    for k in 0..4 {
+        let mut p = [1.0 / 6.0; 4];
+        p[k] = 0.5;
+        pts.push(p);
+    }
+    for [i, j] in TET10_EDGES {
+        let mut p = [0.0; 4];
+        p[i] = 0.5;
+        p[j] = 0.5;
+        pts.push(p);
+    }
+    let centre = det([0.25; 4]);
+    assert!(centre > 0.0);
+    pts.iter()
+        .map(|&l| det(l) / centre)
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Regression of the fem-tet blade study, which found TET10 corners of the thin leading-,
+/// trailing-edge and tip cells with det J down to 2e-6 of the centre value (nodal
+/// stresses of GPa, growing under refinement). With the straightening rule of
+/// `blade_solid_mesh`, every element of the B4-60 (D 0.22 m) and of the skewed
+/// left-handed NACA blade keeps a corner-to-centre ratio of at least
+/// [`MIN_JACOBIAN_RATIO`] on 4 x 8 x 1, 12 x 10 x 2 and 20 x 16 x 3 grids, checked by an
+/// independent evaluation of det J at the corners, midside nodes and the 4- and 5-point
+/// rules. The rule stays local: the share of midside nodes it moves falls under
+/// refinement (B4-60: 0.81, 0.58, 0.42) and is below a half on the finest grid. The
+/// TET10 volume stays closer to the section-area quadrature than TET4 on the same grid,
+/// and within 0.5 % (the tolerance of the surface/tet comparison) on the two finer grids.
+#[test]
+fn tet10_corner_to_centre_jacobian_ratio_bounded() {
+    for (p, name) in [(b4_60(), "B4-60"), (naca_left(), "NACA")] {
+        let reference = volume_to(&p, TIP_CUT_R_OVER_R);
+        let mut last_share = 1.0;
+        for ((s, c, t), tol) in [((4, 8, 1), 1.0), ((12, 10, 2), 5e-3), ((20, 16, 3), 5e-3)] {
+            let m = p
+                .blade_solid_mesh(&opts(s, c, t, TetOrder::Quadratic))
+                .unwrap();
+            let worst = m
+                .tets
+                .iter()
+                .map(|t| ratio_of(&m.points, t))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                worst >= MIN_JACOBIAN_RATIO,
+                "{name} {s}x{c}x{t}: min ratio {worst}"
+            );
+            assert!((m.min_jacobian_ratio() - worst).abs() < 1e-9 * worst.abs().max(1.0));
+            // The rule is local to the edge strips and the tip: the share of midside nodes
+            // it moves falls under refinement, below a half on the finest grid.
+            let mids: HashSet<usize> = m.tets.iter().flat_map(|t| t[4..].to_vec()).collect();
+            let share = m.straightened_edges as f64 / mids.len() as f64;
+            assert!(share < last_share, "{name} {s}x{c}x{t}: moved {share}");
+            last_share = share;
+            let m4 = p
+                .blade_solid_mesh(&opts(s, c, t, TetOrder::Linear))
+                .unwrap();
+            assert_eq!(m4.min_jacobian_ratio(), 1.0);
+            let (e10, e4) = (
+                (m.volume() / reference - 1.0).abs(),
+                (m4.volume() / reference - 1.0).abs(),
+            );
+            assert!(
+                e10 < e4 && e10 < tol,
+                "{name} {s}x{c}x{t}: TET10 {e10:e}, TET4 {e4:e}"
+            );
+        }
+        assert!(last_share < 0.5, "{name}: moved {last_share}");
+    }
+}
+
+/// With the bound at 1 every midside node is straightened, so the TET10 mesh has the
+/// TET4 mesh's straight facets: its exact volume equals the TET4 volume to rounding and
+/// det J is constant in every element.
+#[test]
+fn ratio_bound_one_gives_straight_tet10() {
+    let p = b4_60();
+    let o = opts(6, 8, 2, TetOrder::Quadratic);
+    let m = p.blade_solid_mesh_with_ratio(&o, 1.0).unwrap();
+    let m4 = p
+        .blade_solid_mesh(&opts(6, 8, 2, TetOrder::Linear))
+        .unwrap();
+    assert!((m.volume() / m4.volume() - 1.0).abs() < 1e-12);
+    assert!((m.min_jacobian_ratio() - 1.0).abs() < 1e-9);
+    let mids: HashSet<usize> = m.tets.iter().flat_map(|t| t[4..].to_vec()).collect();
+    assert_eq!(m.straightened_edges, mids.len());
+    assert_eq!(m.partly_straightened_edges, 0);
 }
 
 /// Volume converges under refinement towards the quadrature volume (to the tip cut):

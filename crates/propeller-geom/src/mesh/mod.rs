@@ -9,7 +9,8 @@ mod surface;
 
 pub use patch::{ChordFrom, Patch};
 pub use solid::{
-    BoundaryFace, JACOBIAN_CHECK_POINTS, SolidMesh, SolidMeshOptions, TET10_EDGES, TetOrder,
+    BoundaryFace, JACOBIAN_CHECK_POINTS, JACOBIAN_RATIO_POINTS, MIN_JACOBIAN_RATIO, SolidMesh,
+    SolidMeshOptions, TET10_EDGES, TetOrder,
 };
 pub use surface::{SurfaceMesh, SurfaceMeshOptions};
 

@@ -7,7 +7,7 @@ use crate::mesh::{
 };
 use crate::propeller::Propeller;
 use serde::{Deserialize, Serialize};
-use std::collections::HashMap;
+use std::collections::{HashMap, HashSet};
 
 /// Element order of a solid mesh.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -72,10 +72,16 @@ pub struct SolidMesh {
     pub tets: Vec<Vec<usize>>,
     /// Tagged boundary faces (face, back, root, tip, leading and trailing edge).
     pub boundary: Vec<BoundaryFace>,
-    /// TET10 edges whose midside node had to be moved from the true geometry to the
-    /// straight midpoint because an adjacent element's Jacobian was not positive
-    /// (long, strongly curved edges of thin cells; refining the span removes them).
+    /// TET10 edges whose midside node was moved from the true geometry towards the
+    /// straight edge midpoint, fully or partly, because an adjacent element's
+    /// corner-to-centre Jacobian ratio was below [`MIN_JACOBIAN_RATIO`] (the thin
+    /// leading- and trailing-edge strips, whose thickness grows like the square root of
+    /// the distance from the edge, and the tip cells).
     pub straightened_edges: usize,
+    /// Of [`SolidMesh::straightened_edges`], those moved only part of the way (kept
+    /// between the true geometry and the straight midpoint).
+    #[serde(default)]
+    pub partly_straightened_edges: usize,
 }
 
 /// Points (barycentric L0..L3) where Jacobians are checked: the corners, the 4-point
@@ -98,6 +104,26 @@ pub const JACOBIAN_CHECK_POINTS: [[f64; 4]; 13] = {
         [1.0 / 6.0, 1.0 / 6.0, 0.5, 1.0 / 6.0],
         [1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0, 0.5],
     ]
+};
+
+/// Points (barycentric L0..L3) where [`SolidMesh::jacobian_ratio`] samples det J: the
+/// [`JACOBIAN_CHECK_POINTS`] (corners, 4-point and 5-point rules) and the six edge
+/// midpoints (the midside nodes, where a solver also recovers nodal stresses).
+pub const JACOBIAN_RATIO_POINTS: [[f64; 4]; 19] = {
+    let mut p = [[0.0; 4]; 19];
+    let mut i = 0;
+    while i < 13 {
+        p[i] = JACOBIAN_CHECK_POINTS[i];
+        i += 1;
+    }
+    let mut m = 0;
+    while m < 6 {
+        let [a, b] = TET10_EDGES[m];
+        p[13 + m][a] = 0.5;
+        p[13 + m][b] = 0.5;
+        m += 1;
+    }
+    p
 };
 
 /// Keast 5-point rule on the unit tetrahedron (degree 3): (barycentric point, weight
@@ -159,6 +185,28 @@ impl SolidMesh {
             .fold(f64::INFINITY, f64::min)
     }
 
+    /// Corner-to-centre Jacobian ratio of element `e`: the smallest det J over
+    /// [`JACOBIAN_RATIO_POINTS`] divided by det J at the centroid. 1 for a straight-sided
+    /// element (det J constant); `-inf` if det J at the centroid is not positive.
+    pub fn jacobian_ratio(&self, e: usize) -> f64 {
+        let centre = self.jacobian(e, [0.25; 4]);
+        if centre.is_nan() || centre <= 0.0 {
+            return f64::NEG_INFINITY;
+        }
+        JACOBIAN_RATIO_POINTS
+            .iter()
+            .map(|&l| self.jacobian(e, l) / centre)
+            .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Smallest [`SolidMesh::jacobian_ratio`] over all elements (1 for TET4 and
+    /// straight-sided TET10; `inf` for an empty mesh).
+    pub fn min_jacobian_ratio(&self) -> f64 {
+        (0..self.tets.len())
+            .map(|e| self.jacobian_ratio(e))
+            .fold(f64::INFINITY, f64::min)
+    }
+
     /// Volume of the mesh, m^3 (exact for TET4; degree-3 quadrature of det J for TET10,
     /// which is exact since det J is cubic).
     pub fn volume(&self) -> f64 {
@@ -200,46 +248,116 @@ impl SolidMesh {
     }
 }
 
-/// Moves the midside nodes of elements with a non-positive Jacobian at any check point to
-/// the straight midpoints of their edges, interior edges first, then boundary edges,
-/// until every element is valid (a straight-sided TET10 is its positive TET4). Returns
-/// the number of edges moved.
-fn straighten_inverted(mesh: &mut SolidMesh) -> usize {
-    let on_boundary: std::collections::HashSet<usize> = mesh
+/// Smallest corner-to-centre Jacobian ratio ([`SolidMesh::jacobian_ratio`]) that
+/// [`Propeller::blade_solid_mesh`] lets a TET10 element keep.
+///
+/// Why a bound. The strain of an isoparametric element is B u = (dN/dxi) J⁻¹ u. A midside
+/// node moved by d from its straight edge midpoint adds a rank-one term to the Jacobian,
+/// J = (I + 4 d ⊗ ∇L) J₀ at the corner where it acts most (∇L the gradient of the
+/// barycentric coordinate of the edge's far end, of length 1/h for its height h over the
+/// opposite face), so det J / det J₀ = 1 + 4 d · ∇L = ρ and, by Sherman-Morrison, J⁻¹ is
+/// stretched by 1/ρ along d. The corner values of the element's field, which are the
+/// nodal stresses a solver recovers, are amplified the same way: at ρ = 2e-6 five
+/// hundred thousand-fold. Optimal-order estimates for isoparametric elements need det J
+/// bounded away from zero uniformly in h (Ciarlet and Raviart 1972, in Aziz (ed.), *The
+/// Mathematical Foundations of the Finite Element Method*, 409-474; Lenoir 1986, SIAM J.
+/// Numer. Anal. 23, 562-580), which any fixed positive floor gives; the floor then only
+/// trades geometric fidelity against the size of the amplification.
+///
+/// Why 0.5. It caps the amplification at 2 and admits a midside node off its straight
+/// midpoint by up to an eighth of the element height (4 |d · ∇L| <= 0.5). Measured on
+/// the B4-60 blade (D 0.22 m, P/D 0.9) clamped at the root under a 10 kPa face pressure,
+/// on eight grids from 8 x 6 x 1 to 40 x 30 x 5 (`docs/propeller-geom.md`): with only
+/// inverted elements removed (bound 0) the peak nodal von Mises stress is 0.2-15 GPa and
+/// grows with refinement; with 0.2 or 0.3 it is bounded but has tip and edge spikes of
+/// up to 2-4 times the root stress; with 0.5 it is within 4 % of straight-sided TET10 on
+/// seven grids and 20 % above on one, while 58 % and 71 % of the midside nodes of the
+/// 20 x 16 x 3 and 32 x 24 x 4 grids stay on the true geometry and the TET10 volume error
+/// stays 4-80 times below TET4's on the same grid (4 x 8 x 1 to 32 x 24 x 4). It is much stricter than the Jacobian-ratio warning limits
+/// of commercial preprocessors (max/min 30-40), which guard against a failing solve, not
+/// against the stress at a node.
+pub const MIN_JACOBIAN_RATIO: f64 = 0.5;
+
+/// Curvature factors tried, from the geometry-following midside node (1) to the straight
+/// edge midpoint (0).
+const CURVATURE_STEPS: [f64; 9] = [1.0, 0.875, 0.75, 0.625, 0.5, 0.375, 0.25, 0.125, 0.0];
+
+/// Pulls the midside nodes of every TET10 whose [`SolidMesh::jacobian_ratio`] is below
+/// `min_ratio` towards the straight midpoints of their edges:
+/// x = x_mid + s (x_curved - x_mid). For each such element the largest s of
+/// [`CURVATURE_STEPS`] that lifts its ratio to the bound is applied to its midside nodes
+/// (never raising a factor a neighbour has already lowered), first to its interior
+/// midside nodes only (so that boundary nodes stay on the true surface), then, if that is
+/// not enough, to all six. Passes repeat until no element is below the bound. Factors
+/// only decrease on a finite ladder and a straight-sided element has ratio 1, so the loop
+/// ends. Returns (midside nodes moved, of which only partly).
+fn straighten_distorted(mesh: &mut SolidMesh, min_ratio: f64) -> (usize, usize) {
+    let on_boundary: HashSet<usize> = mesh
         .boundary
         .iter()
         .flat_map(|f| f.nodes[3..].iter().copied())
         .collect();
-    let mut moved = std::collections::HashSet::new();
-    for boundary_too in [false, true] {
-        loop {
-            let bad: Vec<usize> = (0..mesh.tets.len())
-                .filter(|&e| {
-                    JACOBIAN_CHECK_POINTS
-                        .iter()
-                        .any(|&l| mesh.jacobian(e, l) <= 0.0)
-                })
-                .collect();
-            let mut changed = false;
-            for e in bad {
-                let t = mesh.tets[e].clone();
-                for (m, [a, b]) in TET10_EDGES.iter().enumerate() {
-                    let mid = t[4 + m];
-                    if moved.contains(&mid) || (!boundary_too && on_boundary.contains(&mid)) {
-                        continue;
-                    }
-                    let (pa, pb) = (mesh.points[t[*a]], mesh.points[t[*b]]);
-                    mesh.points[mid] = [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]));
-                    moved.insert(mid);
-                    changed = true;
-                }
-            }
-            if !changed {
-                break;
-            }
+    // Curved position, straight midpoint and current factor of every midside node.
+    let mut nodes: HashMap<usize, ([f64; 3], [f64; 3], f64)> = HashMap::new();
+    for t in &mesh.tets {
+        for (m, [a, b]) in TET10_EDGES.iter().enumerate() {
+            let (pa, pb) = (mesh.points[t[*a]], mesh.points[t[*b]]);
+            let straight = [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]));
+            nodes
+                .entry(t[4 + m])
+                .or_insert((mesh.points[t[4 + m]], straight, 1.0));
         }
     }
-    moved.len()
+    loop {
+        let bad: Vec<usize> = (0..mesh.tets.len())
+            .filter(|&e| mesh.jacobian_ratio(e) < min_ratio)
+            .collect();
+        let mut changed = false;
+        for e in bad {
+            if mesh.jacobian_ratio(e) >= min_ratio {
+                continue; // fixed by a neighbour earlier in this pass
+            }
+            let mids: Vec<usize> = mesh.tets[e][4..].to_vec();
+            let saved: Vec<([f64; 3], [f64; 3], f64)> = mids.iter().map(|m| nodes[m]).collect();
+            // Apply factor `s` to the movable midside nodes of `e`; returns the factors.
+            let apply = |points: &mut [[f64; 3]], s: f64, boundary_too: bool| {
+                let mut out = Vec::with_capacity(6);
+                for (&id, &(curved, straight, s0)) in mids.iter().zip(&saved) {
+                    let f = if boundary_too || !on_boundary.contains(&id) {
+                        s.min(s0)
+                    } else {
+                        s0
+                    };
+                    points[id] = [0, 1, 2].map(|c| straight[c] + f * (curved[c] - straight[c]));
+                    out.push(f);
+                }
+                out
+            };
+            let mut chosen = None;
+            'search: for boundary_too in [false, true] {
+                for s in CURVATURE_STEPS {
+                    let f = apply(&mut mesh.points, s, boundary_too);
+                    if mesh.jacobian_ratio(e) >= min_ratio {
+                        chosen = Some(f);
+                        break 'search;
+                    }
+                }
+            }
+            // Not reachable for a positive corner tetrahedron (straight sides give ratio
+            // 1); otherwise leave it straight and let the final check report it.
+            let f = chosen.unwrap_or_else(|| apply(&mut mesh.points, 0.0, true));
+            for ((id, (curved, straight, s0)), f) in mids.iter().zip(saved).zip(f) {
+                changed |= f < s0;
+                nodes.insert(*id, (curved, straight, f));
+            }
+        }
+        if !changed {
+            break;
+        }
+    }
+    let moved = nodes.values().filter(|n| n.2 < 1.0).count();
+    let partly = nodes.values().filter(|n| n.2 < 1.0 && n.2 > 0.0).count();
+    (moved, partly)
 }
 
 /// r/R at doubled span index `i2` of a grid with `n` span cells (as
@@ -274,9 +392,42 @@ impl Propeller {
     /// uniform through the thickness. Edges keep the description's minimum edge
     /// thickness ([`crate::MIN_EDGE_THICKNESS_RATIO`]), so no element degenerates.
     ///
+    /// TET10 midside nodes are placed on the true geometry (the grid's parametric
+    /// midpoints), except where that would distort an element: every element is checked
+    /// at its corners, midside nodes and the 4- and 5-point rules
+    /// ([`JACOBIAN_RATIO_POINTS`]), and if its smallest det J there is below
+    /// [`MIN_JACOBIAN_RATIO`] (0.5) times det J at its centroid, its midside nodes are moved
+    /// towards the straight edge midpoints, interior nodes first, by the fewest eighths of
+    /// their offset that restore the bound; see [`MIN_JACOBIAN_RATIO`] for
+    /// why 0.5. Such elements sit in the leading- and trailing-edge strips, whose thickness
+    /// grows like the square root of the distance from the edge so the cell there does
+    /// not become straighter under refinement, and at the tip. The number of moved nodes is
+    /// [`SolidMesh::straightened_edges`].
+    ///
     /// Errors if the counts are out of range or any Jacobian at
     /// [`JACOBIAN_CHECK_POINTS`] is not positive.
     pub fn blade_solid_mesh(&self, o: &SolidMeshOptions) -> Result<SolidMesh, GeomError> {
+        self.blade_solid_mesh_with_ratio(o, MIN_JACOBIAN_RATIO)
+    }
+
+    /// [`Propeller::blade_solid_mesh`] with another corner-to-centre Jacobian ratio bound
+    /// `min_ratio` in \[0, 1\] for the TET10 midside nodes: 0 only removes elements with a
+    /// negative det J, 1 straightens every curved element. For studies of the bound; the
+    /// default is [`MIN_JACOBIAN_RATIO`]. Ignored for TET4.
+    ///
+    /// Errors as [`Propeller::blade_solid_mesh`], and names `min_ratio` if it is outside
+    /// \[0, 1\].
+    pub fn blade_solid_mesh_with_ratio(
+        &self,
+        o: &SolidMeshOptions,
+        min_ratio: f64,
+    ) -> Result<SolidMesh, GeomError> {
+        if !(0.0..=1.0).contains(&min_ratio) {
+            return Err(GeomError::field(
+                "min_ratio",
+                format!("must lie in [0, 1], got {min_ratio}"),
+            ));
+        }
         o.validate()?;
         let xs = span_stations(self, o.span);
         let us = chord_stations(o.chord);
@@ -370,10 +521,12 @@ impl Propeller {
             tets,
             boundary,
             straightened_edges: 0,
+            partly_straightened_edges: 0,
         };
         let mut mesh = mesh;
         if o.order == TetOrder::Quadratic {
-            mesh.straightened_edges = straighten_inverted(&mut mesh);
+            (mesh.straightened_edges, mesh.partly_straightened_edges) =
+                straighten_distorted(&mut mesh, min_ratio);
         }
         let jmin = mesh.min_jacobian();
         if jmin.is_nan() || jmin <= 0.0 {
