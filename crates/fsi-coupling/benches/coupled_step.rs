@@ -1,16 +1,20 @@
 //! Cost of one coupled step (CFD + DEM sub-steps + coupling) for 1k and 10k ice spheres on a
-//! 100k-cell periodic grid. The per-stage split is printed from the driver's cost report.
+//! 64 x 40 x 40 = 102,400-cell periodic grid. Every axis is divisible by 8 so that the pressure
+//! multigrid of cfd-core coarsens three times. The per-stage split (total, CFD, DEM, coupling
+//! and particle-steps/s) is printed from the driver's cost report, averaged over every step the
+//! benchmark took (warm-up included).
 //!
-//! `cargo bench -p fsi-coupling --bench coupled_step -- --warm-up-time 1 --measurement-time 3`
+//! `cargo bench -p fsi-coupling --bench coupled_step`
 
 use cfd_core::fv::{Boundaries, BoundaryCondition, FlowConfig, FlowSolver, Grid};
-use criterion::{Criterion, criterion_group, criterion_main};
+use criterion::{Criterion, SamplingMode, criterion_group, criterion_main};
 use dem_hertz::{Domain, Material, MaterialTable, SimConfig, Simulation as Dem, SphereSpec};
 use fsi_coupling::cfd::CfdFlow;
 use fsi_coupling::coupled::{CouplingConfig, Simulation, SubCycling};
 use fsi_coupling::dem::DemParticles;
+use std::time::Duration;
 
-const N: [usize; 3] = [50, 50, 40];
+const N: [usize; 3] = [64, 40, 40];
 const H: f64 = 0.01;
 const SUBSTEPS: usize = 10;
 
@@ -67,20 +71,31 @@ fn build(particles: usize) -> Simulation<CfdFlow, DemParticles> {
 
 fn coupled_step(c: &mut Criterion) {
     let mut group = c.benchmark_group("coupled_step_100k_cells");
+    // A coupled step takes tenths of a second: ten samples of equal length, briefly warmed up.
     group.sample_size(10);
+    group.sampling_mode(SamplingMode::Flat);
+    group.warm_up_time(Duration::from_secs(1));
+    group.measurement_time(Duration::from_secs(5));
     for particles in [1_000, 10_000] {
         let mut sim = build(particles);
         group.bench_function(format!("{particles}_particles_{SUBSTEPS}_substeps"), |b| {
             b.iter(|| sim.step().expect("step"))
         });
         let cost = sim.cost();
-        let per = |s: f64| 1e3 * s / cost.coupling_steps as f64;
+        let steps = cost.coupling_steps as f64;
+        let per = |s: f64| 1e3 * s / steps;
+        let total = cost.cfd_s + cost.dem_s + cost.coupling_s;
         eprintln!(
-            "{particles} particles, {} steps: per coupled step CFD {:.2} ms, DEM {:.2} ms ({SUBSTEPS} sub-steps), coupling {:.2} ms",
+            "{particles} particles, {} steps: per coupled step total {:.2} ms, CFD {:.2} ms, \
+             DEM {:.2} ms ({SUBSTEPS} sub-steps), coupling {:.2} ms; \
+             {:.3e} particle-steps/s over the whole step, {:.3e} in the DEM stage",
             cost.coupling_steps,
+            per(total),
             per(cost.cfd_s),
             per(cost.dem_s),
-            per(cost.coupling_s)
+            per(cost.coupling_s),
+            particles as f64 * cost.particle_steps as f64 / total,
+            particles as f64 * cost.particle_steps as f64 / cost.dem_s
         );
     }
     group.finish();
