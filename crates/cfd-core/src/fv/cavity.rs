@@ -241,7 +241,7 @@ fn run_to_steady(s: &CavitySettings) -> Result<SteadyRun, FlowError> {
     // From rest the first instants are the impulsive start, not a steady state: require
     // t > 1 (one lid transit). From a coarse steady state any t > 0 counts.
     let mut t_min = 1.0;
-    if s.sequencing && s.n % 2 == 0 && s.n / 2 >= SEQUENCE_MIN_N {
+    if s.sequencing && s.n.is_multiple_of(2) && s.n / 2 >= SEQUENCE_MIN_N {
         let coarse = run_to_steady(&CavitySettings { n: s.n / 2, ..*s })?;
         coarse_steps = coarse.coarse_steps + coarse.flow.steps();
         iterations += coarse.iterations;
