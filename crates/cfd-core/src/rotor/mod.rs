@@ -190,7 +190,10 @@ impl ActuatorLine {
         // strip quadrature (a few per cent near the tip); the targets are scaled so that
         // the trimmed line carries tier 1's thrust and torque exactly.
         let n2d4 = cond.density * cond.rps * cond.rps * blade.diameter.powi(4);
-        let (thrust, torque) = (tier1.point.kt * n2d4, tier1.point.kq * n2d4 * blade.diameter);
+        let (thrust, torque) = (
+            tier1.point.kt * n2d4,
+            tier1.point.kq * n2d4 * blade.diameter,
+        );
         let radius = 0.5 * blade.diameter;
         let (mut sum_t, mut sum_q) = (0.0, 0.0);
         for s in &line.strips {
