@@ -82,7 +82,9 @@ fn smagorinsky_viscosity_of_a_uniform_shear() {
 
 #[test]
 fn results_do_not_depend_on_the_thread_count() {
-    let run = |threads: usize| {
+    // 16x8x8 runs every loop on the calling thread (below 32k cells); 32^3 puts the finest
+    // level's loops on the pool (the coarse multigrid levels stay serial).
+    let run = |threads: usize, n: [usize; 3]| {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(threads)
             .build()
@@ -93,7 +95,7 @@ fn results_do_not_depend_on_the_thread_count() {
                 viscosity: 1e-3,
                 ..FlowConfig::default()
             };
-            let mut flow = periodic([16, 8, 8], cfg);
+            let mut flow = periodic(n, cfg);
             flow.set_velocity_with(|x| {
                 [(6.0 * x[1]).sin(), (5.0 * x[2]).cos(), (4.0 * x[0]).sin()]
             })
@@ -109,7 +111,9 @@ fn results_do_not_depend_on_the_thread_count() {
             )
         })
     };
-    assert_eq!(run(1), run(3));
+    for n in [[16, 8, 8], [32, 32, 32]] {
+        assert_eq!(run(1, n), run(3, n), "{n:?}");
+    }
 }
 
 #[test]
@@ -139,4 +143,50 @@ fn sub_boxes_tile_the_grid_and_output_files_are_written() {
     assert!(text.contains("RectilinearGrid") && text.contains("pressure"));
     assert!(write_vtk_plane(&flow, 2, 9, dir.join("bad.vtr")).is_err());
     std::fs::remove_dir_all(&dir).ok();
+}
+
+/// A 2D problem one cell thick with periodic z (the axis without derivatives, filled by
+/// plane copies, out-of-plane component skipped) against the same flow two cells thick,
+/// where z is an ordinary periodic axis: the z-differences are then exactly zero, so the
+/// two agree to the pressure-solve tolerance (1e-8 per cell, default).
+#[test]
+fn one_cell_periodic_axis_matches_two_cells() {
+    let run = |nz: usize| {
+        let grid = Grid::new([16, 16, nz], [0.0; 3], [1.0, 1.0, nz as f64 / 16.0]).unwrap();
+        let bcs = Boundaries::all(BoundaryCondition::NoSlip)
+            .with_axis(
+                1,
+                BoundaryCondition::NoSlip,
+                BoundaryCondition::MovingWall {
+                    velocity: [1.0, 0.0, 0.0],
+                },
+            )
+            .with_axis(2, BoundaryCondition::Periodic, BoundaryCondition::Periodic);
+        let cfg = FlowConfig {
+            density: 1.0,
+            viscosity: 0.01,
+            ..FlowConfig::default()
+        };
+        let mut flow = FlowSolver::new(grid, bcs, cfg).unwrap();
+        for _ in 0..40 {
+            flow.step(0.01).unwrap();
+        }
+        let z = nz as f64 / 32.0;
+        let pts = [[0.5, 0.8, z], [0.2, 0.3, z], [0.9, 0.95, z]];
+        pts.map(|x| {
+            let u = flow.velocity_at(x).unwrap();
+            [u[0], u[1], u[2], flow.pressure_at(x).unwrap()]
+        })
+    };
+    let (thin, thick) = (run(1), run(2));
+    for (a, b) in thin.iter().zip(&thick) {
+        for (x, y) in a.iter().zip(b) {
+            assert!((x - y).abs() < 1e-6, "{a:?} vs {b:?}");
+        }
+        assert_eq!(a[2], 0.0);
+    }
+    assert!(
+        thin[0][0].abs() > 0.05,
+        "the lid has set the flow moving: {thin:?}"
+    );
 }
