@@ -572,7 +572,7 @@ pub fn simulate(
         tracker,
         notes: format!(
             "{} coupling steps, {} particle steps; CFD {:.1} s, DEM {:.1} s, coupling {:.1} s; \
-             actuator line trimmed to tier 1's strip loads within {:.1} %",
+             actuator line trimmed to tier 1 within {:.1} % (circulation)",
             cost.coupling_steps,
             cost.particle_steps,
             cost.cfd_s,

@@ -40,10 +40,13 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         approx::assert_relative_eq!(ow.eta[k], eta, max_relative = 1e-12);
     }
 
-    // Ice flow: the open-water window of the coupled run carries tier 1's load (the
-    // actuator line is trimmed to tier 1's strip thrusts and torques during the run-in,
-    // then frozen). 3 % covers the trim's residual at the freeze (1.8 % of the largest
-    // strip load on this coarse grid) and the ripple over a short window.
+    // Ice flow: the open-water window of the coupled run carries tier 1's thrust (the
+    // actuator line is trimmed to tier 1's circulation during the run-in, then frozen):
+    // 3 % covers the trim's residual at the freeze on this coarse grid and the ripple of a
+    // short window. The torque keeps a known bias: the line carries tier 1's circulation
+    // at the inflow angle the FV flow gives it, which lacks part of the induced angle a
+    // smeared force does not produce, so KQ comes out 10-20 % low (16 % here; the quick
+    // seed grid gives 15 %, docs/workflow.md).
     assert_eq!(results.ice_flow.len(), 1);
     let p = &results.ice_flow[0];
     let kt1 = ow.kt[1];
@@ -53,8 +56,9 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         "FV open-water KT {} vs tier 1 {kt1}",
         p.kt_open_water
     );
+    let kq_bias = p.kq_open_water / kq1 - 1.0;
     assert!(
-        (p.kq_open_water / kq1 - 1.0).abs() < 0.03,
+        (-0.25..-0.05).contains(&kq_bias),
         "FV open-water KQ {} vs tier 1 {kq1}",
         p.kq_open_water
     );

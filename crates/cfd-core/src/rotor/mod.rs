@@ -50,12 +50,9 @@ pub struct LineStrip {
     pub lift_factor: f64,
     /// Maximum thickness over chord (form factor of the drag).
     pub t_over_c: f64,
-    /// Tier 1's load on the strip of one blade, N: thrust and tangential force (torque
-    /// over radius); `None` uncalibrated.
-    pub target_load: Option<[f64; 2]>,
-    /// Added to the sampled inflow angle, rad: the induced angle the smeared line misses
-    /// at its own force point, measured by [`ActuatorLine::trim`] (0 before).
-    pub inflow_correction: f64,
+    /// Circulation the strip should carry, m^2/s: tier 1's, set by
+    /// [`ActuatorLine::calibrated`] and used by [`ActuatorLine::trim`]; `None` uncalibrated.
+    pub target_circulation: Option<f64>,
 }
 
 /// A rotor of Z identical actuator lines.
@@ -141,8 +138,7 @@ impl ActuatorLine {
                     alpha0: zero_lift_angle(&blade.chord_fractions, &camber),
                     lift_factor: 1.0,
                     t_over_c: rv.max_thickness,
-                    target_load: None,
-                    inflow_correction: 0.0,
+                    target_circulation: None,
                 }
             })
             .collect();
@@ -167,9 +163,6 @@ impl ActuatorLine {
         let radii: Vec<f64> = tier1.radial.iter().map(|l| l.r_over_r).collect();
         let gammas: Vec<f64> = tier1.radial.iter().map(|l| l.circulation).collect();
         let betas: Vec<f64> = tier1.radial.iter().map(|l| l.beta_i).collect();
-        let thrusts: Vec<f64> = tier1.radial.iter().map(|l| l.thrust_per_length).collect();
-        let torques: Vec<f64> = tier1.radial.iter().map(|l| l.torque_per_length).collect();
-        let z = blade.blades as f64;
         let omega = 2.0 * PI * cond.rps;
         for s in &mut line.strips {
             let gamma = crate::potential::blade::interp(&radii, &gammas, s.r_over_r);
@@ -180,48 +173,14 @@ impl ActuatorLine {
             let cl_needed = 2.0 * gamma / (w * s.chord);
             // Effective zero-lift angle: 2 pi (phi - beta_i - alpha_0) = C_L needed.
             s.alpha0 = s.pitch_angle - beta_i - cl_needed / (2.0 * PI * s.lift_factor);
-            let interp = |v: &[f64]| crate::potential::blade::interp(&radii, v, s.r_over_r);
-            s.target_load = Some([
-                interp(&thrusts) * s.width / z,
-                interp(&torques) * s.width / (z * r),
-            ]);
-        }
-        // The strip sums of tier 1's radial distributions differ from its totals by the
-        // strip quadrature (a few per cent near the tip); the targets are scaled so that
-        // the trimmed line carries tier 1's thrust and torque exactly.
-        let n2d4 = cond.density * cond.rps * cond.rps * blade.diameter.powi(4);
-        let (thrust, torque) = (
-            tier1.point.kt * n2d4,
-            tier1.point.kq * n2d4 * blade.diameter,
-        );
-        let radius = 0.5 * blade.diameter;
-        let (mut sum_t, mut sum_q) = (0.0, 0.0);
-        for s in &line.strips {
-            if let Some([t, f]) = s.target_load {
-                sum_t += z * t;
-                sum_q += z * f * s.r_over_r * radius;
-            }
-        }
-        if sum_t.abs() > 0.0 && sum_q.abs() > 0.0 {
-            for s in &mut line.strips {
-                if let Some([t, f]) = s.target_load {
-                    s.target_load = Some([t * thrust / sum_t, f * torque / sum_q]);
-                }
-            }
+            s.target_circulation = Some(gamma);
         }
         Ok(line)
     }
 
-    /// Trims the calibration in the flow the line actually sees. For every calibrated
-    /// strip, by `relaxation` times the step that closes the gap of its blade means in
-    /// `forces` to tier 1's strip load (thrust T and tangential force F_t):
-    ///
-    /// - the inflow correction turns the force: the direction atan2(F_t, T) moves to
-    ///   tier 1's (the induced angle the smeared line misses at its own point);
-    /// - the zero-lift angle scales it: the circulation moves to Gamma R_t / R, with R the
-    ///   magnitude of (T, F_t), `d alpha_0 = (Gamma - Gamma_needed) / (pi |W| c k)`.
-    ///
-    /// With both, the line carries tier 1's thrust and torque, strip by strip.
+    /// Trims the calibration in the flow the line actually sees: every calibrated strip's
+    /// zero-lift angle moves by `relaxation` times the step that would make its blade-mean
+    /// circulation in `forces` equal the target, `d alpha_0 = (Gamma - Gamma_t) / (pi |W| c k)`.
     ///
     /// Why: the calibration assumes tier 1's induced inflow, but a smeared body force on a
     /// grid of a few cells per chord induces less velocity at its own line than the lifting
@@ -231,8 +190,8 @@ impl ActuatorLine {
     /// during an open-water run-in and then frozen, the line carries tier 1's mean load on
     /// any grid and answers disturbances (the ice, the wake) through the lift slope.
     ///
-    /// Returns the largest remaining strip-load error of a calibrated strip (before this
-    /// trim step), relative to the largest target load.
+    /// Returns the largest remaining relative circulation error of a calibrated strip
+    /// (before this trim step), relative to the largest target.
     pub fn trim(&mut self, forces: &RotorForces, relaxation: f64) -> Result<f64, HydroError> {
         if !(relaxation > 0.0 && relaxation <= 1.0) {
             return Err(HydroError::OutOfRange {
@@ -242,43 +201,32 @@ impl ActuatorLine {
             });
         }
         let n = self.strips.len();
-        // Per strip: circulation, relative speed, thrust, tangential force, count.
-        let mut sums = vec![[0.0; 5]; n];
+        let mut sums = vec![[0.0; 3]; n];
         for f in &forces.strips {
-            let r = (f.position[1] - self.centre[1]).hypot(f.position[2] - self.centre[2]);
             if let Some(acc) = sums.get_mut(f.strip) {
                 acc[0] += f.circulation;
                 acc[1] += f.relative_speed;
-                acc[2] += f.thrust;
-                acc[3] += if r > 0.0 { f.torque / r } else { 0.0 };
-                acc[4] += 1.0;
+                acc[2] += 1.0;
             }
         }
         let scale = self
             .strips
             .iter()
-            .filter_map(|s| s.target_load)
-            .fold(0.0_f64, |m, [t, q]| m.max(t.hypot(q)))
+            .filter_map(|s| s.target_circulation)
+            .fold(0.0_f64, |m, g| m.max(g.abs()))
             .max(f64::MIN_POSITIVE);
         let mut worst = 0.0_f64;
-        for (s, [gamma, speed, thrust, tangential, count]) in self.strips.iter_mut().zip(sums) {
-            let Some([t_target, q_target]) = s.target_load else {
+        for (s, [gamma, speed, count]) in self.strips.iter_mut().zip(sums) {
+            let Some(target) = s.target_circulation else {
                 continue;
             };
             if count == 0.0 || speed <= 0.0 {
                 continue;
             }
             let (gamma, speed) = (gamma / count, speed / count);
-            let (thrust, tangential) = (thrust / count, tangential / count);
-            let (load, load_target) = (thrust.hypot(tangential), t_target.hypot(q_target));
-            worst = worst.max((thrust - t_target).hypot(tangential - q_target) / scale);
-            let turn = q_target.atan2(t_target) - tangential.atan2(thrust);
-            s.inflow_correction += relaxation * turn;
-            if load > 0.0 {
-                let gamma_needed = gamma * load_target / load;
-                let step = (gamma - gamma_needed) / (PI * speed * s.chord * s.lift_factor);
-                s.alpha0 += relaxation * step;
-            }
+            worst = worst.max((gamma - target).abs() / scale);
+            let step = (gamma - target) / (PI * speed * s.chord * s.lift_factor);
+            s.alpha0 += relaxation * step;
         }
         Ok(worst)
     }
@@ -329,7 +277,7 @@ impl ActuatorLine {
                 let w_t = omega * r - (u[1] * e_theta[1] + u[2] * e_theta[2]);
                 let w_a = u[0];
                 let w2 = w_a * w_a + w_t * w_t;
-                let beta = w_a.atan2(w_t) + s.inflow_correction;
+                let beta = w_a.atan2(w_t);
                 let cl = s.lift_factor * 2.0 * PI * (s.pitch_angle - beta - s.alpha0);
                 let cd = section_drag(w2.sqrt() * s.chord / viscosity, s.t_over_c);
                 let q = 0.5 * density * w2 * s.chord * s.width;
