@@ -46,10 +46,10 @@ pub struct UnitCosts {
 impl Default for UnitCosts {
     fn default() -> Self {
         Self {
-            // The ice scene's flow (RK3, TVD, multigrid pressure, actuator line), one
-            // operating point per core: 21.2 M cell updates of the quick J = 0.5 point took
-            // 75 s of CFD with three points sharing two cores at load average 4.
-            fv_cell_update_s: 3.0e-6,
+            // The ice scene's flow (RK3, TVD, multigrid pressure, actuator line) with the
+            // three quick points sharing two cores: 21 M cell updates per point took 37-60 s
+            // of CFD (load average 3.5).
+            fv_cell_update_s: 2.5e-6,
             dem_particle_step_s: 1.0 / 1.5e7,
             dem_step_s: 1.0e-5,
             panel_influence_s: 2.0e-8,
