@@ -341,6 +341,29 @@ impl DemScene {
     }
 }
 
+/// How far the frozen actuator line's thrust may leave tier 1's before the flow counts as
+/// unstable: ice changes the seed's thrust by a few per cent, so a factor of 3 is far
+/// beyond any physical ice effect (the standard grid at J = 0.4 once swung to 25 times).
+const THRUST_EXCURSION: f64 = 3.0;
+
+/// After the run-in, a rotor thrust beyond [`THRUST_EXCURSION`] times tier 1's (or of the
+/// wrong sign by as much) is a flow instability: the run stops and says so, and what it
+/// wrote stays valid.
+fn check_rotor_thrust(thrust: f64, tier1: f64, time: f64, run_in: f64) -> Result<(), BrashError> {
+    let limit = THRUST_EXCURSION * tier1.abs().max(1e-3);
+    if time > run_in && (thrust - tier1).abs() > limit {
+        return Err(BrashError::stage(
+            "ice flow",
+            format!(
+                "the flow became unstable at t = {time:.4} s: the actuator line's thrust \
+                 {thrust:.1} N left tier 1's {tier1:.1} N by more than {THRUST_EXCURSION} \
+                 times it"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Lowest advance coefficient the coupled scene runs at.
 ///
 /// Below it the actuator line in the finite-volume box has no stable answer: at J = 0
@@ -498,6 +521,7 @@ pub fn simulate(
     let mut history = Vec::with_capacity(steps);
     let mut strips_per_step: Vec<Vec<[f64; 3]>> = Vec::with_capacity(steps);
     let mut tracker = ContactTracker::new(surface, prop.blades());
+    let tier1_thrust = tier1.point.kt * scenario.water.density * n * n * d.powi(4);
     let mut time = 0.0;
     while time < end {
         let info = sim.step().map_err(coupling)?;
@@ -515,6 +539,7 @@ pub fn simulate(
             write_snapshot(folder, &sim, j)?;
         }
         let (thrust, torque) = rotor.as_ref().map_or((0.0, 0.0), |r| (r.thrust, r.torque));
+        check_rotor_thrust(thrust, tier1_thrust, info.time, run_in)?;
         history.push(HistorySample {
             time: info.time,
             thrust: thrust + contact_thrust,
