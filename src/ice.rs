@@ -18,13 +18,8 @@
 //! the contact pressure on the blade, which the superposition (workflow step 4) applies.
 
 use crate::blade::BladeFem;
-use crate::error::BrashError;
-use crate::plan::Plan;
-use crate::report::RunFolder;
 use crate::results::IceFlowPoint;
-use crate::scenario::Scenario;
-use cfd_core::potential::vlm::VlmResult;
-use propeller_geom::{BoundaryTag, Propeller};
+use propeller_geom::BoundaryTag;
 use serde::Serialize;
 
 /// One sample of the time histories.
@@ -178,19 +173,6 @@ pub fn coefficients(thrust: f64, torque: f64, j: f64, rho: f64, n: f64, d: f64) 
         0.0
     };
     (kt, kq, eta)
-}
-
-/// Runs the ice flow at `j` and writes its histories into `folder`.
-pub fn run(
-    scenario: &Scenario,
-    plan: &Plan,
-    prop: &Propeller,
-    tier1: &VlmResult,
-    j: f64,
-    folder: &RunFolder,
-    progress: Option<&indicatif::MultiProgress>,
-) -> Result<IceFlowOutcome, BrashError> {
-    crate::scene::simulate(scenario, plan, prop, tier1, j, folder, progress)
 }
 
 #[cfg(test)]

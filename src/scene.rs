@@ -1,4 +1,4 @@
-//! The coupled propeller–ice scene behind [`crate::ice::run`]: it assembles the crates'
+//! The coupled propeller–ice scene behind [`simulate`]: it assembles the crates'
 //! models and records what the superposition needs. No physics is written here; each piece
 //! is a crate's:
 //!
@@ -451,7 +451,7 @@ impl SceneSizes {
     }
 }
 
-/// Builds and runs the coupled scene at `j`.
+/// Stage 3: builds and runs the coupled scene at `j` and writes its files into `folder`.
 pub fn simulate(
     scenario: &Scenario,
     plan: &Plan,

@@ -17,7 +17,7 @@
 
 use crate::blade::BladeFem;
 use crate::error::BrashError;
-use crate::ice::{self, IceFlowOutcome};
+use crate::ice::IceFlowOutcome;
 use crate::plan::{Plan, UnitCosts};
 use crate::report::RunFolder;
 use crate::results::{OpenWater, RunResults, StrengthCase};
@@ -218,9 +218,9 @@ pub fn run(
         .par_iter()
         .map(|&j| {
             let t1 = tier1(&blade, scenario, &plan, j)?;
-            let ice = scenario
-                .active_ice()
-                .map(|_| ice::run(scenario, &plan, &prop, &t1, j, &folder, bars.as_ref()));
+            let ice = scenario.active_ice().map(|_| {
+                crate::scene::simulate(scenario, &plan, &prop, &t1, j, &folder, bars.as_ref())
+            });
             Ok::<_, BrashError>((t1, ice))
         })
         .collect();
