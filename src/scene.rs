@@ -273,8 +273,21 @@ fn patch_injector(
         velocity: [speed, 0.0, 0.0],
         rate: ice.injector.rate_per_s,
         start,
-        end: start + window,
+        end: whole_wave_end(start, window, rows_cols(ice) / ice.injector.rate_per_s),
     }
+}
+
+fn rows_cols(ice: &Ice) -> f64 {
+    (ice.injector.rows * ice.injector.columns) as f64
+}
+
+/// The end of a release window of whole waves: the wave count nearest `window / interval`
+/// (at least one), so the spheres released differ from rate x window by at most half a wave
+/// (a window that simply ended at `start + window` would release the last wave whole, up to a
+/// wave too many).
+fn whole_wave_end(start: f64, window: f64, interval: f64) -> f64 {
+    let waves = (window / interval).round().max(1.0);
+    start + (waves - 0.5) * interval
 }
 
 /// The stream layout's lattice: the seed's rate at a volume fraction c with no two spheres
@@ -407,7 +420,7 @@ fn stream_injectors(
                 velocity: [speed, 0.0, 0.0],
                 rate: inj.rate_per_s / columns as f64,
                 start,
-                end: start + window,
+                end: whole_wave_end(start, window, (rows * columns) as f64 / inj.rate_per_s),
             }
         })
         .collect())
@@ -1215,6 +1228,27 @@ mod tests {
                 let gap = (0..3).map(|k| (p[k] - q[k]).powi(2)).sum::<f64>().sqrt();
                 assert!(gap > d, "two release points {gap} m apart");
             }
+        }
+    }
+
+    #[test]
+    fn whole_waves_release_the_requested_ice_to_half_a_wave() {
+        let (scenario, prop) = seed();
+        let mut ice = scenario.ice.clone().unwrap();
+        for window in [0.05, 0.12, 0.2, 0.37] {
+            ice.injector.window_s = [0.3, 0.3 + window];
+            let requested = ice.injector.rate_per_s * window;
+            let set = stream_injectors(&ice, &prop, 0, 0.88, 0.3, 0.2).unwrap();
+            let wave: usize = set.iter().map(|i| i.count_u * i.count_v).sum();
+            // Waves leave at start + k interval while before end.
+            let released: f64 = set
+                .iter()
+                .map(|i| ((i.end - i.start) / i.interval()).ceil() * (i.count_u * i.count_v) as f64)
+                .sum();
+            assert!(
+                (released - requested).abs() <= 0.5 * wave as f64 + 1e-9,
+                "window {window} s: {released} released for {requested} requested, waves of {wave}"
+            );
         }
     }
 
