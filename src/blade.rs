@@ -6,6 +6,7 @@
 //! applied to face and back in radial strips (Table 9) or, here also, as the full field.
 
 use crate::error::BrashError;
+use crate::ice::ContactSample;
 use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis, TetMesh};
 use propeller_geom::{BoundaryTag, Propeller, SolidMeshOptions, TetOrder};
 use serde::Serialize;
@@ -27,6 +28,8 @@ pub struct WettedFace {
     pub chord_fraction: f64,
     /// Area, m².
     pub area: f64,
+    /// Centroid in blade-0 coordinates, m.
+    pub centroid: [f64; 3],
 }
 
 /// One blade ready for fem-tet.
@@ -73,6 +76,7 @@ impl BladeFem {
                         r_over_r: face.params[0],
                         chord_fraction: face.params[1],
                         area: solid.face_area(f),
+                        centroid: solid.face_centroid(f),
                     });
                 }
             }
@@ -111,6 +115,61 @@ impl BladeFem {
             group: WETTED.into(),
             pressures,
         }
+    }
+
+    /// The contact pressure on each wetted FEM face, force-conserving, with every contact
+    /// force spread over a footprint of radius `footprint_radius` (m) on the FEM surface.
+    ///
+    /// Each sample's normal force goes to the wetted faces of its own surface (any surface if
+    /// the FEM mesh has none of that tag) whose centroids lie within the footprint, weighted
+    /// by face area times the Hertz profile sqrt(1 - rho^2 / a^2) (Johnson, *Contact
+    /// Mechanics*, 1985, eq. 4.20), and normalised so the face forces sum to the sample's.
+    /// A footprint smaller than the faces falls back to the nearest face. The DEM and FEM
+    /// meshes differ, so a per-face copy of the triangle pressure would scale the load by the
+    /// area ratio; the force does not.
+    ///
+    /// Why a footprint: a DEM contact is a point force, and the peak stress under a point
+    /// force on a solid grows without bound as the FEM mesh is refined (Boussinesq), so a
+    /// per-face load has no mesh-converged stress. The elastic Hertz patch of a 5 mm ice
+    /// sphere at 0.3 N is 0.06 mm across, far below any blade mesh; a crushing ice piece's
+    /// contact grows with penetration toward its own cross-section (Daley 1999, the
+    /// pressure-area model behind UR I3's load patches), so the default footprint is the
+    /// particle's radius: the patch the DEM resolves, and the largest the piece can load.
+    pub fn contact_pressures(&self, samples: &[ContactSample], footprint_radius: f64) -> Vec<f64> {
+        let mut force = vec![0.0; self.wetted.len()];
+        let mut weights = Vec::new();
+        for s in samples {
+            let has_tag = self.wetted.iter().any(|f| f.tag == s.tag);
+            let on_surface = |f: &WettedFace| !has_tag || f.tag == s.tag;
+            let distance = |f: &WettedFace| {
+                let d = [0, 1, 2].map(|k| f.centroid[k] - s.position[k]);
+                (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]).sqrt()
+            };
+            weights.clear();
+            weights.extend(self.wetted.iter().enumerate().filter_map(|(k, f)| {
+                let rho = distance(f) / footprint_radius;
+                (on_surface(f) && rho < 1.0).then(|| (k, f.area * (1.0 - rho * rho).sqrt()))
+            }));
+            let total: f64 = weights.iter().map(|w| w.1).sum();
+            if total > 0.0 {
+                for &(k, w) in &weights {
+                    force[k] += s.force * w / total;
+                }
+            } else if let Some((k, _)) = self
+                .wetted
+                .iter()
+                .enumerate()
+                .filter(|(_, f)| on_surface(f))
+                .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
+            {
+                force[k] += s.force;
+            }
+        }
+        force
+            .iter()
+            .zip(&self.wetted)
+            .map(|(f, w)| if w.area > 0.0 { f / w.area } else { 0.0 })
+            .collect()
     }
 
     /// The seed's strip method (section 3.2, Table 9): the blade from hub to tip cut into

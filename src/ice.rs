@@ -53,6 +53,8 @@ pub struct ContactSample {
     pub pressure: f64,
     /// Normal contact force on the triangle, N, positive into the blade.
     pub force: f64,
+    /// Centroid of the triangle in blade-0 coordinates, m.
+    pub position: [f64; 3],
 }
 
 /// An impact in blade coordinates.
@@ -104,34 +106,11 @@ impl IceFlowOutcome {
         interp(&self.strip_r_over_r, &self.strip_ratio, r_over_r).unwrap_or(1.0)
     }
 
-    /// The contact pressure on each wetted FEM face, force-conserving: every contact
-    /// sample's normal force goes to the nearest wetted face in (r/R, chord fraction) on
-    /// the same surface (any surface if the FEM mesh has none of that tag) and is spread
-    /// over that face's area. The DEM and FEM meshes differ, so a per-face copy of the
-    /// triangle pressure would scale the load by the area ratio; the force does not.
-    pub fn contact_pressure_on(&self, fem: &BladeFem) -> Vec<f64> {
-        let mut force = vec![0.0; fem.wetted.len()];
-        for s in &self.contact {
-            let distance = |f: &crate::blade::WettedFace| {
-                (s.r_over_r - f.r_over_r).hypot(0.5 * (s.chord_fraction - f.chord_fraction))
-            };
-            let nearest = |same_tag: bool| {
-                fem.wetted
-                    .iter()
-                    .enumerate()
-                    .filter(|(_, f)| !same_tag || f.tag == s.tag)
-                    .min_by(|a, b| distance(a.1).total_cmp(&distance(b.1)))
-                    .map(|(k, _)| k)
-            };
-            if let Some(k) = nearest(true).or_else(|| nearest(false)) {
-                force[k] += s.force;
-            }
-        }
-        force
-            .iter()
-            .zip(&fem.wetted)
-            .map(|(f, w)| if w.area > 0.0 { f / w.area } else { 0.0 })
-            .collect()
+    /// The contact pressure of the critical instant on each wetted FEM face, every force
+    /// spread over a footprint of radius `footprint_radius` (m): see
+    /// [`BladeFem::contact_pressures`].
+    pub fn contact_pressure_on(&self, fem: &BladeFem, footprint_radius: f64) -> Vec<f64> {
+        fem.contact_pressures(&self.contact, footprint_radius)
     }
 }
 

@@ -167,7 +167,7 @@ pub fn write_blade_vtu(
         contact: p
             .ice
             .as_ref()
-            .map(|i| i.contact_pressure_on(fem))
+            .map(|i| i.contact_pressure_on(fem, scenario.contact_footprint_radius()))
             .unwrap_or_default(),
     };
     let pressure = blade_pressure(fem, &set, scenario.fem.strips);

@@ -277,6 +277,10 @@ pub struct FemSettings {
     pub strips: usize,
     /// Also solve the full-field load (no strip averaging).
     pub full_field: bool,
+    /// Radius of the patch over which each DEM contact force is spread on the FEM surface,
+    /// m; default: the ice particle's radius (see [`crate::ice::IceFlowOutcome::contact_pressure_on`]).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub contact_footprint_radius: Option<f64>,
 }
 
 impl Default for FemSettings {
@@ -285,6 +289,7 @@ impl Default for FemSettings {
             order: 2,
             strips: 7,
             full_field: true,
+            contact_footprint_radius: None,
         }
     }
 }
@@ -406,6 +411,15 @@ impl Scenario {
         self.ice.as_ref().filter(|ice| ice.enabled)
     }
 
+    /// The contact footprint radius, m: `fem.contact_footprint_radius`, or the ice particle's
+    /// radius; 0 without ice (no contact load to spread).
+    pub fn contact_footprint_radius(&self) -> f64 {
+        self.fem.contact_footprint_radius.unwrap_or_else(|| {
+            self.active_ice()
+                .map_or(0.0, |ice| 0.5 * ice.particle_diameter)
+        })
+    }
+
     /// Checks every range; the error names the field and its limit.
     pub fn validate(&self) -> Result<(), ScenarioError> {
         positive("water.density", self.water.density)?;
@@ -434,6 +448,9 @@ impl Scenario {
         }
         if !(1..=40).contains(&self.fem.strips) {
             return invalid("fem.strips", self.fem.strips, "must be in 1..=40");
+        }
+        if let Some(a) = self.fem.contact_footprint_radius {
+            positive("fem.contact_footprint_radius", a)?;
         }
         positive("material.youngs_modulus", self.material.youngs_modulus)?;
         positive("material.density", self.material.density)?;

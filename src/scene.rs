@@ -693,7 +693,7 @@ pub fn simulate(
     let bar = progress_bar(progress, (end * 1e3).ceil() as u64, j);
     let mut history = Vec::with_capacity(steps);
     let mut strips_per_step: Vec<Vec<[f64; 3]>> = Vec::with_capacity(steps);
-    let mut tracker = ContactTracker::new(surface, prop.blades());
+    let mut tracker = ContactTracker::new(surface, prop);
     let tier1_thrust = tier1.point.kt * scenario.water.density * n * n * d.powi(4);
     let mut time = 0.0;
     while time < end {
@@ -799,6 +799,8 @@ struct ContactTracker<'a> {
     normals: Vec<[f64; 3]>,
     areas: Vec<f64>,
     centroids: Vec<[f64; 3]>,
+    /// Centroids turned onto blade 0.
+    blade0_centroids: Vec<[f64; 3]>,
     peak_load: f64,
     peak_time: Option<f64>,
     peak_blade: usize,
@@ -806,15 +808,24 @@ struct ContactTracker<'a> {
 }
 
 impl<'a> ContactTracker<'a> {
-    fn new(surface: &'a propeller_geom::SurfaceMesh, blades: usize) -> Self {
+    fn new(surface: &'a propeller_geom::SurfaceMesh, prop: &Propeller) -> Self {
         let n = surface.triangles.len();
+        let blades = prop.blades();
+        let centroids: Vec<[f64; 3]> = (0..n).map(|i| centroid(surface, i)).collect();
+        // Blade k is blade 0 turned by its blade angle; turning on to a full turn brings it home.
+        let blade0_centroids = centroids
+            .iter()
+            .zip(&surface.blade)
+            .map(|(&c, &k)| prop.to_blade((blades - k as usize % blades) % blades, c))
+            .collect();
         Self {
             surface,
             blades,
             previous: vec![[0.0; 3]; n],
             normals: (0..n).map(|i| surface.triangle_normal(i)).collect(),
             areas: (0..n).map(|i| surface.triangle_area(i)).collect(),
-            centroids: (0..n).map(|i| centroid(surface, i)).collect(),
+            centroids,
+            blade0_centroids,
             peak_load: 0.0,
             peak_time: None,
             peak_blade: 0,
@@ -873,6 +884,7 @@ impl<'a> ContactTracker<'a> {
                 chord_fraction: self.surface.params[t][1],
                 pressure: p,
                 force: p * self.areas[t],
+                position: self.blade0_centroids[t],
             })
             .collect()
     }

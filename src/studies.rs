@@ -21,17 +21,18 @@ pub const STRIP_COUNTS: [usize; 3] = [3, 7, 11];
 pub struct StudyRow {
     /// Elements of the mesh.
     pub elements: usize,
-    /// Strips of the load.
-    pub strips: usize,
+    /// Strips of the load; `None` for the full field.
+    pub strips: Option<usize>,
     /// Maximum von Mises stress, MPa.
     pub max_von_mises_mpa: f64,
-    /// Change against the previous row, relative.
+    /// Change against the previous row of the same load (strips or full field), relative.
     pub change: f64,
-    /// Wall time of the solve, s.
+    /// Wall time of the mesh, factorisation and solve, s.
     pub wall_time_s: f64,
 }
 
 fn load_set<'a>(
+    scenario: &Scenario,
     p: &'a OperatingLoads,
     scale: &'a dyn Fn(f64) -> f64,
     fem: &BladeFem,
@@ -47,51 +48,65 @@ fn load_set<'a>(
         contact: p
             .ice
             .as_ref()
-            .map(|i| i.contact_pressure_on(fem))
+            .map(|i| i.contact_pressure_on(fem, scenario.contact_footprint_radius()))
             .unwrap_or_default(),
     }
 }
 
-fn solve_row(
+/// Solves the point's load on one mesh for each strip choice (`None`: the full field), on
+/// one factorisation.
+fn solve_rows(
     scenario: &Scenario,
     prop: &Propeller,
     p: &OperatingLoads,
     grid: [usize; 3],
-    strips: usize,
+    strip_choices: &[Option<usize>],
     sigma_ref: f64,
-) -> Result<(StudyRow, StrengthCase), BrashError> {
+) -> Result<Vec<(StudyRow, StrengthCase)>, BrashError> {
     let start = std::time::Instant::now();
     let fem = BladeFem::new(prop, grid, ElementOrder::Quadratic)?;
     let analysis = fem.analysis(elastic_material(scenario)?)?;
     let scale = |r: f64| p.ice.as_ref().map_or(1.0, |i| i.strip_scale(r));
-    let set = load_set(p, &scale, &fem);
-    let case = strength_case(
-        &fem,
-        &analysis,
-        &set,
-        Some(strips),
-        scenario.operation.rps,
-        sigma_ref,
-    )?;
-    let row = StudyRow {
-        elements: fem.elements(),
-        strips,
-        max_von_mises_mpa: case.max_von_mises_mpa,
-        change: f64::NAN,
-        wall_time_s: start.elapsed().as_secs_f64(),
-    };
-    Ok((row, case))
+    let set = load_set(scenario, p, &scale, &fem);
+    strip_choices
+        .iter()
+        .map(|&strips| {
+            let case = strength_case(
+                &fem,
+                &analysis,
+                &set,
+                strips,
+                scenario.operation.rps,
+                sigma_ref,
+            )?;
+            let row = StudyRow {
+                elements: fem.elements(),
+                strips,
+                max_von_mises_mpa: case.max_von_mises_mpa,
+                change: f64::NAN,
+                wall_time_s: start.elapsed().as_secs_f64(),
+            };
+            Ok((row, case))
+        })
+        .collect()
 }
 
+/// Fills each row's change against the previous row of the same load.
 fn with_changes(mut rows: Vec<StudyRow>) -> Vec<StudyRow> {
     for k in 1..rows.len() {
-        rows[k].change = rows[k].max_von_mises_mpa / rows[k - 1].max_von_mises_mpa - 1.0;
+        if let Some(prev) = (0..k).rev().find(|&i| rows[i].strips == rows[k].strips) {
+            rows[k].change = rows[k].max_von_mises_mpa / rows[prev].max_von_mises_mpa - 1.0;
+        }
     }
     rows
 }
 
+/// Mesh scales of the mesh study, against the planned FEM grid.
+pub const MESH_SCALES: [f64; 4] = [0.5, 0.75, 1.0, 1.5];
+
 /// Runs the strip study and (if planned) the mesh study; writes `strip_study.json` and
-/// `mesh_study.json`; returns their cases for the strength table.
+/// `mesh_study.json`; returns their cases for the strength table. The mesh study solves
+/// the seed's 3 strips and, when `fem.full_field` is set, the full field on every mesh.
 pub fn run(
     scenario: &Scenario,
     plan: &Plan,
@@ -101,21 +116,30 @@ pub fn run(
     folder: &RunFolder,
 ) -> Result<Vec<StrengthCase>, BrashError> {
     let grid = plan.resolution.fem_grid;
-    let mut strip_rows = Vec::new();
-    let mut cases = Vec::new();
-    for strips in STRIP_COUNTS {
-        let (row, mut case) = solve_row(scenario, prop, point, grid, strips, sigma_ref)?;
-        case.case = format!("strip study: {}", case.case);
-        strip_rows.push(row);
-        cases.push(case);
-    }
+    let choices: Vec<Option<usize>> = STRIP_COUNTS.iter().map(|&n| Some(n)).collect();
+    let (strip_rows, mut cases): (Vec<_>, Vec<_>) =
+        solve_rows(scenario, prop, point, grid, &choices, sigma_ref)?
+            .into_iter()
+            .map(|(row, mut case)| {
+                case.case = format!("strip study: {}", case.case);
+                (row, case)
+            })
+            .unzip();
     folder.write_json("strip_study.json", &with_changes(strip_rows))?;
     if plan.resolution.mesh_study {
+        let mut choices = vec![Some(3)];
+        if scenario.fem.full_field {
+            choices.push(None);
+        }
         let mut mesh_rows = Vec::new();
-        for k in [0.5, 0.75, 1.0, 1.5] {
+        for k in MESH_SCALES {
             let g = grid.map(|n| ((n as f64 * k).round() as usize).max(2));
             let g = [g[0], g[1], ((grid[2] as f64 * k).round() as usize).max(1)];
-            mesh_rows.push(solve_row(scenario, prop, point, g, 3, sigma_ref)?.0);
+            for (row, mut case) in solve_rows(scenario, prop, point, g, &choices, sigma_ref)? {
+                case.case = format!("mesh study, {} elements: {}", row.elements, case.case);
+                mesh_rows.push(row);
+                cases.push(case);
+            }
         }
         folder.write_json("mesh_study.json", &with_changes(mesh_rows))?;
     }

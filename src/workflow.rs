@@ -322,7 +322,7 @@ fn strength(
                 name: format!("J={} ice", p.j),
                 hydro: &p.tier1.pressure,
                 strip_scale: Some(&scale),
-                contact: ice.contact_pressure_on(&fem),
+                contact: ice.contact_pressure_on(&fem, scenario.contact_footprint_radius()),
             };
             cases.push(strength_case(
                 &fem,

@@ -229,6 +229,13 @@ impl SolidMesh {
         0.5 * dot(v, v).sqrt()
     }
 
+    /// Centroid of boundary face `f` (of its corner triangle), m.
+    pub fn face_centroid(&self, f: usize) -> [f64; 3] {
+        let n = &self.boundary[f].nodes;
+        let [a, b, c] = [n[0], n[1], n[2]].map(|k| self.points[k]);
+        [0, 1, 2].map(|k| (a[k] + b[k] + c[k]) / 3.0)
+    }
+
     /// Total area of the boundary faces with `tag`, m^2.
     pub fn tagged_area(&self, tag: BoundaryTag) -> f64 {
         (0..self.boundary.len())
