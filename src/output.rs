@@ -25,6 +25,18 @@ pub struct SeedTables {
     pub fem_strip_study: SeedStripStudy,
     /// Section 4.4: the safety factors of the 7-strip method.
     pub safety_factors: SeedSafetyFactors,
+    /// Section 4.3: the bollard means in open water and in ice.
+    pub bollard: SeedBollard,
+}
+
+/// Seed section 4.3: mean thrust and torque at J = 0.
+#[derive(Debug, Clone, serde::Deserialize)]
+#[allow(missing_docs)]
+pub struct SeedBollard {
+    pub thrust_ice_n: f64,
+    pub thrust_ow_n: f64,
+    pub torque_ice_nm: f64,
+    pub torque_ow_nm: f64,
 }
 
 /// Seed section 4.4.
@@ -230,6 +242,63 @@ fn ice_flow_figures(md: &mut Markdown, points: &[IceFlowPoint]) {
 }
 
 /// The seed's three safety factors beside Brash's same cases (7 strips and full field).
+/// The bollard point in ice beside the seed's section 4.3 means (eta is 0 at J = 0, so the
+/// thrust and torque themselves are compared).
+fn bollard_table(md: &mut Markdown, p: &IceFlowPoint, seed: &SeedBollard) {
+    let change = |ice: f64, ow: f64| format!("{:+.2} %", 100.0 * (ice / ow - 1.0));
+    let with_error =
+        |ice: f64, ow: f64, error: f64| format!("{} ± {:.2} %", change(ice, ow), 100.0 * error);
+    let rows = vec![
+        vec![
+            "thrust (N)".to_string(),
+            format!("{:.2}", p.thrust_open_water_n),
+            format!("{:.2}", p.thrust_n),
+            with_error(p.thrust_n, p.thrust_open_water_n, p.thrust_change_error),
+            format!("{:.2} / {:.2}", seed.thrust_ow_n, seed.thrust_ice_n),
+            change(seed.thrust_ice_n, seed.thrust_ow_n),
+        ],
+        vec![
+            "torque (N m)".to_string(),
+            format!("{:.3}", p.torque_open_water_nm),
+            format!("{:.3}", p.torque_nm),
+            with_error(p.torque_nm, p.torque_open_water_nm, p.torque_change_error),
+            format!("{:.2} / {:.2}", seed.torque_ow_nm, seed.torque_ice_nm),
+            change(seed.torque_ice_nm, seed.torque_ow_nm),
+        ],
+    ];
+    md.heading("Bollard in ice (seed section 4.3)");
+    md.paragraph(&format!(
+        "J = 0, the ice released at rest all at once; {} impacts ({:.0} % face, {:.0} % LE), \
+         {} / {} spheres released; {}.",
+        p.impacts,
+        100.0 * p.face_share,
+        100.0 * p.leading_edge_share,
+        p.particles_released,
+        p.particles_requested,
+        p.ice_at_end
+    ));
+    if p.impacts == 0 {
+        md.paragraph(
+            "No ice reached the blades, so the changes below are the bollard flow's own \
+             development between the two windows, not an ice effect; their batch-means \
+             errors assume a steady flow. At bollard the suction one diameter ahead of the \
+             disk is weak (actuator-disk theory on the axis: 0.11 u_d) against the buoyant \
+             rise of the ice (docs/workflow.md, Bollard in ice).",
+        );
+    }
+    md.table(
+        &[
+            "",
+            "open water",
+            "ice",
+            "change",
+            "seed ow / ice",
+            "seed change",
+        ],
+        &rows,
+    );
+}
+
 fn safety_factor_table(md: &mut Markdown, results: &RunResults, seed: &SeedSafetyFactors) {
     let find = |name: &str| results.strength.iter().find(|c| c.case == name);
     let rows: Vec<Vec<String>> = [
@@ -474,11 +543,15 @@ pub fn write_report(
                     f3(10.0 * p.kq),
                     f3(p.eta_open_water),
                     f3(p.eta),
-                    format!(
-                        "{:.2} ± {:.2} %",
-                        100.0 * p.eta_drop,
-                        100.0 * p.eta_drop_error
-                    ),
+                    if p.eta_drop.is_finite() {
+                        format!(
+                            "{:.2} ± {:.2} %",
+                            100.0 * p.eta_drop,
+                            100.0 * p.eta_drop_error
+                        )
+                    } else {
+                        "- (bollard)".into()
+                    },
                     seed_drop,
                     format!(
                         "{} ({:.0} % face, {:.0} % LE)",
@@ -506,6 +579,9 @@ pub fn write_report(
             ],
             &rows,
         );
+    }
+    if let Some(p) = results.ice_flow.iter().find(|p| p.j == 0.0) {
+        bollard_table(&mut md, p, &seed.bollard);
     }
     if !results.ice_flow.is_empty() {
         ice_flow_figures(&mut md, &results.ice_flow);
@@ -586,6 +662,13 @@ mod tests {
     fn point(j: f64, drop: f64, error: f64) -> IceFlowPoint {
         IceFlowPoint {
             j,
+            thrust_open_water_n: 40.0,
+            thrust_n: 39.0,
+            torque_open_water_nm: 1.0,
+            torque_nm: 1.02,
+            thrust_change_error: 0.01,
+            torque_change_error: 0.01,
+            ice_at_end: String::new(),
             kt: 0.2,
             kq: 0.02,
             eta: 0.5,

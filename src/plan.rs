@@ -234,10 +234,7 @@ fn ice_flow_step(
         .iter()
         .copied()
         .chain(scenario.operation.bollard.then_some(0.0))
-        .filter(|&j| j >= crate::scene::MIN_ICE_FLOW_J)
         .collect();
-    let skipped =
-        scenario.operation.ice_j.len() + usize::from(scenario.operation.bollard) - js.len();
     let coupling = if two_way { "two-way" } else { "one-way" };
     let sizes: Result<Vec<SceneSizes>, BrashError> = js
         .iter()
@@ -284,14 +281,10 @@ fn ice_flow_step(
              (two-way above {TWO_WAY_LOADING:.0e} or beyond quick fidelity); the fluid step \
              lets the blade tip sweep one cell; the DEM step is dem-hertz's critical step \
              (Rayleigh and Hertz times){release}{}",
-            if skipped > 0 {
-                format!(
-                    "; {skipped} point(s) below J = {} not run (the actuator line diverges \
-                     at bollard)",
-                    crate::scene::MIN_ICE_FLOW_J
-                )
+            if scenario.operation.bollard {
+                "; at bollard the ice is released at rest, all at once (seed section 4.3)"
             } else {
-                String::new()
+                ""
             }
         ),
         estimated_s: total / threads,

@@ -34,6 +34,21 @@ impl OpenWater {
 pub struct IceFlowPoint {
     /// Advance coefficient.
     pub j: f64,
+    /// Mean thrust over the open-water window, N.
+    pub thrust_open_water_n: f64,
+    /// Mean thrust over the interaction window, N.
+    pub thrust_n: f64,
+    /// Mean torque over the open-water window, N m.
+    pub torque_open_water_nm: f64,
+    /// Mean torque over the interaction window, N m.
+    pub torque_nm: f64,
+    /// Standard error of thrust_n / thrust_open_water_n (batch means).
+    pub thrust_change_error: f64,
+    /// Standard error of torque_nm / torque_open_water_nm (batch means).
+    pub torque_change_error: f64,
+    /// Where the ice is at the end of the run (count, mean axial velocity, mean r/R, how
+    /// near the rotor plane the nearest upstream sphere came).
+    pub ice_at_end: String,
     /// Mean thrust coefficient in ice.
     pub kt: f64,
     /// Mean torque coefficient in ice.

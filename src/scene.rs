@@ -158,7 +158,8 @@ impl FlowBackend for RotorFlow {
 /// slower on the quick grid).
 const CELL_MULTIPLE: usize = 8;
 
-/// The box around the propeller: `distance + 0.5` D upstream, 2 D downstream, 0.8 D to the
+/// The box around the propeller: `distance + 0.5` D upstream (`distance`: the farthest
+/// ice), 2 D downstream, 0.8 D to the
 /// sides, with `cells_per_diameter` cubic cells per D, each count a multiple of
 /// [`CELL_MULTIPLE`].
 fn flow_box(d: f64, distance: f64, cells_per_diameter: usize) -> Result<Grid, BrashError> {
@@ -191,7 +192,14 @@ fn flow_solver(
     // at J = 0.4 grew a backflow jet along the side wall from the outlet (-24 m/s against
     // V_A = 0.88 m/s), and the thrust turned negative at 0.59 s with no ice in the box.
     let downstream = BoundaryCondition::Outlet(OutletKind::NoBackflow);
-    let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(0, upstream, downstream);
+    // At bollard the sides are open too: the jet entrains water from all round, where
+    // free-slip sides 0.8 D from the axis make a duct whose flow drifts for seconds.
+    let sides = if v_a > 0.0 {
+        BoundaryCondition::FreeSlip
+    } else {
+        BoundaryCondition::Outlet(OutletKind::ZeroGradient)
+    };
+    let bcs = Boundaries::all(sides).with_axis(0, upstream, downstream);
     let mut cfg = FlowConfig {
         density: scenario.water.density,
         viscosity: scenario.water.viscosity / scenario.water.density,
@@ -231,17 +239,87 @@ fn coupling(e: fsi_coupling::CouplingError) -> BrashError {
 /// The injectors over the load-case-2 patch, one plane `distance` D upstream (seed section
 /// 3.1): the scenario's lattice over the patch, or the stream layout if a concentration is
 /// given (see [`stream_injectors`]).
+///
+/// Ice released at rest (bollard without `ice.injector.initial_speed`) leaves at once, as
+/// the seed does at J = 0 (section 4.3): the stream layout's waves stand as a block
+/// ([`block_injectors`]). The patch lattice cannot: its waves would all fall on the same
+/// points.
 fn injectors(
     ice: &Ice,
     prop: &Propeller,
     material: usize,
     speed: f64,
     start: f64,
+    disk_speed: f64,
 ) -> Result<Vec<Injector>, BrashError> {
     match ice.injector.concentration {
+        Some(c) if speed <= 0.0 => block_injectors(ice, prop, material, disk_speed, start, c),
+        None if speed <= 0.0 => Err(BrashError::stage(
+            "ice flow",
+            format!(
+                "ice released at rest (speed {speed} m/s) by the patch lattice would put \
+                 every wave on the same points: give ice.injector.concentration (the block \
+                 released at once) or ice.injector.initial_speed > 0"
+            ),
+        )),
         None => Ok(vec![patch_injector(ice, prop, material, speed, start)]),
         Some(c) => stream_injectors(ice, prop, material, speed, start, c),
     }
+}
+
+/// Depth of the block of [`block_injectors`] behind the release plane, m (0 for a stream).
+fn block_depth(
+    ice: &Ice,
+    prop: &Propeller,
+    speed: f64,
+    disk_speed: f64,
+) -> Result<f64, BrashError> {
+    match ice.injector.concentration {
+        Some(c) if speed <= 0.0 => {
+            let layout = StreamLayout::new(ice, prop, disk_speed, c)?;
+            let per_wave = layout.rows * layout.columns;
+            let spacing = disk_speed * per_wave as f64 / ice.injector.rate_per_s;
+            Ok((wave_count(ice, per_wave) - 1) as f64 * spacing)
+        }
+        _ => Ok(0.0),
+    }
+}
+
+/// Waves of whole lattices nearest the requested `rate x window` spheres (at least one).
+fn wave_count(ice: &Ice, per_wave: usize) -> usize {
+    let inj = &ice.injector;
+    let requested = inj.rate_per_s * (inj.window_s[1] - inj.window_s[0]);
+    ((requested / per_wave as f64).round() as usize).max(1)
+}
+
+/// The ice released at rest, all at `start`: the stream layout at the disk speed
+/// `layout_speed` (V_A + u_d, what carries the ice through the blades), its whole waves
+/// standing one behind the other a stream spacing U N / rate apart from the release plane
+/// upstream. The count and the volume fraction are the stream's, as the seed keeps them at
+/// bollard.
+fn block_injectors(
+    ice: &Ice,
+    prop: &Propeller,
+    material: usize,
+    layout_speed: f64,
+    start: f64,
+    concentration: f64,
+) -> Result<Vec<Injector>, BrashError> {
+    let columns = stream_injectors(ice, prop, material, layout_speed, start, concentration)?;
+    let per_wave: usize = columns.iter().map(|i| i.count_u * i.count_v).sum();
+    let interval = per_wave as f64 / ice.injector.rate_per_s;
+    let spacing = layout_speed * interval;
+    Ok((0..wave_count(ice, per_wave))
+        .flat_map(|k| {
+            columns.iter().map(move |c| Injector {
+                origin: [c.origin[0] - k as f64 * spacing, c.origin[1], c.origin[2]],
+                velocity: [0.0; 3],
+                // One wave: the next would come a whole interval later.
+                end: start + 0.5 * c.interval(),
+                ..*c
+            })
+        })
+        .collect())
 }
 
 /// The seed's lattice: rows along the radius over the patch's r/R range, columns across the
@@ -257,7 +335,6 @@ fn patch_injector(
     let [r0, r1] = ice.injector.r_over_r;
     let section = prop.section(0.5 * (r0 + r1));
     let width = section.chord_m * section.pitch_angle_rad.cos();
-    let window = ice.injector.window_s[1] - ice.injector.window_s[0];
     Injector {
         origin: [
             -ice.injector.distance_diameters * prop.diameter(),
@@ -273,21 +350,17 @@ fn patch_injector(
         velocity: [speed, 0.0, 0.0],
         rate: ice.injector.rate_per_s,
         start,
-        end: whole_wave_end(start, window, rows_cols(ice) / ice.injector.rate_per_s),
+        end: whole_wave_end(ice, start, ice.injector.rows * ice.injector.columns),
     }
 }
 
-fn rows_cols(ice: &Ice) -> f64 {
-    (ice.injector.rows * ice.injector.columns) as f64
-}
-
-/// The end of a release window of whole waves: the wave count nearest `window / interval`
-/// (at least one), so the spheres released differ from rate x window by at most half a wave
-/// (a window that simply ended at `start + window` would release the last wave whole, up to a
-/// wave too many).
-fn whole_wave_end(start: f64, window: f64, interval: f64) -> f64 {
-    let waves = (window / interval).round().max(1.0);
-    start + (waves - 0.5) * interval
+/// The end of a release window of whole waves of `per_wave` spheres: [`wave_count`] waves,
+/// so the spheres released differ from rate x window by at most half a wave (a window that
+/// simply ended at `start + window` would release the last wave whole, up to a wave too
+/// many).
+fn whole_wave_end(ice: &Ice, start: f64, per_wave: usize) -> f64 {
+    let interval = per_wave as f64 / ice.injector.rate_per_s;
+    start + (wave_count(ice, per_wave) as f64 - 0.5) * interval
 }
 
 /// The stream layout's lattice: the seed's rate at a volume fraction c with no two spheres
@@ -392,7 +465,6 @@ fn stream_injectors(
         pitch,
     } = StreamLayout::new(ice, prop, speed, concentration)?;
     let x = -inj.distance_diameters * prop.diameter();
-    let window = inj.window_s[1] - inj.window_s[0];
     let dtheta = arc / columns as f64;
     // The patch's azimuth is +z (blade 0's reference line at the release instant).
     let (inner, outer) = (
@@ -420,7 +492,7 @@ fn stream_injectors(
                 velocity: [speed, 0.0, 0.0],
                 rate: inj.rate_per_s / columns as f64,
                 start,
-                end: whole_wave_end(start, window, (rows * columns) as f64 / inj.rate_per_s),
+                end: whole_wave_end(ice, start, rows * columns),
             }
         })
         .collect())
@@ -444,6 +516,7 @@ impl DemScene {
         grid: &Grid,
         j: f64,
         run_in: f64,
+        disk_speed: f64,
     ) -> Result<Self, BrashError> {
         let (n, d) = (scenario.operation.rps, prop.diameter());
         let v_a = j * n * d;
@@ -486,7 +559,7 @@ impl DemScene {
         })
         .map_err(dem)?;
         let speed = ice.injector.initial_speed.unwrap_or(v_a);
-        let release = injectors(ice, prop, ice_mat, speed, run_in)?;
+        let release = injectors(ice, prop, ice_mat, speed, run_in, disk_speed)?;
         Ok(Self {
             materials,
             config,
@@ -537,26 +610,11 @@ fn check_rotor_thrust(thrust: f64, tier1: f64, time: f64, run_in: f64) -> Result
     Ok(())
 }
 
-/// Lowest advance coefficient the coupled scene runs at.
-///
-/// Below it the actuator line in the finite-volume box has no stable answer: at J = 0
-/// (bollard) the line's linear lift (no stall) and the jet recirculating between the
-/// free-slip sides of a 1.6 D box feed each other, and the flow accelerates until the ice
-/// leaves the coupling's speed limit (measured on the quick grid: thrust swinging from -1
-/// to +4 kN after 0.4 s, fluid speeds near 100 m/s at 0.57 s). Tier 1 still answers the
-/// open-water bollard point.
-pub const MIN_ICE_FLOW_J: f64 = 0.1;
-
 fn check_advance(j: f64) -> Result<(), BrashError> {
-    if j < MIN_ICE_FLOW_J {
+    if !(j.is_finite() && j >= 0.0) {
         return Err(BrashError::stage(
             "ice flow",
-            format!(
-                "J = {j} is below {MIN_ICE_FLOW_J}: the actuator line in the finite-volume box \
-                 diverges at bollard (linear lift without stall, recirculating jet in a \
-                 closed-side box); the bollard ice case needs a stall model and a wider open \
-                 box, which Brash does not have"
-            ),
+            format!("J = {j} must be finite and >= 0 (0: bollard)"),
         ));
     }
     Ok(())
@@ -582,6 +640,12 @@ pub struct SceneSizes {
     pub coupling_steps: usize,
     /// Particles the injector is asked to release.
     pub particles_requested: usize,
+    /// Disk speed V_A + u_d of momentum theory, m/s: the ice's approach speed through the
+    /// blades, and the speed of the stream layout at rest (bollard).
+    pub disk_speed: f64,
+    /// Distance of the farthest released ice upstream of the rotor plane, D: the release
+    /// plane, or the back of the block released at rest.
+    pub ice_upstream_d: f64,
 }
 
 impl SceneSizes {
@@ -599,17 +663,24 @@ impl SceneSizes {
             .ok_or_else(|| BrashError::stage("ice flow", "the scenario has no ice"))?;
         let (n, d) = (scenario.operation.rps, prop.diameter());
         let cpd = resolution.cells_per_diameter;
-        let grid = flow_box(d, ice.injector.distance_diameters, cpd)?;
         let run_in = resolution.run_in_s;
-        let dem_dt = DemScene::new(scenario, ice, prop, &grid, j, run_in)?.critical_step()?;
+        let v_a = j * n * d;
+        let u_d = induced_speed(kt, scenario, d, v_a);
+        let disk_speed = (v_a + u_d).max(MIN_APPROACH_SPEED);
+        let speed = ice.injector.initial_speed.unwrap_or(v_a);
+        let ice_upstream_d =
+            ice.injector.distance_diameters + block_depth(ice, prop, speed, disk_speed)? / d;
+        let grid = flow_box(d, ice_upstream_d, cpd)?;
+        let dem_dt =
+            DemScene::new(scenario, ice, prop, &grid, j, run_in, disk_speed)?.critical_step()?;
         let coupling_dt = coupling_step(n, cpd);
         let substeps = ((coupling_dt / dem_dt).floor() as usize).max(1);
-        let v_a = j * n * d;
-        let induced = induced_speed(kt, scenario, d);
-        let approach = (0.5 * (v_a + (v_a * v_a + 4.0 * induced * induced).sqrt())).max(0.2);
-        let travel_s = ice.injector.distance_diameters * d / approach;
+        let distance = ice.injector.distance_diameters * d;
+        let travel_s = suction_travel_time(distance, v_a, u_d, 0.5 * d);
         let [t0, t1] = ice.injector.window_s;
-        let end_s = run_in + (t1 - t0) + travel_s + 1.0 / n;
+        // A stream interacts while it is released; a block released at rest (bollard) is
+        // given the same interaction time after its front arrives.
+        let end_s = run_in + travel_s + (t1 - t0) + 1.0 / n;
         let coupling_steps = (end_s / (substeps as f64 * dem_dt)).ceil() as usize;
         Ok(Self {
             cells: grid.cells(),
@@ -620,6 +691,8 @@ impl SceneSizes {
             end_s,
             coupling_steps,
             particles_requested: (ice.injector.rate_per_s * (t1 - t0)).round() as usize,
+            disk_speed,
+            ice_upstream_d,
         })
     }
 }
@@ -645,11 +718,7 @@ pub fn simulate(
     let run_in = plan.resolution.run_in_s;
 
     // Fluid and rotor.
-    let grid = flow_box(
-        d,
-        ice.injector.distance_diameters,
-        plan.resolution.cells_per_diameter,
-    )?;
+    let grid = flow_box(d, sizes.ice_upstream_d, plan.resolution.cells_per_diameter)?;
     let solver = flow_solver(scenario, grid, v_a, sizes.coupling_dt)?;
     let blade = BladeDescription::from_propeller(prop)
         .map_err(|e| BrashError::stage("ice flow", e.to_string()))?;
@@ -672,7 +741,7 @@ pub fn simulate(
     };
 
     // Ice and blades.
-    let scene = DemScene::new(scenario, ice, prop, &grid, j, run_in)?;
+    let scene = DemScene::new(scenario, ice, prop, &grid, j, run_in, sizes.disk_speed)?;
     let (dem_sim, wall_id) = scene.build(sizes.dem_dt)?;
     dem_sim.check_time_step().map_err(dem)?;
     let particles = DemParticles::new(dem_sim).map_err(coupling)?;
@@ -782,12 +851,37 @@ pub fn simulate(
             cost.cfd_s,
             cost.dem_s,
             cost.coupling_s,
-            100.0 * trim_error
+            100.0 * trim_error,
         ),
+        ice_at_end: ice_state_text(sim.particles().sim().particles(), prop.radius()),
         wall_time_s: wall_start.elapsed().as_secs_f64(),
     });
     crate::figures::write_ice_point(folder, &outcome)?;
     Ok(outcome)
+}
+
+/// Where the ice is at the end of the run: how many spheres, their mean axial velocity, mean
+/// r/R and how close the nearest came to the rotor plane (upstream is negative x).
+fn ice_state_text(particles: &dem_hertz::Particles, radius: f64) -> String {
+    let (x, v) = (particles.positions(), particles.velocities());
+    if x.is_empty() {
+        return "no ice left in the box at the end".into();
+    }
+    let n = x.len() as f64;
+    let axial = v.iter().map(|v| v[0]).sum::<f64>() / n;
+    let r = x.iter().map(|p| p[1].hypot(p[2])).sum::<f64>() / n / radius;
+    let upstream = x.iter().filter(|p| p[0] < 0.0).count();
+    let nearest = x
+        .iter()
+        .map(|p| p[0])
+        .filter(|&px| px < 0.0)
+        .fold(f64::NEG_INFINITY, f64::max);
+    format!(
+        "ice at the end: {} spheres, mean axial velocity {axial:.3} m/s, mean r/R {r:.2}, \
+         {upstream} still upstream (nearest {:.2} R ahead of the rotor plane)",
+        x.len(),
+        if upstream > 0 { -nearest / radius } else { 0.0 }
+    )
 }
 
 /// Contact loads per coupling step from the wall's accumulated per-triangle impulses, and
@@ -910,33 +1004,26 @@ struct Summary<'a> {
     impacts: Vec<ImpactSample>,
     tracker: ContactTracker<'a>,
     notes: String,
+    ice_at_end: String,
     wall_time_s: f64,
 }
 
-/// Standard error of the eta drop. eta = J KT / (2 pi KQ), so to first order the ratio
-/// eta_ice / eta_ow has the relative error sqrt of the sum of the four window means'
-/// squared relative errors (thrust and torque, each window).
-fn eta_drop_error(
-    history: &[HistorySample],
-    ow_window: [f64; 2],
-    ice_window: [f64; 2],
-    ow: (f64, f64),
-    ice: (f64, f64),
-    eta_ratio: f64,
-) -> f64 {
-    let rel = |w: [f64; 2], mean: f64, f: fn(&HistorySample) -> f64| {
-        crate::ice::window_mean_error(history, w[0], w[1], f).map(|e| e / mean.abs().max(1e-300))
-    };
-    let parts = [
-        rel(ow_window, ow.0, |h| h.thrust),
-        rel(ow_window, ow.1, |h| h.torque),
-        rel(ice_window, ice.0, |h| h.thrust),
-        rel(ice_window, ice.1, |h| h.torque),
-    ];
-    parts
+/// A window mean of the history: the window, the mean and the quantity.
+type WindowMean = ([f64; 2], f64, fn(&HistorySample) -> f64);
+
+/// Standard error of `ratio`, a product and quotient of window means: to first order its
+/// relative error is the root sum of squares of theirs (each by batch means,
+/// [`crate::ice::window_mean_error`]). The eta drop's ratio eta_ice / eta_ow =
+/// (T_ice Q_ow) / (T_ow Q_ice) takes four means (eta = J KT / (2 pi KQ)); a thrust change
+/// two. NaN if a window is too short for batches.
+fn ratio_error(history: &[HistorySample], means: &[WindowMean], ratio: f64) -> f64 {
+    means
         .iter()
-        .try_fold(0.0, |acc, p| p.map(|e| acc + e * e))
-        .map_or(f64::NAN, |sum| eta_ratio.abs() * sum.sqrt())
+        .try_fold(0.0, |acc, &(w, mean, f)| {
+            crate::ice::window_mean_error(history, w[0], w[1], f)
+                .map(|e| acc + (e / mean.abs().max(1e-300)).powi(2))
+        })
+        .map_or(f64::NAN, |sum| ratio.abs() * sum.sqrt())
 }
 
 /// Table 7 row, strip ratios and impact statistics from the recorded run.
@@ -960,12 +1047,36 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
     let kq_contact_change = contact_mean(|h| h.contact_torque, ow.1);
     let (kt_ow, kq_ow, eta_ow) = coefficients(ow.0, ow.1, s.j, rho, n, d);
     let (kt, kq, eta) = coefficients(ice.0, ice.1, s.j, rho, n, d);
+    // Signed: a rise in ice is a negative drop. At bollard eta is 0 in both windows and
+    // its drop undefined (NaN, `null` in JSON); the thrust and torque means answer there.
     let eta_drop = if eta_ow > 0.0 {
-        (eta - eta_ow).abs() / eta_ow
+        (eta_ow - eta) / eta_ow
     } else {
-        0.0
+        f64::NAN
     };
-    let eta_drop_error = eta_drop_error(&s.history, [t0, t1], ice_window, ow, ice, eta / eta_ow);
+    let thrust = |h: &HistorySample| h.thrust;
+    let torque = |h: &HistorySample| h.torque;
+    let ow_window = [t0, t1];
+    let eta_drop_error = ratio_error(
+        &s.history,
+        &[
+            (ow_window, ow.0, thrust),
+            (ow_window, ow.1, torque),
+            (ice_window, ice.0, thrust),
+            (ice_window, ice.1, torque),
+        ],
+        eta / eta_ow,
+    );
+    let thrust_change_error = ratio_error(
+        &s.history,
+        &[(ow_window, ow.0, thrust), (ice_window, ice.0, thrust)],
+        ice.0 / ow.0,
+    );
+    let torque_change_error = ratio_error(
+        &s.history,
+        &[(ow_window, ow.1, torque), (ice_window, ice.1, torque)],
+        ice.1 / ow.1,
+    );
     let hits = s.impacts.len().max(1) as f64;
     let face = s
         .impacts
@@ -983,6 +1094,13 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
     IceFlowOutcome {
         point: IceFlowPoint {
             j: s.j,
+            thrust_open_water_n: ow.0,
+            thrust_n: ice.0,
+            torque_open_water_nm: ow.1,
+            torque_nm: ice.1,
+            thrust_change_error,
+            torque_change_error,
+            ice_at_end: s.ice_at_end.clone(),
             kt,
             kq,
             eta,
@@ -1175,11 +1293,39 @@ fn write_snapshot(
     Ok(())
 }
 
-/// Axial speed induced at the disc by the thrust of `kt` (momentum theory), m/s.
-fn induced_speed(kt: f64, scenario: &Scenario, d: f64) -> f64 {
+/// Axial speed u_d induced at the disc by the thrust of `kt` at advance speed `v_a`, m/s:
+/// actuator-disk momentum theory, T = 2 rho A u_d (V_A + u_d) (Glauert 1935).
+fn induced_speed(kt: f64, scenario: &Scenario, d: f64, v_a: f64) -> f64 {
     let n = scenario.operation.rps;
-    let thrust = kt * scenario.water.density * n * n * d.powi(4);
-    (thrust.max(0.0) / (2.0 * scenario.water.density * PI * d * d / 4.0)).sqrt()
+    let rho = scenario.water.density;
+    let thrust = (kt * rho * n * n * d.powi(4)).max(0.0);
+    let area = PI * d * d / 4.0;
+    0.5 * ((v_a * v_a + 2.0 * thrust / (rho * area)).sqrt() - v_a)
+}
+
+/// The slowest disk speed V_A + u_d the ice's travel and layout assume, m/s (a rotor that
+/// barely loads still turns the ice towards it with the flow the box starts with).
+const MIN_APPROACH_SPEED: f64 = 0.2;
+
+/// Time for water to reach the disk from `distance` upstream on the axis, s: the axial
+/// velocity of a uniformly loaded actuator disk of radius R upstream of it,
+/// u(x) = V_A + u_d (1 + x / sqrt(x^2 + R^2)) for x < 0 (the potential of a uniform source
+/// sheet on the disk; Conway 1995, J. Fluid Mech. 297, on the axis), integrated as
+/// dt = dx / u by Simpson's rule. At bollard (V_A = 0) it has the closed form
+/// (R / u_d) (a + a^3 / 3 + ((1 + a^2)^1.5 - 1) / 3), a = distance / R.
+fn suction_travel_time(distance: f64, v_a: f64, u_d: f64, radius: f64) -> f64 {
+    const INTERVALS: usize = 256;
+    let h = distance / INTERVALS as f64;
+    let slowness = |x: f64| {
+        let u = v_a + u_d * (1.0 + x / x.hypot(radius));
+        1.0 / u.max(1e-3 * MIN_APPROACH_SPEED)
+    };
+    let mut sum = slowness(-distance) + slowness(0.0);
+    for k in 1..INTERVALS {
+        let x = -distance + k as f64 * h;
+        sum += if k % 2 == 1 { 4.0 } else { 2.0 } * slowness(x);
+    }
+    sum * h / 3.0
 }
 
 fn progress_bar(
@@ -1262,6 +1408,60 @@ mod tests {
                 "window {window} s: {released} released for {requested} requested, waves of {wave}"
             );
         }
+    }
+
+    #[test]
+    fn suction_travel_matches_the_closed_form_at_bollard_and_uniform_flow_without_thrust() {
+        // V_A = 0: (R / u_d) (a + a^3 / 3 + ((1 + a^2)^1.5 - 1) / 3), a = 2.
+        let closed = 2.0 + 8.0 / 3.0 + (5.0f64.powf(1.5) - 1.0) / 3.0;
+        approx::assert_relative_eq!(
+            suction_travel_time(2.0, 0.0, 1.0, 1.0),
+            closed,
+            max_relative = 1e-6
+        );
+        approx::assert_relative_eq!(
+            suction_travel_time(0.22, 0.88, 0.0, 0.11),
+            0.25,
+            max_relative = 1e-12
+        );
+    }
+
+    #[test]
+    fn ice_at_rest_stands_as_a_block_of_whole_waves_released_at_once() {
+        let (scenario, prop) = seed();
+        let ice = scenario.ice.clone().unwrap();
+        let disk = 1.0;
+        let block = injectors(&ice, &prop, 0, 0.0, 0.2, disk).unwrap();
+        let stream = stream_injectors(&ice, &prop, 0, disk, 0.2, 0.2).unwrap();
+        let per_wave: usize = stream.iter().map(|i| i.count_u * i.count_v).sum();
+        let waves = wave_count(&ice, per_wave);
+        assert_eq!(block.len(), waves * stream.len());
+        for i in &block {
+            assert_eq!(i.velocity, [0.0; 3]);
+            // Exactly one wave, at the start.
+            assert!(i.end > i.start && i.end < i.start + i.interval());
+        }
+        // Layers one stream spacing apart, the front on the release plane.
+        let xs: Vec<f64> = block
+            .iter()
+            .step_by(stream.len())
+            .map(|i| i.origin[0])
+            .collect();
+        let spacing = disk * per_wave as f64 / ice.injector.rate_per_s;
+        approx::assert_relative_eq!(xs[0], stream[0].origin[0]);
+        for w in xs.windows(2) {
+            approx::assert_relative_eq!(w[0] - w[1], spacing, max_relative = 1e-12);
+        }
+        assert!(spacing > ice.particle_diameter);
+        let patch = Ice {
+            injector: crate::scenario::Injector {
+                concentration: None,
+                ..ice.injector.clone()
+            },
+            ..ice.clone()
+        };
+        let err = injectors(&patch, &prop, 0, 0.0, 0.2, disk).unwrap_err();
+        assert!(err.to_string().contains("concentration"), "{err}");
     }
 
     #[test]

@@ -35,8 +35,8 @@ fn moments(fem: &BladeFem, p: &[f64], at: [f64; 3]) -> (f64, [f64; 3], f64) {
         let w = p * f.area;
         total += w;
         let d = [0, 1, 2].map(|k| f.centroid[k] - at[k]);
-        for k in 0..3 {
-            first[k] += w * f.centroid[k];
+        for (m, c) in first.iter_mut().zip(f.centroid) {
+            *m += w * c;
         }
         second += w * (d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
     }

@@ -176,9 +176,42 @@ impl FlowSolver {
         self.eps_face_new[axis][self.l.cell(f)]
     }
 
-    /// Pressure in cell `c`, Pa (zero-mean when no face fixes its level).
+    /// Pressure in cell `c`, Pa: the solved p_rgh plus the hydrostatic part (see
+    /// [`FlowSolver::hydrostatic_gravity`]); p_rgh is zero-mean when no face fixes its level.
     pub fn pressure(&self, c: [usize; 3]) -> f64 {
-        self.p[self.l.cell(c)]
+        self.p[self.l.cell(c)] + self.hydrostatic_pressure(self.grid.cell_centre(c))
+    }
+
+    /// The part of gravity carried by the pressure, m/s^2: its components along every axis
+    /// that is not periodic.
+    ///
+    /// The unknown of the pressure solve is p_rgh = p - rho g_h . x (OpenFOAM's `p_rgh`),
+    /// and g_h is left out of the momentum equation. For a fluid of uniform density that is
+    /// exact, also with a fluid fraction, where -eps grad p + eps rho g_h = -eps grad p_rgh;
+    /// and outlets fix p_rgh = 0, a hydrostatic pressure on the face. Fixing p = 0 there
+    /// instead would push water out at one end of the face and in at the other (measured:
+    /// 0.76 m/s after 0.3 s in a 0.35 m box at rest, open at both ends). Along a periodic
+    /// axis no hydrostatic field can exist, and gravity stays a body force (free fall).
+    /// Reported pressures and gradients are total: p_rgh + rho g_h . x.
+    pub fn hydrostatic_gravity(&self) -> [f64; 3] {
+        std::array::from_fn(|a| {
+            if matches!(self.bcs.faces[a][0], BoundaryCondition::Periodic) {
+                0.0
+            } else {
+                self.cfg.gravity[a]
+            }
+        })
+    }
+
+    fn hydrostatic_pressure(&self, x: [f64; 3]) -> f64 {
+        let g = self.hydrostatic_gravity();
+        self.cfg.density * (g[0] * x[0] + g[1] * x[1] + g[2] * x[2])
+    }
+
+    /// Gravity the momentum equation carries as a body force: the periodic axes' part.
+    fn body_gravity(&self) -> [f64; 3] {
+        let h = self.hydrostatic_gravity();
+        std::array::from_fn(|a| self.cfg.gravity[a] - h[a])
     }
 
     /// Velocity at the centre of cell `c` (mean of the two faces per component), m/s.
@@ -223,7 +256,7 @@ impl FlowSolver {
     /// Pressure at any point (trilinear between cell centres), Pa.
     pub fn pressure_at(&self, x: [f64; 3]) -> Result<f64, FlowError> {
         self.check_inside(x)?;
-        Ok(self.interpolate(x, [0.5; 3], |p| self.p[p]))
+        Ok(self.interpolate(x, [0.5; 3], |p| self.p[p]) + self.hydrostatic_pressure(x))
     }
 
     /// Pressure gradient at any point: face-normal differences interpolated like the
@@ -231,6 +264,7 @@ impl FlowSolver {
     pub fn pressure_gradient_at(&self, x: [f64; 3]) -> Result<[f64; 3], FlowError> {
         self.check_inside(x)?;
         let h = self.grid.spacing();
+        let g = self.hydrostatic_gravity();
         Ok(std::array::from_fn(|a| {
             if !self.active[a] {
                 return 0.0;
@@ -238,6 +272,7 @@ impl FlowSolver {
             let off = std::array::from_fn(|b| if a == b { 0.0 } else { 0.5 });
             let s = self.l.s[a];
             self.interpolate(x, off, |p| (self.p[p] - self.p[p - s]) / h[a])
+                + self.cfg.density * g[a]
         }))
     }
 
@@ -446,7 +481,7 @@ impl FlowSolver {
             });
         }
         self.store_start_flux();
-        let g = self.cfg.gravity;
+        let g = self.body_gravity();
         for a in 0..3 {
             // The component along an axis without derivatives (a 2D problem one cell
             // thick) that is zero with nothing to drive it has an exactly zero right-hand
@@ -672,7 +707,7 @@ impl FlowSolver {
             scheme: self.cfg.convection,
         };
         let inv_rho = 1.0 / self.cfg.density;
-        let g = self.cfg.gravity;
+        let g = self.body_gravity();
         for a in 0..3 {
             let range = updated_range(&l, &self.pkinds, a);
             if self.inert[a] {

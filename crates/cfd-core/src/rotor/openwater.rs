@@ -413,19 +413,15 @@ impl OpenWaterCase {
     ) -> Result<Self, HydroError> {
         settings.validate()?;
         cond.validate()?;
-        if cond.j <= 0.0 {
-            return Err(HydroError::OutsideModel {
-                reason: "the open-water run needs an advance speed (J > 0): at bollard the \
-                         inlet would be a wall"
-                    .into(),
-            });
-        }
         let start = Instant::now();
         let (n, d) = (cond.rps, blade.diameter);
         let v_a = cond.j * n * d;
         let grid = settings.grid(d)?;
         let inflow = settings.inflow;
         let inlet = match inflow {
+            // At bollard a velocity inlet at rest would be a wall: the rotor would pump a
+            // closed tube. The upstream face is then open (p = 0, zero-gradient velocity).
+            _ if v_a == 0.0 => BoundaryCondition::Outlet(OutletKind::ZeroGradient),
             Inflow::Uniform => BoundaryCondition::Inlet {
                 velocity: [v_a, 0.0, 0.0],
             },
@@ -555,7 +551,18 @@ impl OpenWaterCase {
         let h = grid.spacing();
         let spacing = [h[1], h[2]];
         let planes = [self.planes[0].mean(spacing), self.planes[1].mean(spacing)];
-        let tube = StreamTube::trace(&planes[0], &planes[1], 0.5 * d)?;
+        let tube = StreamTube::trace(&planes[0], &planes[1], 0.5 * d).map_err(|e| {
+            if self.cond.j == 0.0 {
+                HydroError::OutsideModel {
+                    reason: format!(
+                        "at bollard the box recirculates outside the jet, so no slipstream \
+                         tube is traced ({e}); step an OpenWaterCase for the loads"
+                    ),
+                }
+            } else {
+                e
+            }
+        })?;
         let tube_along = self
             .stations
             .iter()

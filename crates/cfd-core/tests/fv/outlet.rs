@@ -64,3 +64,35 @@ fn no_backflow_outlet_refuses_inflow_and_keeps_outflow() {
     assert_eq!((a.0, b.0), (0.0, 0.0));
     approx::assert_relative_eq!(a.1, b.1, max_relative = 1e-12);
 }
+
+/// Still water under gravity in a box open at both ends stays still, and its pressure is
+/// hydrostatic, p = rho g . x (the outlets fix p_rgh, not p). With p = 0 fixed on the open
+/// faces the water ran out at the bottom of each and in at the top: 0.76 m/s after 0.3 s.
+#[test]
+fn still_water_under_gravity_stays_still_between_open_ends() {
+    let grid = Grid::new([32, 16, 16], [0.0, -0.175, -0.175], [0.7, 0.35, 0.35]).unwrap();
+    let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(
+        0,
+        BoundaryCondition::Outlet(OutletKind::ZeroGradient),
+        BoundaryCondition::Outlet(OutletKind::NoBackflow),
+    );
+    let g = -9.81;
+    let cfg = FlowConfig {
+        density: 1000.0,
+        viscosity: 1e-6,
+        gravity: [0.0, 0.0, g],
+        ..FlowConfig::default()
+    };
+    let mut flow = FlowSolver::new(grid, bcs, cfg).unwrap();
+    for _ in 0..300 {
+        flow.step(1e-3).unwrap();
+    }
+    assert_eq!(flow.kinetic_energy(), 0.0);
+    for x in [[0.1, 0.0, -0.15], [0.35, 0.1, 0.0], [0.6, -0.1, 0.12]] {
+        let p = flow.pressure_at(x).unwrap();
+        approx::assert_relative_eq!(p, 1000.0 * g * x[2], epsilon = 1e-9);
+        let dp = flow.pressure_gradient_at(x).unwrap();
+        approx::assert_relative_eq!(dp[2], 1000.0 * g, max_relative = 1e-12);
+        assert!(dp[0].abs() < 1e-9 && dp[1].abs() < 1e-9, "{dp:?}");
+    }
+}

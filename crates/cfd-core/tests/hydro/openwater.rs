@@ -311,9 +311,48 @@ fn open_water_run_refuses_bad_settings_by_name() {
         },
         "deficit",
     );
-    let bollard = Conditions::new(0.0, 10.0).unwrap();
-    let err = openwater::run(&blade, &bollard, &t1, &base).unwrap_err();
-    assert!(err.to_string().contains("J > 0"), "{err}");
+}
+
+#[test]
+fn bollard_runs_in_an_open_box_and_keeps_near_tier_1() {
+    // J = 0: the upstream face is open (p = 0), so the rotor draws its water through it.
+    // 8 cells per D, 4 revolutions (2 trimmed), the last one averaged.
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let cond = Conditions::new(0.0, 10.0).unwrap();
+    let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::default()).unwrap();
+    let s = OpenWaterSettings {
+        cells_per_diameter: 8,
+        trim_revolutions: 2,
+        revolutions: 4,
+        window_revolutions: 1,
+        ..OpenWaterSettings::default()
+    };
+    // Stepped by hand: at bollard the box recirculates outside the jet, so the slipstream
+    // tube of `finish` is not defined; the loads are.
+    let mut case = openwater::OpenWaterCase::new(&blade, &cond, &t1, &s).unwrap();
+    let (_, steps) = case.progress();
+    let last_revolution = steps / 4;
+    let mut thrust = 0.0;
+    for k in 0..steps {
+        let sample = case.step().unwrap();
+        assert!(sample.thrust.is_finite() && sample.torque.is_finite());
+        if k >= steps - last_revolution {
+            thrust += sample.thrust / last_revolution as f64;
+        }
+    }
+    let tier1 = t1.point.kt * cond.density * 100.0 * blade.diameter.powi(4);
+    let error = thrust / tier1 - 1.0;
+    eprintln!(
+        "bollard thrust {thrust:.2} N against tier 1 {tier1:.2} N ({:+.1} %)",
+        100.0 * error
+    );
+    // Measured: 10 cells per D settle 7 % low over 8 revolutions (the jet still filling
+    // the box); here coarser and shorter, so 15 %.
+    assert!(
+        error.abs() < 0.15,
+        "thrust {:+.1} % from tier 1",
+        100.0 * error
+    );
 }
 
 #[test]
