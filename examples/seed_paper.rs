@@ -34,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         );
     }
     println!("Table 7, ice flow: J, eta drop (Brash / seed), KT ice, 10KQ ice");
-    for p in &r.ice_flow {
+    for p in r.ice_flow.iter().filter(|p| p.j > 0.0) {
         let s = seed.ice_flow.J.iter().position(|x| (x - p.j).abs() < 1e-9);
         let drop = s.map_or(f64::NAN, |s| seed.ice_flow.eta_drop[s]);
         println!(
@@ -44,6 +44,22 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             100.0 * drop,
             p.kt,
             10.0 * p.kq
+        );
+    }
+    if let Some(p) = r.ice_flow.iter().find(|p| p.j == 0.0) {
+        let b = &seed.bollard;
+        println!(
+            "Bollard (section 4.3): thrust ow / ice {:.2} / {:.2} N (seed {:.2} / {:.2}), \
+             torque {:.3} / {:.3} N m (seed {:.2} / {:.2}), {} impacts",
+            p.thrust_open_water_n,
+            p.thrust_n,
+            b.thrust_ow_n,
+            b.thrust_ice_n,
+            p.torque_open_water_nm,
+            p.torque_nm,
+            b.torque_ow_nm,
+            b.torque_ice_nm,
+            p.impacts
         );
     }
     println!("Strength (seed SF: 23.5 at J 0.6 ice, 44.4 at J 0 ice, 68.3 at J 0 open water)");

@@ -182,22 +182,23 @@ fn flow_solver(
 ) -> Result<FlowSolver, BrashError> {
     let inflow = [v_a, 0.0, 0.0];
     // At bollard a velocity inlet at rest would be a wall: the rotor would pump a closed
-    // tube. The upstream face is then open (p = 0, zero-gradient velocity), as downstream.
+    // tube. The upstream face is then an opening (total pressure 0 where water enters).
     let upstream = if v_a > 0.0 {
         BoundaryCondition::Inlet { velocity: inflow }
     } else {
-        BoundaryCondition::Outlet(OutletKind::ZeroGradient)
+        BoundaryCondition::Outlet(OutletKind::Opening)
     };
     // Downstream, an outlet without backflow. With a zero-gradient outlet, 28 cells per D
     // at J = 0.4 grew a backflow jet along the side wall from the outlet (-24 m/s against
     // V_A = 0.88 m/s), and the thrust turned negative at 0.59 s with no ice in the box.
     let downstream = BoundaryCondition::Outlet(OutletKind::NoBackflow);
     // At bollard the sides are open too: the jet entrains water from all round, where
-    // free-slip sides 0.8 D from the axis make a duct whose flow drifts for seconds.
+    // free-slip sides 0.8 D from the axis make a duct with no pressure rise to hold the
+    // thrust, whose flow keeps accelerating.
     let sides = if v_a > 0.0 {
         BoundaryCondition::FreeSlip
     } else {
-        BoundaryCondition::Outlet(OutletKind::ZeroGradient)
+        BoundaryCondition::Outlet(OutletKind::Opening)
     };
     let bcs = Boundaries::all(sides).with_axis(0, upstream, downstream);
     let mut cfg = FlowConfig {

@@ -28,7 +28,8 @@ impl fmt::Debug for InletProfile {
     }
 }
 
-/// The outflow treatment of an outlet face (pressure `p = 0` on the face in both cases).
+/// The outflow treatment of an outlet face (`p_rgh = 0` on the face in every case: a
+/// hydrostatic pressure under gravity).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub enum OutletKind {
     /// Zero normal gradient of every velocity component.
@@ -38,6 +39,13 @@ pub enum OutletKind {
     /// `inletOutlet`). A zero-gradient outlet copies an inward interior velocity to the
     /// face, which feeds a backflow jet along the box walls that can grow without bound.
     NoBackflow,
+    /// An opening that water may leave and enter (entrainment): zero normal gradient of the
+    /// normal velocity; the tangential velocity has zero gradient where the flow leaves and
+    /// is zero on the face where it enters (OpenFOAM's `pressureInletOutletVelocity`). With
+    /// a zero-gradient tangential velocity on an inflow face nothing damps a tangential
+    /// disturbance carried in: on the bollard box's open top it grew to 70 m/s at 28 cells
+    /// per D.
+    Opening,
     /// Convective (Orlanski-type) `du/dt + U_c du/dn = 0` with the given outward speed.
     Convective {
         /// Convection speed `U_c`, m/s (> 0).

@@ -60,6 +60,25 @@ pub struct FlowSolver {
     /// Per component: zero and undriven along an axis without derivatives, so the
     /// stages skip it (set at the start of each step).
     inert: [bool; 3],
+    /// The boundary faces of every opening, with their face pressure.
+    openings: Vec<OpeningFace>,
+}
+
+/// One boundary face of an [`OutletKind::Opening`]: total pressure p_rgh + rho u^2 / 2 = 0
+/// where water enters (static p_rgh = -rho u_n^2 / 2, from the predicted normal velocity,
+/// lagged by one stage), p_rgh = 0 where it leaves (OpenFOAM's `totalPressure`). A static
+/// p_rgh = 0 on an inflow face instead hands the entering water its kinetic energy for
+/// free: a bollard jet in a box with such faces drew ever more water through them.
+#[derive(Debug, Clone, Copy)]
+struct OpeningFace {
+    /// Axis normal to the face.
+    axis: usize,
+    /// 0: low face, 1: high face.
+    side: usize,
+    /// The boundary cell inside.
+    cell: [usize; 3],
+    /// Face pressure p_rgh, Pa.
+    pressure: f64,
 }
 
 impl FlowSolver {
@@ -74,6 +93,7 @@ impl FlowSolver {
         });
         let pkinds = bcs.poisson_kinds();
         let ones = vec![1.0; l.len()];
+        let openings = opening_faces(&grid, &bcs);
         let mut s = Self {
             mg: Multigrid::new(&grid, pkinds, active),
             grid,
@@ -99,6 +119,7 @@ impl FlowSolver {
             steps: 0,
             prepared: false,
             inert: [false; 3],
+            openings,
             l,
         };
         s.apply_velocity_bcs(0.0);
@@ -537,7 +558,8 @@ impl FlowSolver {
         map_all(&lm, &mut self.mg.phi, |_| 0.0);
         let cfg = self.cfg.poisson;
         let stats = self.mg.solve(&cfg)?;
-        self.correct_and_update(1.0);
+        // The explicit projection keeps p_rgh = 0 on openings (no pressure yet).
+        self.correct_and_update(1.0, 0.0);
         self.apply_velocity_bcs(self.time);
         Ok(stats)
     }
@@ -785,7 +807,9 @@ impl FlowSolver {
                         let pi = (p as isize + inner * l.s[a] as isize) as usize;
                         let eps_f = eo[p] + theta * (en[p] - eo[p]);
                         q[p] = match bc {
-                            BoundaryCondition::Outlet(OutletKind::ZeroGradient) => q[pi],
+                            BoundaryCondition::Outlet(
+                                OutletKind::ZeroGradient | OutletKind::Opening,
+                            ) => q[pi],
                             // Outward is -x_a on the low face, +x_a on the high one.
                             BoundaryCondition::Outlet(OutletKind::NoBackflow) => {
                                 if side == 0 {
@@ -861,6 +885,8 @@ impl FlowSolver {
         let (l, lm) = (self.l, self.mg.layout());
         self.build_rhs(Some(dt));
         let scale = (1.0 - a_s) * dt / self.cfg.density;
+        self.update_opening_pressures();
+        self.add_opening_rhs(scale);
         let p = &self.p;
         for_rows(&lm, &mut self.mg.phi, &cell_range(&lm), |start, row| {
             let (j, k) = lm.row_jk(start / lm.dims[0]);
@@ -871,7 +897,7 @@ impl FlowSolver {
         });
         let cfg = self.cfg.poisson;
         let stats = self.mg.solve(&cfg)?;
-        self.correct_and_update(theta);
+        self.correct_and_update(theta, scale);
         let phi = &self.mg.phi;
         let inv = 1.0 / scale;
         for_rows(&l, &mut self.p, &cell_range(&l), |start, row| {
@@ -883,17 +909,66 @@ impl FlowSolver {
         });
         let mut pr = std::mem::take(&mut self.p);
         fill_scalar_ghosts(&l, &self.pkinds, &[true; 3], &mut pr);
+        self.shift_opening_ghosts(&l, &mut pr, 1.0);
         self.p = pr;
         self.apply_velocity_bcs(self.time + theta * dt);
         Ok(stats)
     }
 
+    /// Face pressures of the openings from the predicted normal velocity (module doc of
+    /// [`OpeningFace`]).
+    fn update_opening_pressures(&mut self) {
+        let l = self.l;
+        let rho = self.cfg.density;
+        for f in &mut self.openings {
+            let mut face = f.cell;
+            face[f.axis] += f.side;
+            let p = l.cell(face);
+            let eps = self.eps_face_new[f.axis][p].max(f64::MIN_POSITIVE);
+            let un = self.qs[f.axis][p] / eps;
+            let entering = if f.side == 0 { un > 0.0 } else { un < 0.0 };
+            f.pressure = if entering { -0.5 * rho * un * un } else { 0.0 };
+        }
+    }
+
+    /// The known part of a Dirichlet face value phi_f = scale p_f: the ghost is
+    /// 2 phi_f - phi_c, so 2 eps_f A_f phi_f / h moves to the right-hand side.
+    fn add_opening_rhs(&mut self, scale: f64) {
+        let (l, lm) = (self.l, self.mg.layout());
+        let h = self.grid.spacing();
+        let v = self.grid.cell_volume();
+        for f in &self.openings {
+            let mut face = f.cell;
+            face[f.axis] += f.side;
+            let eps = self.eps_face_new[f.axis][l.cell(face)];
+            let area = v / h[f.axis];
+            self.mg.rhs[lm.cell(f.cell)] += 2.0 * eps * area / h[f.axis] * scale * f.pressure;
+        }
+    }
+
+    /// Adds 2 `factor` p_f to every ghost layer behind each opening face (after
+    /// `fill_scalar_ghosts` set them to -x_c: the Dirichlet value becomes `factor` p_f).
+    fn shift_opening_ghosts(&self, l: &Layout, x: &mut [f64], factor: f64) {
+        if factor == 0.0 {
+            return;
+        }
+        for f in &self.openings {
+            let c = f.cell.map(|v| v as isize);
+            for m in 1..=l.g as isize {
+                let mut g = c;
+                g[f.axis] = if f.side == 0 { -m } else { c[f.axis] + m };
+                x[l.at(g[0], g[1], g[2])] += 2.0 * factor * f.pressure;
+            }
+        }
+    }
+
     /// `qs -= eps grad phi` on the projected faces, then `u = qs / eps(theta)`.
-    fn correct_and_update(&mut self, theta: f64) {
+    fn correct_and_update(&mut self, theta: f64, scale: f64) {
         let (l, lm) = (self.l, self.mg.layout());
         let h = self.grid.spacing();
         let mut phi = std::mem::take(&mut self.mg.phi);
         fill_scalar_ghosts(&lm, &self.pkinds, &self.active, &mut phi);
+        self.shift_opening_ghosts(&lm, &mut phi, scale);
         for a in 0..3 {
             if !self.active[a] {
                 self.update_velocity(a, theta);
@@ -979,7 +1054,14 @@ impl FlowSolver {
             }
         }
         for a in 0..3 {
-            fill_velocity_ghosts(&grid, &l, &self.bcs, a, &mut self.u[a], t);
+            let (before, rest) = self.u.split_at_mut(a);
+            let (ua, after) = rest.split_at_mut(1);
+            let others: [&[f64]; 3] = std::array::from_fn(|b| match b.cmp(&a) {
+                std::cmp::Ordering::Less => before[b].as_slice(),
+                std::cmp::Ordering::Greater => after[b - a - 1].as_slice(),
+                std::cmp::Ordering::Equal => &[],
+            });
+            fill_velocity_ghosts(&grid, &l, &self.bcs, a, &mut ua[0], others, t);
         }
     }
 
@@ -1185,13 +1267,15 @@ fn updated_range(l: &Layout, pkinds: &[[PoissonBoundary; 2]; 3], a: usize) -> Ra
 }
 
 /// Ghost layers of velocity component `a` at time `t`, axis by axis over the whole padded
-/// extent so that edges and corners are filled too.
+/// extent so that edges and corners are filled too. `others[b]` is component b (b != a),
+/// whose boundary faces tell an opening where the flow enters.
 fn fill_velocity_ghosts(
     grid: &Grid,
     l: &Layout,
     bcs: &Boundaries,
     a: usize,
     u: &mut [f64],
+    others: [&[f64]; 3],
     t: f64,
 ) {
     let g = l.g as isize;
@@ -1223,6 +1307,17 @@ fn fill_velocity_ghosts(
                     v[b] = ib;
                     v[pa] = ip;
                     v[qa] = iq;
+                    l.at(v[0], v[1], v[2])
+                };
+                // As `at`, moved by `da` along `a` (kept inside the padded extent).
+                let at_shifted = |ib: isize, da: isize| {
+                    let mut v = [0isize; 3];
+                    v[b] = ib;
+                    v[pa] = ip;
+                    v[qa] = iq;
+                    if a != b {
+                        v[a] = (v[a] + da).max(extent[a].0);
+                    }
                     l.at(v[0], v[1], v[2])
                 };
                 let wall = |bc: &BoundaryCondition, side: usize| -> f64 {
@@ -1268,7 +1363,21 @@ fn fill_velocity_ghosts(
                     for (side, bc) in [(0usize, low), (1, high)] {
                         let mirror = |m: isize| if side == 0 { at(m - 1) } else { at(n - m) };
                         let ghost = |m: isize| if side == 0 { at(-m) } else { at(n - 1 + m) };
-                        if bc.zero_tangential_gradient() {
+                        let entering = matches!(bc, BoundaryCondition::Outlet(OutletKind::Opening))
+                            && {
+                                // Normal velocity on the boundary face, averaged over the two
+                                // faces the tangential face of `a` sits between.
+                                let face = if side == 0 { 0 } else { n };
+                                let normal = others[b];
+                                let (i0, i1) = (at(face), at_shifted(face, -1));
+                                let un = 0.5 * (normal[i0] + normal[i1]);
+                                if side == 0 { un > 0.0 } else { un < 0.0 }
+                            };
+                        if entering {
+                            for m in 1..=g {
+                                u[ghost(m)] = -u[mirror(m)];
+                            }
+                        } else if bc.zero_tangential_gradient() {
                             for m in 1..=g {
                                 u[ghost(m)] = u[mirror(m)];
                             }
@@ -1289,4 +1398,36 @@ fn fill_velocity_ghosts(
             copy_slab(l, b, 1..=1, u);
         }
     }
+}
+
+/// The boundary faces of every [`OutletKind::Opening`], pressure 0.
+fn opening_faces(grid: &Grid, bcs: &Boundaries) -> Vec<OpeningFace> {
+    let n = grid.cells();
+    let mut faces = Vec::new();
+    for axis in 0..3 {
+        for side in 0..2 {
+            if !matches!(
+                bcs.faces[axis][side],
+                BoundaryCondition::Outlet(OutletKind::Opening)
+            ) {
+                continue;
+            }
+            let (b, c) = ((axis + 1) % 3, (axis + 2) % 3);
+            for kc in 0..n[c] {
+                for jb in 0..n[b] {
+                    let mut cell = [0usize; 3];
+                    cell[axis] = if side == 0 { 0 } else { n[axis] - 1 };
+                    cell[b] = jb;
+                    cell[c] = kc;
+                    faces.push(OpeningFace {
+                        axis,
+                        side,
+                        cell,
+                        pressure: 0.0,
+                    });
+                }
+            }
+        }
+    }
+    faces
 }

@@ -420,8 +420,8 @@ impl OpenWaterCase {
         let inflow = settings.inflow;
         let inlet = match inflow {
             // At bollard a velocity inlet at rest would be a wall: the rotor would pump a
-            // closed tube. The upstream face is then open (p = 0, zero-gradient velocity).
-            _ if v_a == 0.0 => BoundaryCondition::Outlet(OutletKind::ZeroGradient),
+            // closed tube. The upstream face is then an opening (total pressure 0 inflow).
+            _ if v_a == 0.0 => BoundaryCondition::Outlet(OutletKind::Opening),
             Inflow::Uniform => BoundaryCondition::Inlet {
                 velocity: [v_a, 0.0, 0.0],
             },

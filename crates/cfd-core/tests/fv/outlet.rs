@@ -96,3 +96,79 @@ fn still_water_under_gravity_stays_still_between_open_ends() {
         assert!(dp[0].abs() < 1e-9 && dp[1].abs() < 1e-9, "{dp:?}");
     }
 }
+
+/// An opening lets water in and out; where it enters, the tangential velocity on the face is
+/// zero, where it leaves its gradient is (OpenFOAM's `pressureInletOutletVelocity`).
+#[test]
+fn an_opening_zeroes_the_tangential_velocity_only_where_water_enters() {
+    let grid = Grid::new([16, 8, 8], [0.0; 3], [2.0, 1.0, 1.0]).unwrap();
+    let open = BoundaryCondition::Outlet(OutletKind::Opening);
+    let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(0, open.clone(), open);
+    let cfg = FlowConfig {
+        density: 1.0,
+        viscosity: 0.01,
+        ..FlowConfig::default()
+    };
+    let mut flow = FlowSolver::new(grid, bcs, cfg).unwrap();
+    // Through-flow along +x with a sideways component: it enters at x = 0, leaves at x = 2.
+    flow.set_velocity_with(|_| [1.0, 0.5, 0.0]).unwrap();
+    flow.step(1e-3).unwrap();
+    let inlet = flow.velocity_at([0.0, 0.5, 0.5]).unwrap();
+    let outlet = flow.velocity_at([2.0, 0.5, 0.5]).unwrap();
+    // The last cell's centre: a zero-gradient face repeats it.
+    let inside = flow.velocity_at([1.9375, 0.5, 0.5]).unwrap();
+    assert!(inlet[0] > 0.9, "{inlet:?}");
+    assert!(inlet[1].abs() < 1e-12, "entering: tangential {}", inlet[1]);
+    assert!(
+        (outlet[1] - inside[1]).abs() < 1e-12 && outlet[1] > 0.4,
+        "{outlet:?}"
+    );
+}
+
+/// A fan in a duct drawing from a reservoir through an opening: with total pressure 0 on
+/// the inflow face (static -rho U^2 / 2) and p = 0 at the outlet, the uniform duct flow
+/// settles where the fan's force balances the pressure rise, F = (rho U^2 / 2) A, so
+/// U = sqrt(2 F / (rho A)). A static p = 0 on the inflow face would leave no pressure rise
+/// at all and the flow would accelerate without bound (measured with a zero-gradient
+/// outlet there: U = 10 m/s at t = 40 s, the fan's F / m t exactly).
+#[test]
+fn a_fan_drawing_through_an_opening_settles_at_the_bernoulli_speed() {
+    let grid = Grid::new([16, 4, 4], [0.0; 3], [2.0, 1.0, 1.0]).unwrap();
+    let bcs = Boundaries::all(BoundaryCondition::FreeSlip).with_axis(
+        0,
+        BoundaryCondition::Outlet(OutletKind::Opening),
+        BoundaryCondition::Outlet(OutletKind::NoBackflow),
+    );
+    let cfg = FlowConfig {
+        density: 1.0,
+        viscosity: 1e-4,
+        ..FlowConfig::default()
+    };
+    let mut flow = FlowSolver::new(grid, bcs, cfg).unwrap();
+    // Force density 1 N/m^3 over the slab 0.75 <= x <= 1.25: F = 0.5 N on A = 1 m^2.
+    for c in flow.grid().whole().iter() {
+        let x = flow.grid().cell_centre(c)[0];
+        if (0.75..=1.25).contains(&x) {
+            flow.add_source(c, [1.0, 0.0, 0.0]).unwrap();
+        }
+    }
+    let mut speeds = Vec::new();
+    for _ in 0..40 {
+        for _ in 0..100 {
+            flow.step(0.01).unwrap();
+        }
+        speeds.push(flow.velocity_at([1.8, 0.5, 0.5]).unwrap()[0]);
+    }
+    let u = *speeds.last().unwrap();
+    let expected = (2.0 * 0.5f64 / 1.0).sqrt();
+    // Measured: U = 1 - 3e-9 at t = 40 s.
+    assert!(
+        (u / expected - 1.0).abs() < 1e-3,
+        "U = {u}, Bernoulli {expected}"
+    );
+    let p_in = flow.pressure_at([0.0625, 0.5, 0.5]).unwrap();
+    assert!(
+        (p_in / (-0.5 * u * u) - 1.0).abs() < 0.05,
+        "inlet static pressure {p_in}"
+    );
+}
