@@ -1,0 +1,64 @@
+//! Cost of the workflow's own steps around the solvers: planning the default scenario,
+//! spreading DEM contact forces over the FEM surface (the contact footprint), and one
+//! strength case on the quick blade (superposed pressure, strip average, solve on the
+//! factorised TET10 blade). The solvers have their own benches in their crates.
+
+use brash::blade::BladeFem;
+use brash::ice::ContactSample;
+use brash::plan::{Plan, UnitCosts};
+use brash::scenario::{Fidelity, Scenario};
+use criterion::{Criterion, criterion_group, criterion_main};
+use fem_tet::{ElementOrder, Material};
+use propeller_geom::{BoundaryTag, Side};
+use std::hint::black_box;
+
+fn bench(c: &mut Criterion) {
+    let scenario = Scenario::seed_default();
+    let prop = brash::workflow::resolve_propeller(&scenario.propeller.spec).expect("builtin");
+    c.bench_function("plan_default_quick", |b| {
+        b.iter(|| {
+            Plan::new(
+                black_box(&scenario),
+                &prop,
+                Fidelity::Quick,
+                &UnitCosts::default(),
+            )
+        })
+    });
+
+    let fem = BladeFem::new(&prop, [12, 10, 2], ElementOrder::Quadratic).expect("quick blade");
+    // 100 contacts over the leading 30 % of the outer blade, as an ice run leaves them.
+    let samples: Vec<ContactSample> = (0..100)
+        .map(|k| {
+            let r = 0.7 + 0.3 * (k % 10) as f64 / 10.0;
+            let s = 0.03 * (k / 10) as f64;
+            ContactSample {
+                tag: BoundaryTag::Face,
+                r_over_r: r,
+                chord_fraction: s,
+                pressure: 0.0,
+                force: 0.3,
+                position: prop.surface_point(r, s, Side::Face),
+            }
+        })
+        .collect();
+    c.bench_function("contact_footprint_100_samples_quick_blade", |b| {
+        b.iter(|| fem.contact_pressures(black_box(&samples), 0.0025))
+    });
+
+    let material = Material::new(117.6e9, 0.34, 7600.0).expect("NAB");
+    let analysis = fem.analysis(material).expect("factorised");
+    let pressure = fem.strip_average(&fem.contact_pressures(&samples, 0.0025), 7);
+    c.bench_function("strength_solve_quick_blade_7_strips", |b| {
+        b.iter(|| {
+            let loads = [
+                fem.face_pressures(black_box(pressure.clone())),
+                BladeFem::centrifugal(10.0),
+            ];
+            analysis.solve(&loads).expect("solve")
+        })
+    });
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
