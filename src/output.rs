@@ -246,25 +246,34 @@ fn ice_flow_figures(md: &mut Markdown, points: &[IceFlowPoint]) {
 /// thrust and torque themselves are compared).
 fn bollard_table(md: &mut Markdown, p: &IceFlowPoint, seed: &SeedBollard) {
     let change = |ice: f64, ow: f64| format!("{:+.2} %", 100.0 * (ice / ow - 1.0));
-    let with_error =
-        |ice: f64, ow: f64, error: f64| format!("{} ± {:.2} %", change(ice, ow), 100.0 * error);
+    // One row: label, ours (open water, ice, standard error of their ratio), the seed's.
+    let row = |label: &str, ow: f64, ice: f64, error: f64, seed_ow: f64, seed_ice: f64| {
+        vec![
+            label.to_string(),
+            format!("{ow:.3}"),
+            format!("{ice:.3}"),
+            format!("{} ± {:.2} %", change(ice, ow), 100.0 * error),
+            format!("{seed_ow:.2} / {seed_ice:.2}"),
+            change(seed_ice, seed_ow),
+        ]
+    };
     let rows = vec![
-        vec![
-            "thrust (N)".to_string(),
-            format!("{:.2}", p.thrust_open_water_n),
-            format!("{:.2}", p.thrust_n),
-            with_error(p.thrust_n, p.thrust_open_water_n, p.thrust_change_error),
-            format!("{:.2} / {:.2}", seed.thrust_ow_n, seed.thrust_ice_n),
-            change(seed.thrust_ice_n, seed.thrust_ow_n),
-        ],
-        vec![
-            "torque (N m)".to_string(),
-            format!("{:.3}", p.torque_open_water_nm),
-            format!("{:.3}", p.torque_nm),
-            with_error(p.torque_nm, p.torque_open_water_nm, p.torque_change_error),
-            format!("{:.2} / {:.2}", seed.torque_ow_nm, seed.torque_ice_nm),
-            change(seed.torque_ice_nm, seed.torque_ow_nm),
-        ],
+        row(
+            "thrust (N)",
+            p.thrust_open_water_n,
+            p.thrust_n,
+            p.thrust_change_error,
+            seed.thrust_ow_n,
+            seed.thrust_ice_n,
+        ),
+        row(
+            "torque (N m)",
+            p.torque_open_water_nm,
+            p.torque_nm,
+            p.torque_change_error,
+            seed.torque_ow_nm,
+            seed.torque_ice_nm,
+        ),
     ];
     md.heading("Bollard in ice (seed section 4.3)");
     md.paragraph(&format!(
@@ -658,6 +667,31 @@ pub fn write_report(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn bollard_table_sets_our_change_and_error_beside_the_seeds() {
+        let mut md = Markdown::new("t");
+        let p = IceFlowPoint {
+            j: 0.0,
+            ..point(0.4, 0.0, 0.0)
+        };
+        bollard_table(&mut md, &p, &seed_tables().bollard);
+        let text = md.as_str();
+        // Thrust 40 -> 39 N, error 1 %; the seed's 85.21 -> 85.87 N.
+        assert!(
+            text.contains(
+                "| thrust (N) | 40.000 | 39.000 | -2.50 % ± 1.00 % | 85.21 / 85.87 | +0.77 % |"
+            ),
+            "{text}"
+        );
+        assert!(
+            text.contains(
+                "| torque (N m) | 1.000 | 1.020 | +2.00 % ± 1.00 % | 2.39 / 2.41 | +0.84 % |"
+            ),
+            "{text}"
+        );
+        assert!(text.contains("No ice reached the blades"), "{text}");
+    }
 
     fn point(j: f64, drop: f64, error: f64) -> IceFlowPoint {
         IceFlowPoint {
