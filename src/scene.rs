@@ -277,13 +277,30 @@ fn block_depth(
 ) -> Result<f64, BrashError> {
     match ice.injector.concentration {
         Some(c) if speed <= 0.0 => {
-            let layout = StreamLayout::new(ice, prop, disk_speed, c)?;
-            let per_wave = layout.rows * layout.columns;
-            let spacing = disk_speed * per_wave as f64 / ice.injector.rate_per_s;
-            Ok((wave_count(ice, per_wave) - 1) as f64 * spacing)
+            let (waves, spacing) = block_layers(ice, prop, disk_speed, c)?;
+            Ok((waves - 1) as f64 * spacing)
         }
         _ => Ok(0.0),
     }
+}
+
+/// The block's layers: how many whole waves, and their axial spacing U N / rate (m) at the
+/// stream layout of speed `layout_speed`.
+fn block_layers(
+    ice: &Ice,
+    prop: &Propeller,
+    layout_speed: f64,
+    concentration: f64,
+) -> Result<(usize, f64), BrashError> {
+    let layout = StreamLayout::new(ice, prop, layout_speed, concentration)?;
+    let per_wave = layout.rows * layout.columns;
+    let spacing = layout_speed * per_wave as f64 / ice.injector.rate_per_s;
+    Ok((wave_count(ice, per_wave), spacing))
+}
+
+/// The speed the ice leaves at: `ice.injector.initial_speed`, or the advance speed.
+fn release_speed(ice: &Ice, v_a: f64) -> f64 {
+    ice.injector.initial_speed.unwrap_or(v_a)
 }
 
 /// Waves of whole lattices nearest the requested `rate x window` spheres (at least one).
@@ -307,10 +324,8 @@ fn block_injectors(
     concentration: f64,
 ) -> Result<Vec<Injector>, BrashError> {
     let columns = stream_injectors(ice, prop, material, layout_speed, start, concentration)?;
-    let per_wave: usize = columns.iter().map(|i| i.count_u * i.count_v).sum();
-    let interval = per_wave as f64 / ice.injector.rate_per_s;
-    let spacing = layout_speed * interval;
-    Ok((0..wave_count(ice, per_wave))
+    let (waves, spacing) = block_layers(ice, prop, layout_speed, concentration)?;
+    Ok((0..waves)
         .flat_map(|k| {
             columns.iter().map(move |c| Injector {
                 origin: [c.origin[0] - k as f64 * spacing, c.origin[1], c.origin[2]],
@@ -559,7 +574,7 @@ impl DemScene {
             ..Default::default()
         })
         .map_err(dem)?;
-        let speed = ice.injector.initial_speed.unwrap_or(v_a);
+        let speed = release_speed(ice, v_a);
         let release = injectors(ice, prop, ice_mat, speed, run_in, disk_speed)?;
         Ok(Self {
             materials,
@@ -668,7 +683,7 @@ impl SceneSizes {
         let v_a = j * n * d;
         let u_d = induced_speed(kt, scenario, d, v_a);
         let disk_speed = (v_a + u_d).max(MIN_APPROACH_SPEED);
-        let speed = ice.injector.initial_speed.unwrap_or(v_a);
+        let speed = release_speed(ice, v_a);
         let ice_upstream_d =
             ice.injector.distance_diameters + block_depth(ice, prop, speed, disk_speed)? / d;
         let grid = flow_box(d, ice_upstream_d, cpd)?;

@@ -62,6 +62,8 @@ pub struct FlowSolver {
     inert: [bool; 3],
     /// The boundary faces of every opening, with their face pressure.
     openings: Vec<OpeningFace>,
+    /// [`FlowSolver::hydrostatic_gravity`], fixed by the boundaries.
+    g_h: [f64; 3],
 }
 
 /// One boundary face of an [`OutletKind::Opening`]: total pressure p_rgh + rho u^2 / 2 = 0
@@ -94,6 +96,13 @@ impl FlowSolver {
         let pkinds = bcs.poisson_kinds();
         let ones = vec![1.0; l.len()];
         let openings = opening_faces(&grid, &bcs);
+        let g_h = std::array::from_fn(|a| {
+            if matches!(bcs.faces[a][0], BoundaryCondition::Periodic) {
+                0.0
+            } else {
+                cfg.gravity[a]
+            }
+        });
         let mut s = Self {
             mg: Multigrid::new(&grid, pkinds, active),
             grid,
@@ -120,6 +129,7 @@ impl FlowSolver {
             prepared: false,
             inert: [false; 3],
             openings,
+            g_h,
             l,
         };
         s.apply_velocity_bcs(0.0);
@@ -215,24 +225,17 @@ impl FlowSolver {
     /// axis no hydrostatic field can exist, and gravity stays a body force (free fall).
     /// Reported pressures and gradients are total: p_rgh + rho g_h . x.
     pub fn hydrostatic_gravity(&self) -> [f64; 3] {
-        std::array::from_fn(|a| {
-            if matches!(self.bcs.faces[a][0], BoundaryCondition::Periodic) {
-                0.0
-            } else {
-                self.cfg.gravity[a]
-            }
-        })
+        self.g_h
     }
 
     fn hydrostatic_pressure(&self, x: [f64; 3]) -> f64 {
-        let g = self.hydrostatic_gravity();
+        let g = self.g_h;
         self.cfg.density * (g[0] * x[0] + g[1] * x[1] + g[2] * x[2])
     }
 
     /// Gravity the momentum equation carries as a body force: the periodic axes' part.
     fn body_gravity(&self) -> [f64; 3] {
-        let h = self.hydrostatic_gravity();
-        std::array::from_fn(|a| self.cfg.gravity[a] - h[a])
+        std::array::from_fn(|a| self.cfg.gravity[a] - self.g_h[a])
     }
 
     /// Velocity at the centre of cell `c` (mean of the two faces per component), m/s.
@@ -285,7 +288,7 @@ impl FlowSolver {
     pub fn pressure_gradient_at(&self, x: [f64; 3]) -> Result<[f64; 3], FlowError> {
         self.check_inside(x)?;
         let h = self.grid.spacing();
-        let g = self.hydrostatic_gravity();
+        let g = self.g_h;
         Ok(std::array::from_fn(|a| {
             if !self.active[a] {
                 return 0.0;
