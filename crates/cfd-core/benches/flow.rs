@@ -4,8 +4,8 @@
 //! `cargo bench -p cfd-core --bench flow -- --warm-up-time 1 --measurement-time 3`
 
 use cfd_core::{
-    Boundaries, BoundaryCondition, FlowConfig, FlowSolver, Grid, PoissonBoundary, PoissonConfig,
-    PoissonSolver,
+    Boundaries, BoundaryCondition, FlowConfig, FlowSolver, Grid, OutletKind, PoissonBoundary,
+    PoissonConfig, PoissonSolver,
 };
 use criterion::{BenchmarkId, Criterion, Throughput, criterion_group, criterion_main};
 use std::f64::consts::PI;
@@ -46,6 +46,43 @@ fn step(c: &mut Criterion) {
     g.finish();
 }
 
+/// A 64^3 box under gravity with a jet-like source, five faces open and the sixth an
+/// outlet: the cost of the openings' total-pressure faces against zero-gradient outlets.
+fn open_box(c: &mut Criterion) {
+    let mut g = c.benchmark_group("open_box_64");
+    g.sample_size(10);
+    for (name, kind) in [
+        ("zero_gradient", OutletKind::ZeroGradient),
+        ("opening", OutletKind::Opening),
+    ] {
+        let grid = Grid::new([64; 3], [-0.5; 3], [1.0; 3]).unwrap();
+        let open = BoundaryCondition::Outlet(kind);
+        let bcs = Boundaries::all(open.clone()).with_axis(
+            0,
+            open,
+            BoundaryCondition::Outlet(OutletKind::NoBackflow),
+        );
+        let cfg = FlowConfig {
+            density: 1000.0,
+            viscosity: 1e-6,
+            gravity: [0.0, 0.0, -9.81],
+            ..FlowConfig::default()
+        };
+        let mut flow = FlowSolver::new(grid, bcs, cfg).unwrap();
+        for cell in flow.grid().whole().iter() {
+            let x = flow.grid().cell_centre(cell);
+            if x[0].abs() < 0.05 && x[1].hypot(x[2]) < 0.2 {
+                flow.add_source(cell, [2000.0, 0.0, 0.0]).unwrap();
+            }
+        }
+        for _ in 0..20 {
+            flow.step(2e-3).unwrap();
+        }
+        g.bench_function(name, |b| b.iter(|| flow.step(2e-3).unwrap()));
+    }
+    g.finish();
+}
+
 fn poisson(c: &mut Criterion) {
     let mut g = c.benchmark_group("poisson");
     g.sample_size(10);
@@ -82,5 +119,5 @@ fn poisson(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, step, poisson);
+criterion_group!(benches, step, open_box, poisson);
 criterion_main!(benches);

@@ -353,6 +353,9 @@ fn bollard_runs_in_an_open_box_and_keeps_near_tier_1() {
         "thrust {:+.1} % from tier 1",
         100.0 * error
     );
+    // The slipstream tube is not defined in the recirculating bollard box: `finish` says so.
+    let err = case.finish().unwrap_err();
+    assert!(err.to_string().contains("at bollard"), "{err}");
 }
 
 #[test]
