@@ -95,6 +95,12 @@ pub struct Tier2Point {
     pub wake_velocity: Option<f64>,
     /// Actuator-disk far-wake velocity V sqrt(1 + C_T) for the measured thrust, m/s.
     pub wake_velocity_theory: Option<f64>,
+    /// The same theory annulus by annulus for the strips' thrust spread as the line spreads
+    /// it (`cfd_core::rotor::momentum::smeared_disk`), m/s: the prediction of the measured
+    /// tube once the smoothing has put part of the thrust outside r = R.
+    pub wake_velocity_smeared_theory: Option<f64>,
+    /// Fraction of the thrust the line's smoothing applies within r <= R.
+    pub thrust_inside_disk: Option<f64>,
     /// Wall time of the flow run, s.
     pub wall_time_s: f64,
 }
@@ -146,10 +152,16 @@ pub fn run(args: Args) -> super::CliResult {
         );
     }
     for t in curve.tier2.iter().flatten() {
-        let wake = match (t.wake_velocity, t.wake_velocity_theory) {
-            (Some(u), Some(th)) => format!(
-                "slipstream {u:.3} m/s against actuator disk {th:.3} ({:+.1} %)",
-                100.0 * (u / th - 1.0)
+        let wake = match (
+            t.wake_velocity,
+            t.wake_velocity_theory,
+            t.wake_velocity_smeared_theory,
+        ) {
+            (Some(u), Some(th), Some(sm)) => format!(
+                "slipstream {u:.3} m/s against actuator disk {th:.3} ({:+.1} %), smeared disk \
+                 {sm:.3} ({:+.1} %)",
+                100.0 * (u / th - 1.0),
+                100.0 * (u / sm - 1.0)
             ),
             _ => "no slipstream tube at bollard".to_string(),
         };
@@ -225,20 +237,19 @@ fn tier2_point(
         torque / (rho * n * n * d.powi(5)),
     );
     let cells = settings.grid(d)?.cells();
-    let (wake_velocity, wake_velocity_theory, max_courant, trim_error, wall) = if cond.j > 0.0 {
+    // The slipstream tube is defined off bollard only (the bollard box recirculates).
+    let (run, [max_courant, trim_error, wall_time_s]) = if cond.j > 0.0 {
         let r = case.finish()?;
-        let disk = actuator_disk(r.thrust, rho, 0.5 * d, cond.j * n * d)?;
-        (
-            Some(r.tube.wake_velocity),
-            Some(disk.wake_velocity),
-            r.max_courant,
-            r.trim_error,
-            r.wall_time_s,
-        )
+        let diagnostics = [r.max_courant, r.trim_error, r.wall_time_s];
+        (Some(r), diagnostics)
     } else {
         let (courant, trim, wall) = case.diagnostics();
-        (None, None, courant, trim, wall)
+        (None, [courant, trim, wall])
     };
+    let disk = run
+        .as_ref()
+        .map(|r| actuator_disk(r.thrust, rho, 0.5 * d, cond.j * n * d))
+        .transpose()?;
     let detail = Tier2Point {
         j: cond.j,
         kt_tier1: t1.point.kt,
@@ -247,9 +258,11 @@ fn tier2_point(
         cells,
         trim_error,
         max_courant,
-        wake_velocity,
-        wake_velocity_theory,
-        wall_time_s: wall,
+        wake_velocity: run.as_ref().map(|r| r.tube.wake_velocity),
+        wake_velocity_theory: disk.map(|d| d.wake_velocity),
+        wake_velocity_smeared_theory: run.as_ref().map(|r| r.smeared_theory.wake_velocity),
+        thrust_inside_disk: run.as_ref().map(|r| r.smeared_theory.thrust_inside),
+        wall_time_s,
     };
     Ok((point, detail))
 }
@@ -312,6 +325,10 @@ mod tests {
             u > 0.5 * 10.0 * 0.25 && (u / th - 1.0).abs() < 0.3,
             "{u} against {th}"
         );
+        // The smoothing (eps = D / 3 here) keeps a third of the thrust outside the disk.
+        let inside = t.thrust_inside_disk.unwrap();
+        assert!(inside > 0.4 && inside < 0.9, "{inside}");
+        assert!(t.wake_velocity_smeared_theory.unwrap() < th);
     }
 
     #[test]
@@ -338,6 +355,7 @@ mod tests {
         let (p, t) = tier2_point(&blade(), Conditions::new(0.0, 10.0).unwrap(), &settings).unwrap();
         assert!(p.kt > 0.0 && p.eta == 0.0);
         assert!(t.wake_velocity.is_none() && t.wake_velocity_theory.is_none());
+        assert!(t.wake_velocity_smeared_theory.is_none() && t.thrust_inside_disk.is_none());
     }
 
     #[test]

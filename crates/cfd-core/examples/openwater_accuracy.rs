@@ -15,7 +15,8 @@
 //!
 //! Run: `cargo run --release -p cfd-core --example openwater_accuracy [-- --grids 10,14,18]`
 //! (31 minutes on two shared cores at load 3-8 with the default grids, plus about 10 for the
-//! bollard; `--grids 10` for a quick look; `-- --only bollard` for the bollard part alone).
+//! bollard; `--grids 10` for a quick look; `-- --only bollard` for the bollard part alone,
+//! `-- --skip-bollard` for the rest).
 
 use std::fmt::Write as _;
 use std::time::Instant;
@@ -80,10 +81,12 @@ fn main() -> Res<()> {
     )?;
     bseries_table(&mut md)?;
     seed_table(&mut md)?;
-    let tier2 = tier2_section(&mut md, &grids)?;
+    let tier2 = tier2_section(&mut md, &grids, &TIER2_FORCE_GRIDS)?;
     cost_chart(&mut md, docs, &tier2)?;
     std::fs::write(format!("{docs}/openwater-accuracy.md"), md)?;
-    bollard_section(docs, &bollard_grids, &BOLLARD_FORCE_GRIDS)?;
+    if !args.iter().any(|a| a == "--skip-bollard") {
+        bollard_section(docs, &bollard_grids, &BOLLARD_FORCE_GRIDS)?;
+    }
     Ok(())
 }
 
@@ -284,13 +287,27 @@ fn cost_point(reference: &BSeries, solve: &dyn Fn(&Conditions) -> Res<f64>) -> R
     ))
 }
 
-/// Tier-2 points of one grid: per J, the run and the wall time including the tier-1 solve.
+/// Tier-2 points of one grid and trim: per J, the run and the wall time including the
+/// tier-1 solve.
 struct Tier2Grid {
     cells_per_diameter: usize,
+    trim: TrimTarget,
     runs: Vec<(OpenWaterRun, f64)>,
 }
 
+impl Tier2Grid {
+    /// The grid, and the trim when it is not the default circulation trim.
+    fn label(&self) -> String {
+        match self.trim {
+            TrimTarget::Circulation => self.cells_per_diameter.to_string(),
+            TrimTarget::Force => format!("{} (force trim)", self.cells_per_diameter),
+        }
+    }
+}
+
 const TIER2_J: [f64; 3] = [0.4, 0.5, 0.6];
+/// Grids of the J 0.4-0.6 runs trimmed on tier 1's strip forces, after the circulation ones.
+const TIER2_FORCE_GRIDS: [usize; 2] = [10, 14];
 /// Grids of the bollard runs trimmed on tier 1's strip forces (tier2f).
 const BOLLARD_FORCE_GRIDS: [usize; 2] = [10, 14];
 
@@ -315,7 +332,7 @@ fn at_harmonic(s: &Spectrum, rps: f64, k: f64) -> f64 {
     s.amplitude[((k * rps / bin).round() as usize).min(s.amplitude.len() - 1)]
 }
 
-fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
+fn tier2_section(md: &mut String, grids: &[usize], force_grids: &[usize]) -> Res<Vec<Tier2Grid>> {
     let prop = Propeller::wageningen_b(4, 0.55, 1.0, 0.25)?;
     let b = BladeDescription::from_propeller(&prop)?;
     let base = OpenWaterSettings::default();
@@ -329,7 +346,9 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
          cross-section with free-slip sides (disk area {:.1} % of it), velocity inlet, \
          zero-gradient outlet; RK3, van Leer TVD, laminar; fixed step 1 / (n ceil(pi N)) for N \
          cells per D; {} strips; line calibrated on tier 1 (14 x 8), trimmed during the first {} \
-         revolutions (relaxation 0.3), then frozen; {} revolutions in all, means over the last {}.\n",
+         revolutions (relaxation 0.3), then frozen; {} revolutions in all, means over the last {}. \
+         Trimmed on tier 1's circulation (`TrimTarget::Circulation`) unless the row says force \
+         trim (`TrimTarget::Force`: tier 1's strip force, magnitude and direction).\n",
         base.upstream,
         base.downstream,
         base.side,
@@ -341,9 +360,14 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
         base.window_revolutions
     )?;
     let mut out = Vec::new();
-    for &cpd in grids {
+    let cases = grids
+        .iter()
+        .map(|&g| (g, TrimTarget::Circulation))
+        .chain(force_grids.iter().map(|&g| (g, TrimTarget::Force)));
+    for (cpd, trim) in cases {
         let s = OpenWaterSettings {
             cells_per_diameter: cpd,
+            trim_target: trim,
             ..base
         };
         let mut runs = Vec::new();
@@ -354,13 +378,14 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
             let r = openwater::run(&b, &cond, &t1, &s)?;
             let wall = start.elapsed().as_secs_f64();
             eprintln!(
-                "tier 2: {cpd} cells/D, J {j}: KT {:.4} (tier 1 {:.4}), {wall:.1} s",
+                "tier 2: {cpd} cells/D, {trim:?} trim, J {j}: KT {:.4} (tier 1 {:.4}), {wall:.1} s",
                 r.kt, r.tier1[0]
             );
             runs.push((r, wall));
         }
         out.push(Tier2Grid {
             cells_per_diameter: cpd,
+            trim,
             runs,
         });
     }
@@ -375,7 +400,7 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
             writeln!(
                 md,
                 "| {} | {}x{}x{} | {} | {:.4} | {:.4} | {:+.1} % | {:.4} | {:.4} | {:+.1} % | {:.1} % | {:.2} | {wall:.0} |",
-                g.cells_per_diameter,
+                g.label(),
                 r.cells[0],
                 r.cells[1],
                 r.cells[2],
@@ -400,14 +425,23 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
          volume flow through r <= R at the rotor plane; u_w = int u^2 dA / int u dA over the \
          axisymmetric tube that carries Q through the plane {} D downstream (mass conservation). \
          T_cv: int (rho u^2 + p) dA at that plane minus at 0.75 D upstream (the momentum balance \
-         of the box).\n",
+         of the box).\n\n\
+         The uniform disk loads r <= R alone; the line's Gaussian (width max(2 dx, c / 4)) puts \
+         part of the thrust outside it (column 'inside R'), which slows the tube through r <= R \
+         for the same thrust. The smeared columns apply the disk annulus by annulus to the \
+         strips' window-mean thrusts spread as rings of the line's width (Glauert's annular \
+         momentum theory, `cfd_core::rotor::momentum::smeared_disk`): the momentum theory of the \
+         thrust as the flow receives it, and so the check of the flow's momentum transport.\n",
         base.wake_plane
     )?;
     writeln!(
         md,
-        "| cells/D | J | C_T | u_w theory | u_w channel | u_w FV | err | u_d theory | u_d FV | err | tube radius / R (theory) | T_cv / T |"
+        "| cells/D | J | C_T | u_w theory | u_w channel | u_w FV | err | u_d theory | u_d FV | err | inside R | u_w smeared | FV err | u_d smeared | FV err | tube radius / R (theory) | T_cv / T |"
     )?;
-    writeln!(md, "|---|---|---|---|---|---|---|---|---|---|---|---|")?;
+    writeln!(
+        md,
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+    )?;
     let radius = 0.5 * b.diameter;
     for g in &out {
         for (r, _) in &g.runs {
@@ -418,8 +452,8 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
             let boxed = confined_disk(r.thrust, rho, radius, v, channel_area)?;
             writeln!(
                 md,
-                "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:+.1} % | {:.3} | {:.3} | {:+.1} % | {:.3} ({:.3}) | {:.4} |",
-                g.cells_per_diameter,
+                "| {} | {} | {:.3} | {:.3} | {:.3} | {:.3} | {:+.1} % | {:.3} | {:.3} | {:+.1} % | {:.1} % | {:.3} | {:+.1} % | {:.3} | {:+.1} % | {:.3} ({:.3}) | {:.4} |",
+                g.label(),
                 r.j,
                 free.thrust_loading,
                 free.wake_velocity,
@@ -429,17 +463,23 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
                 free.disk_velocity,
                 r.tube.disk_velocity,
                 pct(r.tube.disk_velocity, free.disk_velocity),
+                100.0 * r.smeared_theory.thrust_inside,
+                r.smeared_theory.wake_velocity,
+                pct(r.tube.wake_velocity, r.smeared_theory.wake_velocity),
+                r.smeared_theory.disk_velocity,
+                pct(r.tube.disk_velocity, r.smeared_theory.disk_velocity),
                 r.tube.wake_radius / radius,
                 free.wake_radius / radius,
                 r.momentum_thrust / r.thrust
             )?;
         }
     }
-    if let Some(g) = out.last() {
+    let circulation = grids.len();
+    if let Some(g) = out[..circulation].last() {
         writeln!(
             md,
-            "\nAlong the wake ({} cells/D): tube velocity u_w FV against the free-stream theory, \
-             by distance behind the rotor.\n",
+            "\nAlong the wake ({} cells/D): tube velocity u_w FV against the free-stream theory \
+             and, second, against the smeared disk's, by distance behind the rotor.\n",
             g.cells_per_diameter
         )?;
         write!(md, "| J |")?;
@@ -455,15 +495,16 @@ fn tier2_section(md: &mut String, grids: &[usize]) -> Res<Vec<Tier2Grid>> {
             for (_, t) in &r.tube_along {
                 write!(
                     md,
-                    " {:.3} ({:+.1} %) |",
+                    " {:.3} ({:+.1} %, {:+.1} %) |",
                     t.wake_velocity,
-                    pct(t.wake_velocity, free.wake_velocity)
+                    pct(t.wake_velocity, free.wake_velocity),
+                    pct(t.wake_velocity, r.smeared_theory.wake_velocity)
                 )?;
             }
             writeln!(md)?;
         }
     }
-    spectra_section(md, &b, &out)?;
+    spectra_section(md, &b, &out[..circulation])?;
     Ok(out)
 }
 
@@ -569,6 +610,9 @@ fn spectra_section(md: &mut String, b4: &BladeDescription, out: &[Tier2Grid]) ->
     Ok(())
 }
 
+/// Tier-1 lattices (spanwise x chordwise) of the cost tables and chart.
+const LATTICES: [(usize, usize); 5] = [(6, 4), (10, 6), (14, 8), (20, 10), (28, 14)];
+
 /// Mean |KT| error against the B-series at [`TIER2_J`] and the wall time per point.
 fn cost_point_j(reference: &BSeries, solve: &dyn Fn(&Conditions) -> Res<f64>) -> Res<(f64, f64)> {
     let start = Instant::now();
@@ -594,14 +638,21 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
         let (t, e) = cost_point(&reference, &|c| Ok(bem::solve(&b, c, &s)?.point.kt))?;
         rows.push((format!("tier0 strips {strips}"), t, e));
     }
-    for (m, n) in [(6, 4), (10, 6), (14, 8), (20, 10), (28, 14)] {
-        let s = vlm::VlmSettings::with_panels(m, n);
-        let (t, e) = cost_point(&reference, &|c| Ok(vlm::solve(&b, c, &s)?.point.kt))?;
-        rows.push((format!("tier1 {m}x{n}"), t, e));
+    let bc = b
+        .clone()
+        .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)?;
+    for (name, blade) in [("tier1", &b), ("tier1c", &bc)] {
+        for (m, n) in LATTICES {
+            let s = vlm::VlmSettings::with_panels(m, n);
+            let (t, e) = cost_point(&reference, &|c| Ok(vlm::solve(blade, c, &s)?.point.kt))?;
+            rows.push((format!("{name} {m}x{n}"), t, e));
+        }
     }
     writeln!(
         md,
-        "## Cost against accuracy (B4-55 P/D 1.0, mean |KT| error over 5 J)\n"
+        "## Cost against accuracy (B4-55 P/D 1.0, mean |KT| error over 5 J)\n\n\
+         n = 10 rps (Rn(0.75 R) about 4e5, below the regression's 2e6). tier1c: camber \
+         effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}, the same lattice and so the same cost.\n"
     )?;
     writeln!(md, "| case | wall time per point (s) | mean abs KT error |")?;
     writeln!(md, "|---|---|---|")?;
@@ -618,10 +669,12 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
         let (t, e) = cost_point_j(&reference, &|c| Ok(bem::solve(&b, c, &s)?.point.kt))?;
         chart.push((format!("tier0 strips {strips}"), t, e, None));
     }
-    for (m, n) in [(6, 4), (10, 6), (14, 8), (20, 10), (28, 14)] {
-        let s = vlm::VlmSettings::with_panels(m, n);
-        let (t, e) = cost_point_j(&reference, &|c| Ok(vlm::solve(&b, c, &s)?.point.kt))?;
-        chart.push((format!("tier1 {m}x{n}"), t, e, None));
+    for (name, blade) in [("tier1", &b), ("tier1c", &bc)] {
+        for (m, n) in LATTICES {
+            let s = vlm::VlmSettings::with_panels(m, n);
+            let (t, e) = cost_point_j(&reference, &|c| Ok(vlm::solve(blade, c, &s)?.point.kt))?;
+            chart.push((format!("{name} {m}x{n}"), t, e, None));
+        }
     }
     for g in tier2 {
         let k = g.runs.len() as f64;
@@ -639,7 +692,10 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
             .sum::<f64>()
             / k;
         chart.push((
-            format!("tier2 {} cells/D", g.cells_per_diameter),
+            match g.trim {
+                TrimTarget::Circulation => format!("tier2 {} cells/D", g.cells_per_diameter),
+                TrimTarget::Force => format!("tier2f {} cells/D", g.cells_per_diameter),
+            },
             t,
             100.0 * e,
             Some(100.0 * e1),
@@ -670,7 +726,8 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
         md,
         "\nChart: docs/openwater-cost.svg (data docs/openwater-cost.csv), this last table. Tier 2's wall time \
          includes its tier-1 calibration solve; its error against the B-series inherits tier 1's \
-         (the line is trimmed to tier 1's circulation), the column against tier 1 is the FV's own."
+         (the line is trimmed to tier 1's circulation, or to its strip force in the tier2f \
+         rows), the column against tier 1 is the FV's own."
     )?;
     std::fs::write(format!("{docs}/openwater-cost.csv"), csv)?;
     let plain: Vec<(String, f64, f64)> = chart.iter().map(|r| (r.0.clone(), r.1, r.2)).collect();

@@ -87,6 +87,15 @@ fn main() -> Res<()> {
         disk.thrust_loading,
         r.momentum_thrust / r.thrust
     );
+    let sm = &r.smeared_theory;
+    println!(
+        "smeared-disk theory (the strips' thrust as rings of the line's width, {:.1} % of it inside R): u_w {:.3} ({:+.1} % from FV), u_d {:.3} ({:+.1} % from FV)",
+        100.0 * sm.thrust_inside,
+        sm.wake_velocity,
+        100.0 * (r.tube.wake_velocity / sm.wake_velocity - 1.0),
+        sm.disk_velocity,
+        100.0 * (r.tube.disk_velocity / sm.disk_velocity - 1.0)
+    );
     let from = s.trim_revolutions * r.steps_per_revolution;
     let thrust: Vec<f64> = r.history[from..].iter().map(|h| h.thrust).collect();
     let sp = Spectrum::of(&thrust, r.dt)?;

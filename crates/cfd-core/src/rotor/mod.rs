@@ -24,15 +24,16 @@
 //! discrete total equals the point force exactly.
 //!
 //! In open water: [`openwater::run`] runs the calibrated line in the flow solver (trimmed
-//! run-in, frozen line, window means), [`momentum`] holds actuator-disk theory and the
-//! slipstream measurement it is checked with, and [`Spectrum`] the thrust spectra
+//! run-in, frozen line, window means), [`momentum`] holds actuator-disk theory (uniform, in a
+//! channel, and annulus by annulus for the smeared rings of a line) and the slipstream
+//! measurement it is checked with, and [`Spectrum`] the thrust spectra
 //! (blade-passing frequency Z n).
 
 pub mod momentum;
 pub mod openwater;
 pub mod spectrum;
 
-pub use momentum::{ActuatorDisk, AxialPlane, ConfinedDisk, StreamTube};
+pub use momentum::{ActuatorDisk, AxialPlane, ConfinedDisk, ForceRing, SmearedDisk, StreamTube};
 pub use openwater::{Inflow, OpenWaterCase, OpenWaterRun, OpenWaterSettings};
 pub use spectrum::Spectrum;
 

@@ -13,7 +13,9 @@
 //! - KT and KQ of the line,
 //! - the axial velocity on the rotor plane and on a wake plane `wake_plane` D downstream,
 //!   from which [`StreamTube::trace`] measures the slipstream against actuator-disk
-//!   theory ([`super::momentum`]),
+//!   theory ([`super::momentum`]): the uniform disk, and the annular theory of the strips'
+//!   mean thrusts spread as the line spreads them ([`smeared_disk`]), which the tube
+//!   should match,
 //! - the axial momentum flux `int (rho u^2 + p) dA` over the whole cross-section at the
 //!   wake plane and at a plane min(1, upstream / 2) D upstream (0.75 D in the default
 //!   box): their difference is the thrust the flow
@@ -30,7 +32,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use super::momentum::{AxialPlane, StreamTube};
+use super::momentum::{AxialPlane, ForceRing, SmearedDisk, StreamTube, smeared_disk};
 use super::{ActuatorLine, TrimTarget};
 use crate::fv::{
     Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, InletProfile,
@@ -285,6 +287,12 @@ pub struct OpenWaterRun {
     pub blockage: f64,
     /// Slipstream measured on the window-mean axial velocity.
     pub tube: StreamTube,
+    /// Window-mean thrust of every strip, all blades, hub to tip, N.
+    pub strip_thrust: Vec<f64>,
+    /// Annular momentum theory of the thrust as the flow receives it: the strips' mean
+    /// thrusts as rings of the line's Gaussian width ([`smeared_disk`]), the prediction of
+    /// `tube` once the smoothing has moved part of the thrust outside r = R.
+    pub smeared_theory: SmearedDisk,
     /// The slipstream traced to planes at [`TUBE_STATIONS`] (distance in D, tube): its
     /// decay past the contraction shows the numerical diffusion of the wake.
     pub tube_along: Vec<(f64, StreamTube)>,
@@ -400,6 +408,8 @@ pub struct OpenWaterCase {
     trim_error: f64,
     max_courant: f64,
     sums: [f64; 2],
+    /// Window sums of every strip's thrust over the blades.
+    strip_sums: Vec<f64>,
     planes: [PlaneSums; 3],
     /// Planes at [`TUBE_STATIONS`] inside the box, for the slipstream along the wake.
     stations: Vec<(f64, PlaneSums)>,
@@ -482,6 +492,7 @@ impl OpenWaterCase {
             trim_error: f64::NAN,
             max_courant: 0.0,
             sums: [0.0; 2],
+            strip_sums: vec![0.0; settings.strips],
             planes,
             history: Vec::with_capacity(steps),
             start,
@@ -548,6 +559,9 @@ impl OpenWaterCase {
         if self.step >= self.window_start {
             self.sums[0] += forces.thrust;
             self.sums[1] += forces.torque;
+            for sf in &forces.strips {
+                self.strip_sums[sf.strip] += sf.thrust;
+            }
             for p in &mut self.planes {
                 p.record(&self.solver)?;
             }
@@ -603,6 +617,20 @@ impl OpenWaterCase {
             })
             .collect::<Result<Vec<_>, HydroError>>()?;
         let samples = (self.steps - self.window_start) as f64;
+        let strip_thrust: Vec<f64> = self.strip_sums.iter().map(|t| t / samples).collect();
+        let h_max = h[0].max(h[1]).max(h[2]);
+        let rings: Vec<ForceRing> = self
+            .line
+            .strips
+            .iter()
+            .zip(&strip_thrust)
+            .map(|(s, &thrust)| ForceRing {
+                radius: s.r_over_r * 0.5 * d,
+                thrust,
+                width: ActuatorLine::smoothing_width(h_max, s.chord),
+            })
+            .collect();
+        let smeared_theory = smeared_disk(&rings, rho, 0.5 * d, self.cond.j * n * d)?;
         let momentum_thrust = (self.planes[1].momentum - self.planes[2].momentum) / samples;
         let l = grid.lengths();
         Ok(OpenWaterRun {
@@ -619,6 +647,8 @@ impl OpenWaterCase {
             max_courant: self.max_courant,
             blockage: PI * 0.25 * d * d / (l[1] * l[2]),
             tube,
+            strip_thrust,
+            smeared_theory,
             tube_along,
             momentum_thrust,
             planes,

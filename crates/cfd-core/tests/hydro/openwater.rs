@@ -1,7 +1,8 @@
 //! Tier 2 in open water: the slipstream measurement against analytic fields, the
-//! blade-passing frequency through the actuator line's forces, and the open-water run's
-//! refusals. (The full runs in the flow solver take minutes: they are in the example
-//! `openwater_accuracy`, documented in docs/openwater-accuracy.md.)
+//! slipstream of a coarse run against momentum theory, the blade-passing frequency through
+//! the actuator line's forces, and the open-water run's refusals. (The runs on finer grids
+//! take minutes: they are in the example `openwater_accuracy`, documented in
+//! docs/openwater-accuracy.md.)
 
 use std::f64::consts::PI;
 
@@ -311,6 +312,50 @@ fn open_water_run_refuses_bad_settings_by_name() {
         },
         "deficit",
     );
+}
+
+#[test]
+fn the_slipstream_carries_the_momentum_of_the_thrust_the_flow_receives() {
+    // J 0.4 (C_T about 4.9, the heaviest loading of the tier-2 points) on 8 cells per D in
+    // the default box and schedule. The line's Gaussian (eps = 2 dx = D / 4) puts about a
+    // quarter of the thrust outside r = R, so the tube through the disk falls well short of
+    // the uniform disk's (-13 % in u_w). Annular momentum theory of the strips' thrust as
+    // the flow receives it predicts the tube: measured -1.2 % in u_w and +0.1 % in u_d,
+    // within 3 % (the annuli are independent stream tubes in that theory: no radial
+    // pressure coupling, no swirl).
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let cond = Conditions::new(0.4, 10.0).unwrap();
+    let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::default()).unwrap();
+    let s = OpenWaterSettings {
+        cells_per_diameter: 8,
+        ..OpenWaterSettings::default()
+    };
+    let r = openwater::run(&blade, &cond, &t1, &s).unwrap();
+    let rel = |a: f64, b: f64| a / b - 1.0;
+    let sm = r.smeared_theory;
+    assert!(
+        (sm.thrust / r.thrust - 1.0).abs() < 1e-9,
+        "{sm:?} {}",
+        r.thrust
+    );
+    assert_eq!(r.strip_thrust.len(), s.strips);
+    assert!(
+        rel(r.tube.wake_velocity, sm.wake_velocity).abs() < 0.03,
+        "u_w {} against {sm:?}",
+        r.tube.wake_velocity
+    );
+    assert!(
+        rel(r.tube.disk_velocity, sm.disk_velocity).abs() < 0.03,
+        "u_d {} against {sm:?}",
+        r.tube.disk_velocity
+    );
+    // The uniform disk is the limit eps -> 0: the smoothing accounts for the gap to it.
+    let v = cond.j * cond.rps * blade.diameter;
+    let free = actuator_disk(r.thrust, cond.density, 0.5 * blade.diameter, v).unwrap();
+    assert!(sm.thrust_inside < 0.85 && sm.wake_velocity < free.wake_velocity);
+    assert!(rel(r.tube.wake_velocity, free.wake_velocity) < -0.08);
+    // The box's momentum balance: the flow received the line's thrust.
+    assert!((r.momentum_thrust / r.thrust - 1.0).abs() < 5e-3);
 }
 
 #[test]
