@@ -291,7 +291,8 @@ pub struct OpenWaterRun {
     pub strip_thrust: Vec<f64>,
     /// Annular momentum theory of the thrust as the flow receives it: the strips' mean
     /// thrusts as rings of the line's Gaussian width ([`smeared_disk`]), the prediction of
-    /// `tube` once the smoothing has moved part of the thrust outside r = R.
+    /// `tube` once the smoothing has moved part of the thrust outside r = R. It takes the
+    /// stream as uniform at V = J n D, which a wake-sector inflow is not.
     pub smeared_theory: SmearedDisk,
     /// The slipstream traced to planes at [`TUBE_STATIONS`] (distance in D, tube): its
     /// decay past the contraction shows the numerical diffusion of the wake.
