@@ -125,7 +125,8 @@ fn trimming_the_force_gives_tier_1_loads_whatever_induction_the_line_misses() {
     // the torque falls with the missing angle; trimmed on the force, it carries tier 1's
     // strip forces either way. Measured (16 strips on the 10 x 6 lattice's loads): 10KQ
     // -4.3 % / -12.4 % from tier 1 on circulation; on the force KT +3.1 % and 10KQ +3.3 %
-    // for both angles, the 16 strips' midpoint sum of tier 1's radial loads.
+    // for both angles: the strips' targets exceed tier 1's totals by +3.18 / +3.28 % on that
+    // lattice (tier 1's outermost load held from its last control radius, 0.941 R, to the tip).
     let blade = bseries_blade(4, 0.55, 1.0);
     let cond = Conditions::new(0.5, 10.0).unwrap();
     let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(10, 6)).unwrap();
