@@ -307,7 +307,7 @@ impl Tier2Grid {
 
 const TIER2_J: [f64; 3] = [0.4, 0.5, 0.6];
 /// Grids of the J 0.4-0.6 runs trimmed on tier 1's strip forces, after the circulation ones.
-const TIER2_FORCE_GRIDS: [usize; 2] = [10, 14];
+const TIER2_FORCE_GRIDS: [usize; 3] = [10, 14, 18];
 /// Grids of the bollard runs trimmed on tier 1's strip forces (tier2f).
 const BOLLARD_FORCE_GRIDS: [usize; 2] = [10, 14];
 

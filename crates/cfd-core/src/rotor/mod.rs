@@ -68,11 +68,13 @@ pub struct LineStrip {
     pub target_circulation: Option<f64>,
     /// Inflow angle at which the strip's lift and drag point along tier 1's strip force,
     /// rad, `atan2(Q' / r, T') - atan2(C_D, C_L)` from tier 1's thrust and torque per unit
-    /// radius; set by [`ActuatorLine::calibrated`], `None` uncalibrated.
+    /// radius averaged over the strip's span; set by [`ActuatorLine::calibrated`], `None`
+    /// uncalibrated.
     #[serde(default)]
     pub target_inflow_angle: Option<f64>,
     /// Lift of tier 1's strip per unit span over the density, m^3/s^2: the strip force
-    /// `sqrt(T'^2 + (Q' / r)^2) / Z` less the section drag; set by
+    /// `sqrt(T'^2 + (Q' / r)^2) / Z` (span-averaged, so the strips' forces add up to tier 1's
+    /// thrust and torque) less the section drag; set by
     /// [`ActuatorLine::calibrated`], `None` uncalibrated.
     #[serde(default)]
     pub target_lift: Option<f64>,
@@ -206,7 +208,10 @@ impl ActuatorLine {
     }
 
     /// Lines calibrated on a tier-1 solution at `cond`: each strip's effective zero-lift angle
-    /// makes it carry tier 1's circulation Gamma = 0.5 W c C_L at tier 1's inflow angle beta_i.
+    /// makes it carry tier 1's circulation Gamma = 0.5 W c C_L at tier 1's inflow angle beta_i
+    /// (both interpolated at the strip's radius). The force targets of [`TrimTarget::Force`]
+    /// are tier 1's loads averaged over the strip's span, so that they add up to tier 1's
+    /// thrust and torque. Refuses a tier-1 solution of fewer than two strips.
     pub fn calibrated(
         blade: &BladeDescription,
         strips: usize,
@@ -215,22 +220,20 @@ impl ActuatorLine {
         cond: &Conditions,
     ) -> Result<Self, HydroError> {
         let mut line = Self::new(blade, strips, centre)?;
+        if tier1.radial.len() < 2 {
+            return Err(HydroError::BadTable {
+                field: "tier1.radial",
+                reason: format!(
+                    "{} strips; the calibration needs at least 2",
+                    tier1.radial.len()
+                ),
+            });
+        }
         let radii: Vec<f64> = tier1.radial.iter().map(|l| l.r_over_r).collect();
         let gammas: Vec<f64> = tier1.radial.iter().map(|l| l.circulation).collect();
         let betas: Vec<f64> = tier1.radial.iter().map(|l| l.beta_i).collect();
-        // Tier 1's strip force per unit radius (all blades): tangential Q' / r and axial T',
-        // its direction tan = (Q' / r) / T' and its magnitude.
-        let (force_angles, force_per_span): (Vec<f64>, Vec<f64>) = tier1
-            .radial
-            .iter()
-            .map(|l| {
-                let tangential = l.torque_per_length / (l.r_over_r * 0.5 * blade.diameter);
-                (
-                    tangential.atan2(l.thrust_per_length),
-                    tangential.hypot(l.thrust_per_length),
-                )
-            })
-            .unzip();
+        let bounds = strip_bounds(&radii);
+        let radius = 0.5 * blade.diameter;
         let omega = 2.0 * PI * cond.rps;
         for s in &mut line.strips {
             let gamma = crate::potential::blade::interp(&radii, &gammas, s.r_over_r);
@@ -242,12 +245,19 @@ impl ActuatorLine {
             // Effective zero-lift angle: 2 pi (phi - beta_i - alpha_0) = C_L needed.
             s.alpha0 = s.pitch_angle - beta_i - cl_needed / (2.0 * PI * s.lift_factor);
             s.target_circulation = Some(gamma);
-            // The inflow angle whose lift and drag point along tier 1's strip force.
-            let force_angle = crate::potential::blade::interp(&radii, &force_angles, s.r_over_r);
+            // Tier 1's force on the strip's span, per unit radius (all blades): axial T' and
+            // tangential Q' / r. The inflow angle whose lift and drag point along it.
+            let span = [
+                s.r_over_r - 0.5 * s.width / radius,
+                s.r_over_r + 0.5 * s.width / radius,
+            ];
+            let thrust = span_mean(&bounds, &tier1.radial, span, |l| l.thrust_per_length);
+            let tangential = span_mean(&bounds, &tier1.radial, span, |l| {
+                l.torque_per_length / (l.r_over_r * radius)
+            });
             let cd = section_drag(w * s.chord / cond.viscosity, s.t_over_c);
-            s.target_inflow_angle = Some(force_angle - cd.atan2(cl_needed));
-            let force = crate::potential::blade::interp(&radii, &force_per_span, s.r_over_r)
-                / (blade.blades as f64 * cond.density);
+            s.target_inflow_angle = Some(tangential.atan2(thrust) - cd.atan2(cl_needed));
+            let force = tangential.hypot(thrust) / (blade.blades as f64 * cond.density);
             let drag = 0.5 * w * w * s.chord * cd;
             s.target_lift = Some((force * force - drag * drag).max(0.0).sqrt());
         }
@@ -432,6 +442,38 @@ impl ActuatorLine {
     }
 }
 
+/// Boundaries r/R of tier 1's strips from their mid radii: halfway between neighbours, and
+/// half a strip beyond the first and the last (the lattice's strips are equal).
+fn strip_bounds(mids: &[f64]) -> Vec<f64> {
+    let n = mids.len();
+    let mut b = Vec::with_capacity(n + 1);
+    b.push(mids[0] - 0.5 * (mids[1] - mids[0]));
+    b.extend(mids.windows(2).map(|w| 0.5 * (w[0] + w[1])));
+    b.push(mids[n - 1] + 0.5 * (mids[n - 1] - mids[n - 2]));
+    b
+}
+
+/// Mean over `span` (r/R) of a load that is constant on each tier-1 strip (between
+/// `bounds`) and zero outside them: the strips' integral, so lines of any strip count carry
+/// tier 1's total. Interpolating at strip midpoints instead holds the outermost load out to
+/// the tip (+2 % in thrust and torque on the 14 x 8 lattice).
+fn span_mean(
+    bounds: &[f64],
+    loads: &[crate::potential::RadialLoad],
+    span: [f64; 2],
+    value: impl Fn(&crate::potential::RadialLoad) -> f64,
+) -> f64 {
+    let integral: f64 = loads
+        .iter()
+        .zip(bounds.windows(2))
+        .map(|(l, b)| {
+            let overlap = (span[1].min(b[1]) - span[0].max(b[0])).max(0.0);
+            value(l) * overlap
+        })
+        .sum();
+    integral / (span[1] - span[0])
+}
+
 /// Adds `force` (N, on the fluid) at `x` as a normalised Gaussian of width
 /// [`ActuatorLine::smoothing_width`] to the solver's sources.
 fn spread(
@@ -481,4 +523,56 @@ fn spread(
         })?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::potential::vlm;
+
+    #[test]
+    fn the_force_targets_add_up_to_tier_1_thrust_and_torque() {
+        // Spans of every line strip cover the blade from the hub to the tip, so the span
+        // means of tier 1's piecewise-constant loads integrate to its totals, whatever the
+        // strip count. Interpolated at the midpoints they exceed them by about 2 %.
+        let prop = propeller_geom::Propeller::wageningen_b(4, 0.55, 1.0, 0.25).unwrap();
+        let blade = BladeDescription::from_propeller(&prop).unwrap();
+        let cond = Conditions::new(0.5, 10.0).unwrap();
+        let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::default()).unwrap();
+        let (n, d) = (cond.rps, blade.diameter);
+        let radius = 0.5 * d;
+        let thrust = t1.point.kt * cond.density * n * n * d.powi(4);
+        let torque = t1.point.kq * cond.density * n * n * d.powi(5);
+        let radii: Vec<f64> = t1.radial.iter().map(|l| l.r_over_r).collect();
+        let bounds = strip_bounds(&radii);
+        for strips in [5, 12, 31] {
+            let line = ActuatorLine::new(&blade, strips, [0.0; 3]).unwrap();
+            let (mut t, mut q) = (0.0, 0.0);
+            for s in &line.strips {
+                let half = 0.5 * s.width / radius;
+                let span = [s.r_over_r - half, s.r_over_r + half];
+                t += s.width * span_mean(&bounds, &t1.radial, span, |l| l.thrust_per_length);
+                q += s.width * span_mean(&bounds, &t1.radial, span, |l| l.torque_per_length);
+            }
+            assert!(
+                (t / thrust - 1.0).abs() < 1e-9,
+                "{strips}: {t} against {thrust}"
+            );
+            assert!(
+                (q / torque - 1.0).abs() < 1e-9,
+                "{strips}: {q} against {torque}"
+            );
+        }
+    }
+
+    #[test]
+    fn a_tier_1_solution_without_strips_is_refused() {
+        let prop = propeller_geom::Propeller::wageningen_b(4, 0.55, 1.0, 0.25).unwrap();
+        let blade = BladeDescription::from_propeller(&prop).unwrap();
+        let cond = Conditions::new(0.5, 10.0).unwrap();
+        let mut t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(4, 3)).unwrap();
+        t1.radial.truncate(1);
+        let err = ActuatorLine::calibrated(&blade, 8, [0.0; 3], &t1, &cond).unwrap_err();
+        assert!(err.to_string().contains("tier1.radial"), "{err}");
+    }
 }

@@ -124,9 +124,9 @@ fn trimming_the_force_gives_tier_1_loads_whatever_induction_the_line_misses() {
     // circulation, the line keeps tier 1's circulation but tilts its lift toward thrust, so
     // the torque falls with the missing angle; trimmed on the force, it carries tier 1's
     // strip forces either way. Measured (16 strips on the 10 x 6 lattice's loads): 10KQ
-    // -4.3 % / -12.4 % from tier 1 on circulation; on the force KT +3.1 % and 10KQ +3.3 %
-    // for both angles: the strips' targets exceed tier 1's totals by +3.18 / +3.28 % on that
-    // lattice (tier 1's outermost load held from its last control radius, 0.941 R, to the tip).
+    // -4.5 % / -12.6 % from tier 1 on circulation; on the force KT -0.06 % and 10KQ +0.13 %
+    // for both angles (the force targets are tier 1's loads averaged over each strip's span,
+    // which add up to its totals; interpolated at the strip midpoints they gave +3.1 / +3.3 %).
     let blade = bseries_blade(4, 0.55, 1.0);
     let cond = Conditions::new(0.5, 10.0).unwrap();
     let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(10, 6)).unwrap();
@@ -185,7 +185,7 @@ fn trimming_the_force_gives_tier_1_loads_whatever_induction_the_line_misses() {
     );
     for (kt, kq) in [f2, f4] {
         assert!(
-            kt.abs() < 0.05 && kq.abs() < 0.05,
+            kt.abs() < 0.01 && kq.abs() < 0.01,
             "KT {kt:+.4}, KQ {kq:+.4}"
         );
     }
