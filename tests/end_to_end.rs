@@ -42,16 +42,17 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
 
     // Ice flow: the open-water window of the coupled run carries tier 1's loads (the
     // actuator line is trimmed to tier 1's strip forces during the run-in, then frozen).
-    // Measured on this coarse grid and short run-in: KT +6.8 %, KQ +6.0 % (the quick seed
-    // grid gives +2.8 to +3.2 % and +1.1 to +1.4 %, docs/workflow.md); 8 % covers the trim's
-    // residual at the freeze and the ripple of a short window. Trimmed on circulation alone
+    // Measured on this coarse grid and short run-in: KT +0.83 %, KQ -0.01 % (the quick seed
+    // grid gives 0.0 to -0.3 % and -1.5 to -1.7 %, docs/workflow.md); 3 % covers the trim's
+    // residual at the freeze and the ripple of a short window. With the force targets
+    // interpolated at the strip midpoints it was +6.8 / +6.0 %; trimmed on circulation alone
     // the torque came out 16 % low here.
     assert_eq!(results.ice_flow.len(), 1);
     let p = &results.ice_flow[0];
     let (kt1, kq1) = (ow.kt[1], ow.kq[1]);
     for (name, fv, t1) in [("KT", p.kt_open_water, kt1), ("KQ", p.kq_open_water, kq1)] {
         assert!(
-            (fv / t1 - 1.0).abs() < 0.08,
+            (fv / t1 - 1.0).abs() < 0.03,
             "FV open-water {name} {fv} vs tier 1 {t1}"
         );
     }

@@ -334,7 +334,7 @@ mod tests {
     #[test]
     fn trimming_tier_2_on_the_force_brings_its_torque_to_tier_1() {
         // Same coarse case: trimmed on circulation the torque is far below tier 1's, trimmed
-        // on the force it is close. Measured: 10KQ -20.5 % and +3.1 % from tier 1.
+        // on the force it is close. Measured: 10KQ -20.5 % and +1.3 % from tier 1.
         let cond = Conditions::new(0.5, 10.0).unwrap();
         let mut a = args(2);
         let plain = tier2_point(&blade(), cond, &tier2_settings(&a).unwrap()).unwrap();

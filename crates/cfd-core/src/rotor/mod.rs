@@ -109,8 +109,8 @@ pub struct ActuatorLine {
 /// 14-20 % low in open water (docs/hydrodynamics.md). Trimming the force instead adds the
 /// missing induction as a per-strip angle, frozen with the rest of the calibration (the
 /// filtered-lifting-line correction in a steady, calibrated form), and matches the lift
-/// rather than the circulation: on 14 cells per D at J 0.4-0.6 (B4-55 P/D 1.0), KT +2.6 to
-/// +3.4 % and 10KQ +1.1 to +1.5 % from tier 1.
+/// rather than the circulation: on 14 cells per D at J 0.4-0.6 (B4-55 P/D 1.0), KT +0.7 to
+/// +1.3 % and 10KQ -0.4 to -0.7 % from tier 1.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 pub enum TrimTarget {
     /// The strip's blade-mean circulation (the zero-lift angle moves).
