@@ -1,9 +1,10 @@
 //! Open-water solves: tier 0 (blade-element momentum) and tier 1 (vortex lattice) on
-//! B4-55 P/D 1.0 at J = 0.5, and one coupled tier-2 step (actuator line + FV step) on the
-//! 10 cells-per-diameter open-water box.
+//! B4-55 P/D 1.0 at J = 0.5, one coupled tier-2 step (actuator line + FV step) on the
+//! 10 cells-per-diameter open-water box, and the smeared-disk theory of its 12 strips.
 
 use cfd_core::bem;
 use cfd_core::potential::{BladeDescription, Conditions, vlm};
+use cfd_core::rotor::momentum::{ForceRing, smeared_disk};
 use cfd_core::rotor::openwater::{OpenWaterCase, OpenWaterSettings};
 use criterion::{Criterion, criterion_group, criterion_main};
 use propeller_geom::Propeller;
@@ -34,6 +35,22 @@ fn openwater(c: &mut Criterion) {
     }
     c.bench_function("tier2 step 10 cells/D (48x40x40)", |b| {
         b.iter(|| case.step().expect("step").thrust)
+    });
+    // The slipstream theory an open-water run evaluates once: 12 rings of the line's width.
+    let width = 2.0 * blade.diameter / 10.0;
+    let rings: Vec<ForceRing> = case
+        .line()
+        .strips
+        .iter()
+        .map(|s| ForceRing {
+            radius: s.r_over_r * 0.5 * blade.diameter,
+            thrust: 10.0,
+            width: width.max(0.25 * s.chord),
+        })
+        .collect();
+    let v = cond.j * cond.rps * blade.diameter;
+    c.bench_function("smeared disk, 12 rings", |b| {
+        b.iter(|| smeared_disk(&rings, 999.1, 0.5 * blade.diameter, v).expect("theory"))
     });
 }
 
