@@ -4,7 +4,7 @@
 
 use cfd_core::bem;
 use cfd_core::potential::{BladeDescription, Conditions, vlm};
-use cfd_core::rotor::momentum::{ForceRing, smeared_disk};
+use cfd_core::rotor::momentum::smeared_disk;
 use cfd_core::rotor::openwater::{OpenWaterCase, OpenWaterSettings};
 use criterion::{Criterion, criterion_group, criterion_main};
 use propeller_geom::Propeller;
@@ -37,17 +37,7 @@ fn openwater(c: &mut Criterion) {
         b.iter(|| case.step().expect("step").thrust)
     });
     // The slipstream theory an open-water run evaluates once: 12 rings of the line's width.
-    let width = 2.0 * blade.diameter / 10.0;
-    let rings: Vec<ForceRing> = case
-        .line()
-        .strips
-        .iter()
-        .map(|s| ForceRing {
-            radius: s.r_over_r * 0.5 * blade.diameter,
-            thrust: 10.0,
-            width: width.max(0.25 * s.chord),
-        })
-        .collect();
+    let rings = case.line().force_rings(&[10.0; 12], blade.diameter / 10.0);
     let v = cond.j * cond.rps * blade.diameter;
     c.bench_function("smeared disk, 12 rings", |b| {
         b.iter(|| smeared_disk(&rings, 999.1, 0.5 * blade.diameter, v).expect("theory"))

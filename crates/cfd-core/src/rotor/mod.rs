@@ -335,6 +335,22 @@ impl ActuatorLine {
         (2.0 * dx).max(0.25 * chord)
     }
 
+    /// The strips averaged over a revolution as the flow receives them: rings at the strips'
+    /// radii carrying `strip_thrust` (N, all blades, hub to tip), of the width
+    /// [`ActuatorLine::apply`] spreads them with on a grid of largest spacing `dx`
+    /// (the loading of [`momentum::smeared_disk`]).
+    pub fn force_rings(&self, strip_thrust: &[f64], dx: f64) -> Vec<ForceRing> {
+        self.strips
+            .iter()
+            .zip(strip_thrust)
+            .map(|(s, &thrust)| ForceRing {
+                radius: s.r_over_r * 0.5 * self.diameter,
+                thrust,
+                width: Self::smoothing_width(dx, s.chord),
+            })
+            .collect()
+    }
+
     /// Position of the force point of `strip` on `blade` at shaft angle `psi`.
     pub fn point(&self, blade: usize, strip: usize, psi: f64) -> [f64; 3] {
         let theta = psi + 2.0 * PI * blade as f64 / self.blades as f64;

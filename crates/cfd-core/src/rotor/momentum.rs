@@ -280,6 +280,7 @@ pub fn smeared_disk(
     radius: f64,
     speed: f64,
 ) -> Result<SmearedDisk, HydroError> {
+    // The disk's own checks; the thrust is the rings', checked ring by ring below.
     check_disk(0.0, density, radius, speed)?;
     if rings.is_empty() {
         return Err(HydroError::BadTable {

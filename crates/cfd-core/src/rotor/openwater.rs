@@ -32,7 +32,7 @@ use std::time::Instant;
 
 use serde::{Deserialize, Serialize};
 
-use super::momentum::{AxialPlane, ForceRing, SmearedDisk, StreamTube, smeared_disk};
+use super::momentum::{AxialPlane, SmearedDisk, StreamTube, smeared_disk};
 use super::{ActuatorLine, TrimTarget};
 use crate::fv::{
     Boundaries, BoundaryCondition, ConvectionScheme, FlowConfig, FlowSolver, Grid, InletProfile,
@@ -619,18 +619,9 @@ impl OpenWaterCase {
             .collect::<Result<Vec<_>, HydroError>>()?;
         let samples = (self.steps - self.window_start) as f64;
         let strip_thrust: Vec<f64> = self.strip_sums.iter().map(|t| t / samples).collect();
-        let h_max = h[0].max(h[1]).max(h[2]);
-        let rings: Vec<ForceRing> = self
+        let rings = self
             .line
-            .strips
-            .iter()
-            .zip(&strip_thrust)
-            .map(|(s, &thrust)| ForceRing {
-                radius: s.r_over_r * 0.5 * d,
-                thrust,
-                width: ActuatorLine::smoothing_width(h_max, s.chord),
-            })
-            .collect();
+            .force_rings(&strip_thrust, h[0].max(h[1]).max(h[2]));
         let smeared_theory = smeared_disk(&rings, rho, 0.5 * d, self.cond.j * n * d)?;
         let momentum_thrust = (self.planes[1].momentum - self.planes[2].momentum) / samples;
         let l = grid.lengths();
