@@ -129,9 +129,17 @@ impl Lattice {
     }
 
     /// Velocity at `p` induced by every unit horseshoe (summed over the Z blades) into
-    /// `out[j N + i]`. `scratch` holds (M + 1) N line sums. If `skip_key_bound`, the bound
-    /// segments of the key blade are left out (the lifting-line induced velocity).
-    pub fn unit_velocities(&self, p: V3, skip_key_bound: bool, scratch: &mut [V3], out: &mut [V3]) {
+    /// `out[j N + i]`. `scratch` holds (M + 1) N line sums. The bound segments of the key
+    /// blade enter with the weight `key_bound_weight`: 1 for the physical velocity, 0 for the
+    /// lifting-line induced velocity, 1 / a for a section lift slope a 2 pi
+    /// ([`super::section::SectionPolar`]).
+    pub fn unit_velocities(
+        &self,
+        p: V3,
+        key_bound_weight: f64,
+        scratch: &mut [V3],
+        out: &mut [V3],
+    ) {
         out.iter_mut().for_each(|v| *v = [0.0; 3]);
         let (m, n) = (self.m, self.n);
         for (b, &(ca, sa)) in self.angles.iter().enumerate() {
@@ -149,9 +157,10 @@ impl Lattice {
             for j in 0..m {
                 for i in 0..n {
                     let mut v = sub(scratch[(j + 1) * n + i], scratch[j * n + i]);
-                    if !(skip_key_bound && b == 0) {
+                    let weight = if b == 0 { key_bound_weight } else { 1.0 };
+                    if weight != 0.0 {
                         let (a, c) = self.bound(i, j);
-                        v = add(v, vortex_segment(q, a, c, CORE2));
+                        v = add(v, scale(vortex_segment(q, a, c, CORE2), weight));
                     }
                     let e = &mut out[j * n + i];
                     *e = add(*e, rotate_x(v, ca, sa));

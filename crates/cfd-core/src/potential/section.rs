@@ -3,7 +3,63 @@
 
 use std::f64::consts::PI;
 
+use serde::{Deserialize, Serialize};
+
+use super::HydroError;
 use super::blade::interp;
+use super::error::check_range;
+
+/// Section lift and drag beyond thin-aerofoil theory and the friction line: the lift slope
+/// `a 2 pi` and a lift-dependent profile drag, `C_D = C_D,ITTC-57 + k C_L^2`.
+///
+/// Viscosity lowers a real section's lift slope below the thin-aerofoil 2 pi (the boundary
+/// layer's displacement grows with incidence, Abbott & von Doenhoff 1959, ch. 7: a of 0.85 to
+/// 0.95 for thick sections at Rn near 1e6), and its profile drag grows with the load (the
+/// drag polar; on the thick, flat-faced B-series sections at heavy loading, trailing-edge
+/// separation: van Oossanen 1974, NSMB publ. 457). The default, `a = 1, k = 0`, is thin-aerofoil
+/// lift with friction-line drag. For the Wageningen B-series use [`WAGENINGEN_POLAR`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct SectionPolar {
+    /// Lift slope over 2 pi, a.
+    pub lift_slope_factor: f64,
+    /// Profile-drag growth with the lift, k in `k C_L^2`.
+    pub lift_drag_factor: f64,
+}
+
+impl Default for SectionPolar {
+    fn default() -> Self {
+        Self {
+            lift_slope_factor: 1.0,
+            lift_drag_factor: 0.0,
+        }
+    }
+}
+
+impl SectionPolar {
+    /// Section drag coefficient at Reynolds number `rn`, thickness `t_over_c` and lift `cl`.
+    pub fn drag(&self, rn: f64, t_over_c: f64, cl: f64) -> f64 {
+        section_drag(rn, t_over_c) + self.lift_drag_factor * cl * cl
+    }
+
+    /// Checks the factors: `a` in 0.3..=1.2, `k` in 0..=2.
+    pub fn validate(&self) -> Result<(), HydroError> {
+        check_range(
+            "polar.lift_slope_factor",
+            self.lift_slope_factor,
+            0.3,
+            1.2,
+            "0.3..=1.2",
+        )?;
+        check_range(
+            "polar.lift_drag_factor",
+            self.lift_drag_factor,
+            0.0,
+            2.0,
+            "0..=2",
+        )?;
+        Ok(())
+    }
+}
 
 /// Camber effectiveness of the Wageningen B-series' flat-faced sections
 /// ([`super::BladeDescription::with_camber_effectiveness`]): the fraction of the thin-aerofoil
@@ -19,6 +75,22 @@ use super::blade::interp;
 /// the rest is the separated flow at the trailing edge of these sections. For sections
 /// with a designed mean line (NACA a = 0.8) it does not apply.
 pub const WAGENINGEN_CAMBER_EFFECTIVENESS: f64 = 0.75;
+
+/// Section polar of the Wageningen B-series for tier 1 with an aligned wake
+/// ([`super::vlm::VlmSettings::wageningen`]): lift slope 0.78 x 2 pi, profile drag
+/// `C_D,ITTC-57 + 0.14 C_L^2`.
+///
+/// A calibration, like [`WAGENINGEN_CAMBER_EFFECTIVENESS`] (whose 0.75 it keeps: re-fitted
+/// with the polar, the B4-55 rms is 0.93 / 0.82 / 0.86 at 0.72 / 0.75 / 0.78). Fitted on the
+/// same 20 B4-55 points at Rn 2e6 on the default 14 x 8 lattice, minimising the rms of the
+/// errors over the tolerances (KT / 5 %, 10KQ / 7 %): 0.82 at (0.78, 0.14), 0.83 to 0.84 at
+/// the four neighbours 0.02 away in either factor (0.87 and 0.86 at slopes 0.74 and 0.82), against 1.14 for the camber
+/// effectiveness alone with the prescribed wake. On B4-40 and B4-70, which the fit did not
+/// see, the rms falls from 1.41 to 1.00 (docs/hydrodynamics.md).
+pub const WAGENINGEN_POLAR: SectionPolar = SectionPolar {
+    lift_slope_factor: 0.78,
+    lift_drag_factor: 0.14,
+};
 
 /// ITTC-1957 model-ship correlation line, C_F = 0.075 / (log10 Rn - 2)^2
 /// (ITTC Recommended Procedure 7.5-02-02-02). Below Rn = 1e4 the line is held at its

@@ -44,7 +44,7 @@ use serde::{Deserialize, Serialize};
 
 use super::boundary_layer::{self, Transition};
 use super::lattice::{Lattice, WakeShape};
-use super::section::section_drag;
+use super::section::{SectionPolar, WAGENINGEN_POLAR};
 use super::singularity::{V3, add, cross, dot, norm, scale, sub};
 use super::{BladeDescription, Conditions, HydroError, PressureField, RadialLoad};
 use crate::bseries::OpenWaterPoint;
@@ -60,8 +60,18 @@ pub struct VlmSettings {
     pub wake_turns: f64,
     /// Straight segments per wake turn.
     pub wake_steps_per_turn: usize,
-    /// Wake re-alignments to the hydrodynamic inflow angle.
+    /// Wake re-alignments to the hydrodynamic inflow angle, at most (0: the prescribed
+    /// pitch (beta + phi) / 2). They stop once no pitch angle changes by more than 1e-4 rad.
     pub wake_iterations: usize,
+    /// Relaxation of each re-alignment, 0.05 <= w <= 1: the new pitch is the old plus w times
+    /// the change. Full steps (the default) converge within 12 re-alignments on all 60
+    /// B-series points of docs/openwater-accuracy.md and at bollard; w = 0.5 takes up to 15
+    /// and at bollard still moves the hub lines by 5e-3 rad after 20.
+    #[serde(default = "default_wake_relaxation")]
+    pub wake_relaxation: f64,
+    /// Section lift slope and lift-dependent drag (thin-aerofoil lift by default).
+    #[serde(default)]
+    pub polar: SectionPolar,
     /// Whether thickness sources are included.
     pub thickness: bool,
     /// Viscous correction of the lift (the ITTC-57 section drag is always applied).
@@ -165,6 +175,13 @@ pub struct StripBoundaryLayer {
     pub applied: bool,
 }
 
+fn default_wake_relaxation() -> f64 {
+    1.0
+}
+
+/// Pitch-angle change (rad) below which the wake re-alignment has converged.
+const WAKE_TOLERANCE: f64 = 1e-4;
+
 impl Default for VlmSettings {
     fn default() -> Self {
         Self {
@@ -173,6 +190,8 @@ impl Default for VlmSettings {
             wake_turns: 8.0,
             wake_steps_per_turn: 36,
             wake_iterations: 0,
+            wake_relaxation: default_wake_relaxation(),
+            polar: SectionPolar::default(),
             thickness: true,
             viscous: ViscousCorrection::None,
         }
@@ -180,6 +199,19 @@ impl Default for VlmSettings {
 }
 
 impl VlmSettings {
+    /// Tier 1 as calibrated for the Wageningen B-series: the wake aligned to the computed
+    /// inflow angle (up to 20 re-alignments) and the section polar [`WAGENINGEN_POLAR`], on the
+    /// default 14 x 8 lattice. Use it with blades carrying
+    /// [`super::section::WAGENINGEN_CAMBER_EFFECTIVENESS`]; the fit and its out-of-sample test
+    /// are in docs/hydrodynamics.md.
+    pub fn wageningen() -> Self {
+        Self {
+            wake_iterations: 20,
+            polar: WAGENINGEN_POLAR,
+            ..Self::default()
+        }
+    }
+
     /// A coarse lattice of `spanwise` x `chordwise` with the default wake.
     pub fn with_panels(spanwise: usize, chordwise: usize) -> Self {
         Self {
@@ -212,6 +244,14 @@ impl VlmSettings {
             return Err(bad("wake_iterations", self.wake_iterations, "0..=20"));
         }
         super::error::check_range("wake_turns", self.wake_turns, 0.5, 50.0, "0.5..=50")?;
+        super::error::check_range(
+            "wake_relaxation",
+            self.wake_relaxation,
+            0.05,
+            1.0,
+            "0.05..=1",
+        )?;
+        self.polar.validate()?;
         if let ViscousCorrection::BoundaryLayer(b) = self.viscous {
             if !(1..=100).contains(&b.iterations) {
                 return Err(bad("viscous.iterations", b.iterations, "1..=100"));
@@ -251,6 +291,13 @@ pub struct VlmResult {
     /// correction).
     #[serde(default)]
     pub boundary_layer: Vec<StripBoundaryLayer>,
+    /// Wake re-alignments made (0 with the prescribed pitch).
+    #[serde(default)]
+    pub wake_iterations: usize,
+    /// Largest pitch-angle change (rad) of the last re-alignment: below 1e-4 when the wake
+    /// converged, 0 with the prescribed pitch.
+    #[serde(default)]
+    pub wake_change: f64,
 }
 
 /// Solves one open-water point with the vortex-lattice lifting surface.
@@ -265,34 +312,52 @@ pub fn solve(
     check_operating_point(blade, cond)?;
     let omega = 2.0 * PI * cond.rps;
     let v_a = cond.j * cond.rps * blade.diameter;
+    let polar = &settings.polar;
     let mut wake = initial_wake(blade, settings, v_a, omega);
     let mut lattice = build(blade, settings, &wake, v_a, omega)?;
     let viscous = match settings.viscous {
         ViscousCorrection::BoundaryLayer(b) => Some(b),
         ViscousCorrection::None => None,
     };
-    let mut system = System::assemble(&lattice, v_a, omega, false);
+    let wants_chordwise = |last: bool| last && viscous.is_some();
+    let mut system = System::assemble(
+        &lattice,
+        polar,
+        v_a,
+        omega,
+        wants_chordwise(settings.wake_iterations == 0),
+    );
     let mut gamma = system.solve(&system.rhs)?;
+    let (mut iterations, mut change) = (0, 0.0_f64);
     for k in 0..settings.wake_iterations {
-        let tan_beta_i = inflow_angles(&lattice, &gamma, v_a, omega, blade.radius());
-        wake.tan_beta = at_boundaries(&lattice, &tan_beta_i);
+        let target = wake_pitch_at_boundaries(&lattice, &gamma, v_a, omega, blade.radius());
+        let w = settings.wake_relaxation;
+        change = 0.0;
+        for (tb, t) in wake.tan_beta.iter_mut().zip(&target) {
+            let next = *tb + w * (t - *tb);
+            change = change.max((next.atan() - tb.atan()).abs());
+            *tb = next;
+        }
+        let last = k + 1 == settings.wake_iterations || change < WAKE_TOLERANCE;
         lattice = build(blade, settings, &wake, v_a, omega)?;
-        let last = k + 1 == settings.wake_iterations;
-        system = System::assemble(&lattice, v_a, omega, last && viscous.is_some());
+        system = System::assemble(&lattice, polar, v_a, omega, wants_chordwise(last));
         gamma = system.solve(&system.rhs)?;
+        iterations = k + 1;
+        if last {
+            break;
+        }
     }
     let mut layers = Vec::new();
     if let Some(b) = viscous {
-        if settings.wake_iterations == 0 {
-            system = System::assemble(&lattice, v_a, omega, true);
-        }
         (gamma, layers) = viscous_coupling(&lattice, &system, blade, cond, gamma, &b)?;
     }
     let tan_beta_i = inflow_angles(&lattice, &gamma, v_a, omega, blade.radius());
-    let loads = Loads::compute(&lattice, blade, cond, &gamma, &tan_beta_i)?;
+    let loads = Loads::compute(&lattice, blade, cond, polar, &gamma, &tan_beta_i)?;
     let pressure = pressure_field(&lattice, blade, &gamma, v_a, omega, cond.density);
     let mut result = loads.into_result(cond, blade, pressure);
     result.boundary_layer = layers;
+    result.wake_iterations = iterations;
+    result.wake_change = change;
     Ok(result)
 }
 
@@ -398,7 +463,13 @@ struct System {
 }
 
 impl System {
-    fn assemble(lattice: &Lattice, v_a: f64, omega: f64, chordwise: bool) -> Self {
+    fn assemble(
+        lattice: &Lattice,
+        polar: &SectionPolar,
+        v_a: f64,
+        omega: f64,
+        chordwise: bool,
+    ) -> Self {
         let nu = lattice.unknowns();
         let mut work = Work::new(lattice);
         let mut a = Mat::<f64>::zeros(nu, nu);
@@ -408,8 +479,11 @@ impl System {
             u0.reserve(nu);
             t.reserve(nu * nu);
         }
+        // A section lift slope a 2 pi: the key blade's own bound vortices, the chordwise
+        // (two-dimensional) part of the problem, act as if 1 / a times stronger.
+        let key_bound_weight = 1.0 / polar.lift_slope_factor;
         for (r, (&p, &n)) in lattice.cps.iter().zip(&lattice.normals).enumerate() {
-            lattice.unit_velocities(p, false, &mut work.lines, &mut work.row);
+            lattice.unit_velocities(p, key_bound_weight, &mut work.lines, &mut work.row);
             for (c, v) in work.row.iter().enumerate() {
                 a[(r, c)] = dot(*v, n);
             }
@@ -483,7 +557,8 @@ fn velocity_at(
     skip_key_bound: bool,
     work: &mut Work,
 ) -> V3 {
-    lattice.unit_velocities(p, skip_key_bound, &mut work.lines, &mut work.row);
+    let key_bound_weight = if skip_key_bound { 0.0 } else { 1.0 };
+    lattice.unit_velocities(p, key_bound_weight, &mut work.lines, &mut work.row);
     let induced = work
         .row
         .iter()
@@ -506,6 +581,38 @@ fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius:
             let e_theta = [0.0, p[2] / r, -p[1] / r];
             // Relative tangential speed toward the blade is -v . e_theta.
             (v[0] / (-dot(v, e_theta)).max(1e-9 * omega * r)).max(1e-6)
+        })
+        .collect()
+}
+
+/// tan(beta_i) at the strip boundaries, where the wake lines leave: the strips' induced
+/// velocities (u_a, u_t) interpolated to each boundary radius r (held beyond the outer strips),
+/// tan(beta_i) = (V_A + u_a) / (omega r - u_t) there.
+fn wake_pitch_at_boundaries(
+    lattice: &Lattice,
+    gamma: &[f64],
+    v_a: f64,
+    omega: f64,
+    radius: f64,
+) -> Vec<f64> {
+    let mut work = Work::new(lattice);
+    let (ua, ut): (Vec<f64>, Vec<f64>) = (0..lattice.m)
+        .map(|j| {
+            let p = mid_chord_point(lattice, j);
+            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
+            let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
+            let e_theta = [0.0, p[2] / r, -p[1] / r];
+            (v[0] - v_a, omega * r + dot(v, e_theta))
+        })
+        .unzip();
+    let (ua, ut) = (at_boundaries(lattice, &ua), at_boundaries(lattice, &ut));
+    lattice
+        .rho_b
+        .iter()
+        .zip(ua.iter().zip(&ut))
+        .map(|(&rho, (a, t))| {
+            let r = rho * radius;
+            ((v_a + a) / (omega * r - t).max(1e-9 * omega * r)).max(1e-6)
         })
         .collect()
 }
@@ -538,6 +645,7 @@ impl Loads {
         lattice: &Lattice,
         blade: &BladeDescription,
         cond: &Conditions,
+        polar: &SectionPolar,
         gamma: &[f64],
         tan_beta_i: &[f64],
     ) -> Result<Self, HydroError> {
@@ -585,7 +693,7 @@ impl Loads {
         let (mut inv, mut tot) = ([0.0; 2], [0.0; 2]);
         for j in 0..m {
             let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * radius;
-            let drag = strip_drag(lattice, blade, cond, gamma, j, &mut work);
+            let drag = strip_drag(lattice, blade, cond, polar, gamma, j, &mut work);
             let strip_total = [strip_inv[j][0] + drag[0], strip_inv[j][1] + drag[1]];
             for c in 0..2 {
                 inv[c] += strip_inv[j][c];
@@ -641,6 +749,8 @@ impl Loads {
             radial: self.radial,
             pressure,
             boundary_layer: Vec::new(),
+            wake_iterations: 0,
+            wake_change: 0.0,
         }
     }
 }
@@ -650,6 +760,7 @@ fn strip_drag(
     lattice: &Lattice,
     blade: &BladeDescription,
     cond: &Conditions,
+    polar: &SectionPolar,
     gamma: &[f64],
     j: usize,
     work: &mut Work,
@@ -661,7 +772,9 @@ fn strip_drag(
     let rv = blade.at(lattice.rho_c[j]);
     let chord = rv.chord_over_d * blade.diameter;
     let w = norm(v);
-    let cd = section_drag(w * chord / cond.viscosity, rv.max_thickness);
+    let circulation: f64 = gamma[j * lattice.n..(j + 1) * lattice.n].iter().sum();
+    let cl = 2.0 * circulation / (w * chord);
+    let cd = polar.drag(w * chord / cond.viscosity, rv.max_thickness, cl);
     let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * blade.radius();
     let f = scale(v, 0.5 * cond.density * w * chord * cd * dr);
     [-f[0], p[1] * f[2] - p[2] * f[1]]

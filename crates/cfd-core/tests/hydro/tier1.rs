@@ -1,7 +1,9 @@
 //! Tier 1 (vortex-lattice lifting surface) against the B-series regression and the seed.
 
 use cfd_core::bseries::BSeries;
-use cfd_core::potential::section::{WAGENINGEN_CAMBER_EFFECTIVENESS, zero_lift_angle};
+use cfd_core::potential::section::{
+    SectionPolar, WAGENINGEN_CAMBER_EFFECTIVENESS, WAGENINGEN_POLAR, zero_lift_angle,
+};
 use cfd_core::potential::{Conditions, FRESH_WATER_VISCOSITY, Side, vlm};
 
 use crate::common::{bseries_blade, j_range};
@@ -177,6 +179,15 @@ fn tip_strips_of_a_fast_closing_blade_carry_smooth_loads() {
 /// (n chosen per J), scaled by the tolerances: (KT error / 5 %, 10KQ error / 7 %) at 5
 /// J from 0.1 to 0.9 J(KT=0) for each P/D 0.6..1.2 of B4-`ear`.
 fn scaled_errors(ear: f64, camber_effectiveness: f64) -> Vec<(f64, f64)> {
+    scaled_errors_with(ear, camber_effectiveness, &vlm::VlmSettings::default())
+}
+
+/// As [`scaled_errors`], with the given tier-1 settings.
+fn scaled_errors_with(
+    ear: f64,
+    camber_effectiveness: f64,
+    settings: &vlm::VlmSettings,
+) -> Vec<(f64, f64)> {
     let mut out = Vec::new();
     for pd in [0.6, 0.8, 1.0, 1.2] {
         let blade = bseries_blade(4, ear, pd)
@@ -186,7 +197,7 @@ fn scaled_errors(ear: f64, camber_effectiveness: f64) -> Vec<(f64, f64)> {
         for j in j_range(reference.j_zero_thrust().unwrap(), 5) {
             let rps = 2e6 / reference.reynolds_075(j, 1.0, blade.diameter, FRESH_WATER_VISCOSITY);
             let cond = Conditions::new(j, rps).unwrap();
-            let r = vlm::solve(&blade, &cond, &vlm::VlmSettings::default()).unwrap();
+            let r = vlm::solve(&blade, &cond, settings).unwrap();
             let b = reference.point(j);
             out.push((
                 (r.point.kt / b.kt - 1.0) / 0.05,
@@ -258,4 +269,152 @@ fn camber_effectiveness_holds_on_propellers_outside_its_fit() {
     );
     assert!(rms(&with) < 0.5 * rms(&without));
     assert!(kt >= 20 && kt > kt0 && kq >= 20 && kq > kq0);
+}
+
+/// The B-series calibration with a section lift slope `a` (drag factor and camber
+/// effectiveness as fitted).
+fn wageningen_with_slope(a: f64) -> vlm::VlmSettings {
+    vlm::VlmSettings {
+        polar: SectionPolar {
+            lift_slope_factor: a,
+            ..WAGENINGEN_POLAR
+        },
+        ..vlm::VlmSettings::wageningen()
+    }
+}
+
+#[test]
+fn wageningen_polar_is_a_minimum_of_its_fit_in_the_lift_slope() {
+    // The polar's stated fit: B4-55, 20 points, aligned wake, camber effectiveness 0.75.
+    // Measured rms of the scaled errors 0.87 / 0.82 / 0.86 at slopes 0.74 / 0.78 / 0.82.
+    let a = WAGENINGEN_POLAR.lift_slope_factor;
+    let score = |a: f64| {
+        rms(&scaled_errors_with(
+            0.55,
+            WAGENINGEN_CAMBER_EFFECTIVENESS,
+            &wageningen_with_slope(a),
+        ))
+    };
+    let (lo, at, hi) = (score(a - 0.04), score(a), score(a + 0.04));
+    eprintln!("B4-55 rms: {lo:.3} / {at:.3} / {hi:.3}");
+    assert!(at < lo && at < hi, "{lo} {at} {hi}");
+    assert!(at < 0.9, "{at}: the fit gave 0.82");
+}
+
+#[test]
+fn wageningen_polar_holds_on_propellers_outside_its_fit() {
+    // B4-40 and B4-70, 40 points the fit did not see. Measured: rms 1.00 with the aligned wake
+    // and the polar against 1.41 with the camber effectiveness alone; KT within 5 % at 27 of 40
+    // (23), 10KQ within 7 % at 24 (22). The target, all 40, is not met: 10KQ stays 10
+    // to 19 % low at J 0.1 for P/D >= 1 on B4-70, and P/D 0.6 is 6 to 11 % high in KT.
+    let eta = WAGENINGEN_CAMBER_EFFECTIVENESS;
+    let calibrated = vlm::VlmSettings::wageningen();
+    let held_out = |s: &vlm::VlmSettings| {
+        [
+            scaled_errors_with(0.40, eta, s),
+            scaled_errors_with(0.70, eta, s),
+        ]
+        .concat()
+    };
+    let (with, without) = (
+        held_out(&calibrated),
+        held_out(&vlm::VlmSettings::default()),
+    );
+    let ((kt, kq), (kt0, kq0)) = (within(&with), within(&without));
+    eprintln!(
+        "held out: rms {:.3} (camber effectiveness alone {:.3}); KT {kt}/40 ({kt0}), 10KQ {kq}/40 ({kq0})",
+        rms(&with),
+        rms(&without)
+    );
+    assert!(rms(&with) < 0.8 * rms(&without));
+    assert!(kt >= 26 && kt > kt0 && kq >= 23 && kq > kq0);
+}
+
+#[test]
+fn the_aligned_wake_converges_from_bollard_to_light_loading() {
+    // B4-70 P/D 1.2, the heaviest loading of the table, and its bollard point: full steps
+    // converge (measured 5 and 7 re-alignments), and at light loading in 3.
+    let blade = bseries_blade(4, 0.70, 1.2)
+        .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)
+        .unwrap();
+    for j in [0.0, 0.1, 1.1] {
+        let r = vlm::solve(
+            &blade,
+            &Conditions::new(j, 10.0).unwrap(),
+            &vlm::VlmSettings::wageningen(),
+        )
+        .unwrap();
+        eprintln!(
+            "J {j}: {} re-alignments, last change {:.2e} rad",
+            r.wake_iterations, r.wake_change
+        );
+        assert!(
+            r.wake_change < 1e-4 && r.wake_iterations <= 12,
+            "J {j}: {r:?}",
+            r = (r.wake_iterations, r.wake_change)
+        );
+        assert!(r.point.kt.is_finite() && r.point.kq.is_finite());
+    }
+}
+
+#[test]
+fn the_polar_acts_as_stated() {
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let cond = Conditions::new(0.5, 10.0).unwrap();
+    let solve = |polar| vlm::solve(&blade, &cond, &vlm::VlmSettings { polar, ..coarse() }).unwrap();
+    let thin = solve(SectionPolar::default());
+    // Half the lift slope: every strip's circulation falls, by less than half, since the
+    // trailing vortices' downwash falls with it (lifting-line theory).
+    let half = solve(SectionPolar {
+        lift_slope_factor: 0.5,
+        lift_drag_factor: 0.0,
+    });
+    for (a, b) in thin.radial.iter().zip(&half.radial) {
+        let ratio = b.circulation / a.circulation;
+        assert!(ratio > 0.5 && ratio < 1.0, "r/R {:.3}: {ratio}", a.r_over_r);
+    }
+    // Lift-dependent drag: the same inviscid solution, less thrust, more torque.
+    let draggy = solve(SectionPolar {
+        lift_slope_factor: 1.0,
+        lift_drag_factor: 0.2,
+    });
+    assert_eq!(draggy.inviscid.kt, thin.inviscid.kt);
+    assert_eq!(draggy.inviscid.kq, thin.inviscid.kq);
+    assert!(draggy.point.kt < thin.point.kt && draggy.point.kq > thin.point.kq);
+    // Bad factors and relaxations are refused by name.
+    for (polar, field) in [
+        (
+            SectionPolar {
+                lift_slope_factor: f64::NAN,
+                lift_drag_factor: 0.0,
+            },
+            "lift_slope_factor",
+        ),
+        (
+            SectionPolar {
+                lift_slope_factor: 0.0,
+                lift_drag_factor: 0.0,
+            },
+            "lift_slope_factor",
+        ),
+        (
+            SectionPolar {
+                lift_slope_factor: 1.0,
+                lift_drag_factor: -0.1,
+            },
+            "lift_drag_factor",
+        ),
+    ] {
+        let err = vlm::solve(&blade, &cond, &vlm::VlmSettings { polar, ..coarse() }).unwrap_err();
+        assert!(err.to_string().contains(field), "{err}");
+    }
+    for w in [0.0, 1.5, f64::NAN] {
+        let s = vlm::VlmSettings {
+            wake_iterations: 3,
+            wake_relaxation: w,
+            ..coarse()
+        };
+        let err = vlm::solve(&blade, &cond, &s).unwrap_err();
+        assert!(err.to_string().contains("wake_relaxation"), "{err}");
+    }
 }
