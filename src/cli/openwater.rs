@@ -4,6 +4,7 @@ use std::time::Instant;
 
 use cfd_core::bem;
 use cfd_core::bseries::OpenWaterPoint;
+use cfd_core::potential::section::WAGENINGEN_CAMBER_EFFECTIVENESS;
 use cfd_core::potential::{BladeDescription, Conditions, vlm};
 use cfd_core::rotor::TrimTarget;
 use cfd_core::rotor::momentum::actuator_disk;
@@ -35,6 +36,11 @@ pub struct Args {
     /// calibration for Wageningen B-series sections, docs/hydrodynamics.md).
     #[arg(long, default_value_t = 1.0)]
     pub camber_effectiveness: f64,
+    /// The Wageningen B-series calibration of tier 1 (also tier 2's calibration): camber
+    /// effectiveness 0.75, the wake aligned to the computed inflow angle and the section
+    /// polar `WAGENINGEN_POLAR` (docs/hydrodynamics.md). Replaces --camber-effectiveness.
+    #[arg(long)]
+    pub wageningen: bool,
     /// Tier 2: cubic flow cells per propeller diameter.
     #[arg(long, default_value_t = 14)]
     pub cells_per_diameter: usize,
@@ -66,6 +72,8 @@ pub struct OpenWaterCurve {
     pub eta: Vec<f64>,
     /// Camber effectiveness used.
     pub camber_effectiveness: f64,
+    /// Whether tier 1 ran with the B-series calibration (`--wageningen`).
+    pub wageningen: bool,
     /// Tier 2 only: the run behind each point.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tier2: Option<Vec<Tier2Point>>,
@@ -108,15 +116,17 @@ pub struct Tier2Point {
 /// Runs `brash openwater`.
 pub fn run(args: Args) -> super::CliResult {
     let spec: PropellerSpec = args.propeller.parse()?;
+    let camber_effectiveness = camber_effectiveness(&args)?;
     let blade = BladeDescription::from_propeller(&spec.build()?)?
-        .with_camber_effectiveness(args.camber_effectiveness)?;
+        .with_camber_effectiveness(camber_effectiveness)?;
+    let tier1 = tier1_settings(&args);
     let start = Instant::now();
     let (points, tier2) = if args.tier == 2 {
         let settings = tier2_settings(&args)?;
         let runs = args
             .j
             .iter()
-            .map(|&j| tier2_point(&blade, Conditions::new(j, args.rps)?, &settings))
+            .map(|&j| tier2_point(&blade, Conditions::new(j, args.rps)?, &tier1, &settings))
             .collect::<Result<Vec<_>, Box<dyn std::error::Error>>>()?;
         let (points, details) = runs.into_iter().unzip();
         (points, Some(details))
@@ -124,7 +134,7 @@ pub fn run(args: Args) -> super::CliResult {
         let points = args
             .j
             .iter()
-            .map(|&j| solve_point(&blade, Conditions::new(j, args.rps)?, args.tier))
+            .map(|&j| solve_point(&blade, Conditions::new(j, args.rps)?, args.tier, &tier1))
             .collect::<Result<Vec<OpenWaterPoint>, Box<dyn std::error::Error>>>()?;
         (points, None)
     };
@@ -134,7 +144,8 @@ pub fn run(args: Args) -> super::CliResult {
         kt: points.iter().map(|p| p.kt).collect(),
         kq: points.iter().map(|p| p.kq).collect(),
         eta: points.iter().map(|p| p.eta).collect(),
-        camber_effectiveness: args.camber_effectiveness,
+        camber_effectiveness,
+        wageningen: args.wageningen,
         tier2,
         wall_time_s: start.elapsed().as_secs_f64(),
     };
@@ -179,6 +190,29 @@ pub fn run(args: Args) -> super::CliResult {
     Ok(())
 }
 
+/// The camber effectiveness asked for: `--camber-effectiveness`, or the B-series value with
+/// `--wageningen` (the two together are refused unless the first is left at 1).
+fn camber_effectiveness(args: &Args) -> Result<f64, Box<dyn std::error::Error>> {
+    match (args.wageningen, args.camber_effectiveness) {
+        (false, eta) => Ok(eta),
+        (true, eta) if eta == 1.0 => Ok(WAGENINGEN_CAMBER_EFFECTIVENESS),
+        (true, eta) => Err(format!(
+            "--camber-effectiveness {eta} with --wageningen: the calibration sets it to \
+             {WAGENINGEN_CAMBER_EFFECTIVENESS}; give one or the other"
+        )
+        .into()),
+    }
+}
+
+/// Tier 1's settings: the defaults, or the B-series calibration with `--wageningen`.
+fn tier1_settings(args: &Args) -> vlm::VlmSettings {
+    if args.wageningen {
+        vlm::VlmSettings::wageningen()
+    } else {
+        vlm::VlmSettings::default()
+    }
+}
+
 /// The tier-2 box: the defaults of [`OpenWaterSettings`] with the grid and schedule asked
 /// for (half the revolutions trimmed, the last third averaged).
 fn tier2_settings(args: &Args) -> Result<OpenWaterSettings, Box<dyn std::error::Error>> {
@@ -210,9 +244,10 @@ fn tier2_settings(args: &Args) -> Result<OpenWaterSettings, Box<dyn std::error::
 fn tier2_point(
     blade: &BladeDescription,
     cond: Conditions,
+    tier1: &vlm::VlmSettings,
     settings: &OpenWaterSettings,
 ) -> Result<(OpenWaterPoint, Tier2Point), Box<dyn std::error::Error>> {
-    let t1 = vlm::solve(blade, &cond, &vlm::VlmSettings::default())?;
+    let t1 = vlm::solve(blade, &cond, tier1)?;
     let mut case = OpenWaterCase::new(blade, &cond, &t1, settings)?;
     let (_, steps) = case.progress();
     let bar = indicatif::ProgressBar::new(steps as u64);
@@ -271,10 +306,11 @@ fn solve_point(
     blade: &BladeDescription,
     cond: Conditions,
     tier: u8,
+    tier1: &vlm::VlmSettings,
 ) -> Result<OpenWaterPoint, Box<dyn std::error::Error>> {
     match tier {
         0 => Ok(bem::solve(blade, &cond, &bem::BemSettings::default())?.point),
-        1 => Ok(vlm::solve(blade, &cond, &vlm::VlmSettings::default())?.point),
+        1 => Ok(vlm::solve(blade, &cond, tier1)?.point),
         other => Err(format!(
             "--tier {other}: the open-water tiers are 0 (blade-element momentum), 1 (lifting \
              surface) and 2 (actuator line in the flow solver)"
@@ -294,6 +330,7 @@ mod tests {
             tier,
             rps: 10.0,
             camber_effectiveness: 1.0,
+            wageningen: false,
             cells_per_diameter: 6,
             revolutions: 4,
             trim_force: false,
@@ -312,7 +349,13 @@ mod tests {
         // every stage runs. Measured: KT +2.2 % from tier 1, slipstream 2.05 m/s against the
         // disk's 2.45 (-16 %; -4.7 % on 18 cells per D, docs/openwater-accuracy.md).
         let settings = tier2_settings(&args(2)).unwrap();
-        let (p, t) = tier2_point(&blade(), Conditions::new(0.5, 10.0).unwrap(), &settings).unwrap();
+        let (p, t) = tier2_point(
+            &blade(),
+            Conditions::new(0.5, 10.0).unwrap(),
+            &tier1_settings(&args(2)),
+            &settings,
+        )
+        .unwrap();
         assert!(
             (p.kt / t.kt_tier1 - 1.0).abs() < 0.1,
             "{} against {}",
@@ -337,9 +380,21 @@ mod tests {
         // on the force it is close. Measured: 10KQ -20.5 % and +1.3 % from tier 1.
         let cond = Conditions::new(0.5, 10.0).unwrap();
         let mut a = args(2);
-        let plain = tier2_point(&blade(), cond, &tier2_settings(&a).unwrap()).unwrap();
+        let plain = tier2_point(
+            &blade(),
+            cond,
+            &tier1_settings(&a),
+            &tier2_settings(&a).unwrap(),
+        )
+        .unwrap();
         a.trim_force = true;
-        let force = tier2_point(&blade(), cond, &tier2_settings(&a).unwrap()).unwrap();
+        let force = tier2_point(
+            &blade(),
+            cond,
+            &tier1_settings(&a),
+            &tier2_settings(&a).unwrap(),
+        )
+        .unwrap();
         let err = |(p, t): &(OpenWaterPoint, Tier2Point)| p.kq / t.kq_tier1 - 1.0;
         eprintln!(
             "10KQ error: circulation {:+.3}, force {:+.3}",
@@ -352,7 +407,13 @@ mod tests {
     #[test]
     fn tier_2_at_bollard_has_loads_but_no_slipstream_tube() {
         let settings = tier2_settings(&args(2)).unwrap();
-        let (p, t) = tier2_point(&blade(), Conditions::new(0.0, 10.0).unwrap(), &settings).unwrap();
+        let (p, t) = tier2_point(
+            &blade(),
+            Conditions::new(0.0, 10.0).unwrap(),
+            &tier1_settings(&args(2)),
+            &settings,
+        )
+        .unwrap();
         assert!(p.kt > 0.0 && p.eta == 0.0);
         assert!(t.wake_velocity.is_none() && t.wake_velocity_theory.is_none());
         assert!(t.wake_velocity_smeared_theory.is_none() && t.thrust_inside_disk.is_none());
@@ -376,9 +437,45 @@ mod tests {
                 .to_string()
                 .contains("cells_per_diameter")
         );
-        let err = solve_point(&blade(), Conditions::new(0.5, 10.0).unwrap(), 3).unwrap_err();
+        let err = solve_point(
+            &blade(),
+            Conditions::new(0.5, 10.0).unwrap(),
+            3,
+            &tier1_settings(&args(1)),
+        )
+        .unwrap_err();
         assert!(err.to_string().contains("--tier 3"), "{err}");
         let err = blade().with_camber_effectiveness(f64::NAN).unwrap_err();
         assert!(err.to_string().contains("camber_effectiveness"), "{err}");
+        let mut both = args(1);
+        both.wageningen = true;
+        both.camber_effectiveness = 0.8;
+        let err = camber_effectiveness(&both).unwrap_err();
+        assert!(
+            err.to_string().contains("--camber-effectiveness 0.8"),
+            "{err}"
+        );
+    }
+
+    #[test]
+    fn wageningen_runs_the_calibrated_tier_1() {
+        let mut a = args(1);
+        a.wageningen = true;
+        assert_eq!(
+            camber_effectiveness(&a).unwrap(),
+            WAGENINGEN_CAMBER_EFFECTIVENESS
+        );
+        assert_eq!(tier1_settings(&a), vlm::VlmSettings::wageningen());
+        // B4-55 P/D 1.0 at J 0.5, n 10 rps: the calibration's KT lies within 5 % of the
+        // regression there (measured -2.5 % at Rn 4e5; the default tier 1 gives +3.0 %).
+        let blade = blade()
+            .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)
+            .unwrap();
+        let cond = Conditions::new(0.5, 10.0).unwrap();
+        let p = solve_point(&blade, cond, 1, &tier1_settings(&a)).unwrap();
+        let reference = cfd_core::bseries::BSeries::new(4, 0.55, 1.0).unwrap();
+        let err = p.kt / reference.kt(0.5) - 1.0;
+        eprintln!("KT {:.4}, {:+.1} % from the regression", p.kt, 100.0 * err);
+        assert!(err.abs() < 0.05, "{err}");
     }
 }

@@ -23,7 +23,7 @@ use std::time::Instant;
 
 use cfd_core::bem;
 use cfd_core::bseries::{BSeries, OpenWaterPoint};
-use cfd_core::potential::section::WAGENINGEN_CAMBER_EFFECTIVENESS;
+use cfd_core::potential::section::{WAGENINGEN_CAMBER_EFFECTIVENESS, WAGENINGEN_POLAR};
 use cfd_core::potential::{BladeDescription, Conditions, FRESH_WATER_VISCOSITY, vlm};
 use cfd_core::rotor::momentum::{actuator_disk, confined_disk};
 use cfd_core::rotor::openwater::{self, Inflow, OpenWaterCase, OpenWaterRun, OpenWaterSettings};
@@ -132,18 +132,24 @@ fn bseries_table(md: &mut String) -> Res<()> {
         "Every model runs at the regression's Reynolds number, Rn(0.75 R) = 2e6 (n chosen per J). \
          t1: thin-aerofoil camber. t1c: camber effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS} \
          (`WAGENINGEN_CAMBER_EFFECTIVENESS`, fitted on the B4-55 rows; the B4-40 and B4-70 rows \
-         are out of sample). t0: tier 0, thin-aerofoil camber.\n"
+         are out of sample). t1w: the B-series calibration, `VlmSettings::wageningen()` (wake \
+         aligned to the computed inflow angle, section polar `WAGENINGEN_POLAR`: lift slope \
+         {a} x 2 pi, drag + {k} C_L^2, fitted on the same B4-55 rows) with the same camber \
+         effectiveness. t0: tier 0, thin-aerofoil camber.\n",
+        a = WAGENINGEN_POLAR.lift_slope_factor,
+        k = WAGENINGEN_POLAR.lift_drag_factor
     )?;
     writeln!(
         md,
-        "| propeller | J | KT ref | KT t1 | err | KT t1c | err | 10KQ ref | 10KQ t1 | err | 10KQ t1c | err | KT t0 err | 10KQ t0 err |"
+        "| propeller | J | KT ref | KT t1 | err | KT t1c | err | KT t1w | err | 10KQ ref | 10KQ t1 | err | 10KQ t1c | err | 10KQ t1w | err | KT t0 err | 10KQ t0 err |"
     )?;
     writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     )?;
     let (mut plain, mut calibrated, mut held_out) =
         (Tally::default(), Tally::default(), Tally::default());
+    let (mut wageningen, mut wageningen_held_out) = (Tally::default(), Tally::default());
     let e = |a: f64, b: f64| 100.0 * (a / b - 1.0);
     for ear in [0.40, 0.55, 0.70] {
         for pd in [0.6, 0.8, 1.0, 1.2] {
@@ -157,29 +163,36 @@ fn bseries_table(md: &mut String) -> Res<()> {
                 let c = Conditions::new(j, rps)?;
                 let t1 = vlm::solve(&b, &c, &vlm::VlmSettings::default())?.point;
                 let t1c = vlm::solve(&bc, &c, &vlm::VlmSettings::default())?.point;
+                let t1w = vlm::solve(&bc, &c, &vlm::VlmSettings::wageningen())?.point;
                 let t0 = bem::solve(&b, &c, &bem::BemSettings::default())?.point;
                 let r = reference.point(j);
                 let name = format!("B4-{:.0} P/D {pd}", 100.0 * ear);
                 writeln!(
                     md,
-                    "| {name} | {j:.3} | {:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:+.1} % | {:+.1} % |",
+                    "| {name} | {j:.3} | {:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:+.1} % | {:+.1} % |",
                     r.kt,
                     t1.kt,
                     e(t1.kt, r.kt),
                     t1c.kt,
                     e(t1c.kt, r.kt),
+                    t1w.kt,
+                    e(t1w.kt, r.kt),
                     10.0 * r.kq,
                     10.0 * t1.kq,
                     e(t1.kq, r.kq),
                     10.0 * t1c.kq,
                     e(t1c.kq, r.kq),
+                    10.0 * t1w.kq,
+                    e(t1w.kq, r.kq),
                     e(t0.kt, r.kt),
                     e(t0.kq, r.kq)
                 )?;
                 plain.add(&name, j, e(t1.kt, r.kt), e(t1.kq, r.kq));
                 calibrated.add(&name, j, e(t1c.kt, r.kt), e(t1c.kq, r.kq));
+                wageningen.add(&name, j, e(t1w.kt, r.kt), e(t1w.kq, r.kq));
                 if ear != 0.55 {
                     held_out.add(&name, j, e(t1c.kt, r.kt), e(t1c.kq, r.kq));
+                    wageningen_held_out.add(&name, j, e(t1w.kt, r.kt), e(t1w.kq, r.kq));
                 }
             }
         }
@@ -188,6 +201,8 @@ fn bseries_table(md: &mut String) -> Res<()> {
     plain.summary(md, "t1 (thin-aerofoil camber)")?;
     calibrated.summary(md, "t1c (camber effectiveness), all 60 points")?;
     held_out.summary(md, "t1c on the 40 points outside the fit (B4-40, B4-70)")?;
+    wageningen.summary(md, "t1w (the B-series calibration), all 60 points")?;
+    wageningen_held_out.summary(md, "t1w on the 40 points outside the fit (B4-40, B4-70)")?;
     Ok(())
 }
 
@@ -224,35 +239,42 @@ fn seed_table(md: &mut String) -> Res<()> {
     writeln!(
         md,
         "Surrogate: {label}. The seed's P1489R geometry is not public. n = 10 rps (the seed's); \
-         t1c with camber effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}.\n"
+         t1c with camber effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}; t1w the B-series \
+         calibration (`VlmSettings::wageningen()` with the same camber effectiveness).\n"
     )?;
     writeln!(
         md,
-        "| J | KT seed | KT t1 | diff | KT t1c | diff | 10KQ seed | 10KQ t1 | diff | 10KQ t1c | diff | eta seed | eta t1 | eta t1c |"
+        "| J | KT seed | KT t1 | diff | KT t1c | diff | KT t1w | diff | 10KQ seed | 10KQ t1 | diff | 10KQ t1c | diff | 10KQ t1w | diff | eta seed | eta t1 | eta t1c | eta t1w |"
     )?;
     writeln!(
         md,
-        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
+        "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|"
     )?;
     let pct = |a: f64, b: f64| 100.0 * (a / b - 1.0);
     for (j, kt, kq10) in table6 {
         let c = Conditions::new(j, 10.0)?;
         let p = vlm::solve(&b, &c, &vlm::VlmSettings::default())?.point;
         let q = vlm::solve(&bc, &c, &vlm::VlmSettings::default())?.point;
+        let w = vlm::solve(&bc, &c, &vlm::VlmSettings::wageningen())?.point;
         let eta_seed = j * kt / (2.0 * std::f64::consts::PI * kq10 / 10.0);
         writeln!(
             md,
-            "| {j} | {kt:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {kq10:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {eta_seed:.3} | {:.3} | {:.3} |",
+            "| {j} | {kt:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {kq10:.4} | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {:.4} | {:+.1} % | {eta_seed:.3} | {:.3} | {:.3} | {:.3} |",
             p.kt,
             pct(p.kt, kt),
             q.kt,
             pct(q.kt, kt),
+            w.kt,
+            pct(w.kt, kt),
             10.0 * p.kq,
             pct(10.0 * p.kq, kq10),
             10.0 * q.kq,
             pct(10.0 * q.kq, kq10),
+            10.0 * w.kq,
+            pct(10.0 * w.kq, kq10),
             p.eta,
-            q.eta
+            q.eta,
+            w.eta
         )?;
     }
     let bollard = vlm::solve(
@@ -613,6 +635,27 @@ fn spectra_section(md: &mut String, b4: &BladeDescription, out: &[Tier2Grid]) ->
 /// Tier-1 lattices (spanwise x chordwise) of the cost tables and chart.
 const LATTICES: [(usize, usize); 5] = [(6, 4), (10, 6), (14, 8), (20, 10), (28, 14)];
 
+/// The tier-1 variants of the cost chart: name, blade and settings (on the default lattice).
+fn tier1_variants<'a>(
+    b: &'a BladeDescription,
+    bc: &'a BladeDescription,
+) -> [(&'static str, &'a BladeDescription, vlm::VlmSettings); 3] {
+    [
+        ("tier1", b, vlm::VlmSettings::default()),
+        ("tier1c", bc, vlm::VlmSettings::default()),
+        ("tier1w", bc, vlm::VlmSettings::wageningen()),
+    ]
+}
+
+/// `base` on an M x N lattice.
+fn on_lattice(base: vlm::VlmSettings, spanwise: usize, chordwise: usize) -> vlm::VlmSettings {
+    vlm::VlmSettings {
+        spanwise,
+        chordwise,
+        ..base
+    }
+}
+
 /// Mean |KT| error against the B-series at [`TIER2_J`] and the wall time per point.
 fn cost_point_j(reference: &BSeries, solve: &dyn Fn(&Conditions) -> Res<f64>) -> Res<(f64, f64)> {
     let start = Instant::now();
@@ -641,9 +684,9 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
     let bc = b
         .clone()
         .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)?;
-    for (name, blade) in [("tier1", &b), ("tier1c", &bc)] {
+    for (name, blade, base) in tier1_variants(&b, &bc) {
         for (m, n) in LATTICES {
-            let s = vlm::VlmSettings::with_panels(m, n);
+            let s = on_lattice(base, m, n);
             let (t, e) = cost_point(&reference, &|c| Ok(vlm::solve(blade, c, &s)?.point.kt))?;
             rows.push((format!("{name} {m}x{n}"), t, e));
         }
@@ -652,7 +695,10 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
         md,
         "## Cost against accuracy (B4-55 P/D 1.0, mean |KT| error over 5 J)\n\n\
          n = 10 rps (Rn(0.75 R) about 4e5, below the regression's 2e6). tier1c: camber \
-         effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}, the same lattice and so the same cost.\n"
+         effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}, the same lattice and so the same cost. \
+         tier1w: the B-series calibration (`VlmSettings::wageningen()`: aligned wake, section \
+         polar, the same camber effectiveness), fitted on 14 x 8 at Rn 2e6; each wake \
+         re-alignment costs one more solve.\n"
     )?;
     writeln!(md, "| case | wall time per point (s) | mean abs KT error |")?;
     writeln!(md, "|---|---|---|")?;
@@ -669,9 +715,9 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
         let (t, e) = cost_point_j(&reference, &|c| Ok(bem::solve(&b, c, &s)?.point.kt))?;
         chart.push((format!("tier0 strips {strips}"), t, e, None));
     }
-    for (name, blade) in [("tier1", &b), ("tier1c", &bc)] {
+    for (name, blade, base) in tier1_variants(&b, &bc) {
         for (m, n) in LATTICES {
-            let s = vlm::VlmSettings::with_panels(m, n);
+            let s = on_lattice(base, m, n);
             let (t, e) = cost_point_j(&reference, &|c| Ok(vlm::solve(blade, c, &s)?.point.kt))?;
             chart.push((format!("{name} {m}x{n}"), t, e, None));
         }
@@ -779,6 +825,9 @@ fn bollard_section(docs: &str, grids: &[usize], force_grids: &[usize]) -> Res<()
     steady("tier1c 14x8".into(), &|| {
         Ok(vlm::solve(&bc, &cond, &vlm::VlmSettings::default())?.point)
     })?;
+    steady("tier1w 14x8".into(), &|| {
+        Ok(vlm::solve(&bc, &cond, &vlm::VlmSettings::wageningen())?.point)
+    })?;
     let trimmed_runs = grids
         .iter()
         .map(|&g| (g, TrimTarget::Circulation))
@@ -822,7 +871,8 @@ fn bollard_section(docs: &str, grids: &[usize], force_grids: &[usize]) -> Res<()
          Tier 2: the line calibrated on tier 1 (14 x 8) in the open-water box with an open inlet \
          (`OutletKind::Opening`), 8 revolutions, 4 trimmed, the last 2 averaged; its wall time includes the tier-1 solve. \
          tier2 is trimmed on circulation, tier2f on tier 1's strip forces (`TrimTarget`). \
-         tier1c: camber effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}.\n",
+         tier1c: camber effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}; tier1w: the B-series \
+         calibration (`VlmSettings::wageningen()`, the same camber effectiveness).\n",
         r.kt,
         10.0 * r.kq
     )?;
