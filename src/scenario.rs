@@ -102,6 +102,13 @@ pub struct PropellerSource {
     /// (`cfd_core::potential::section::WAGENINGEN_CAMBER_EFFECTIVENESS`, docs/hydrodynamics.md).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camber_effectiveness: Option<f64>,
+    /// Tier 1 with the Wageningen B-series calibration
+    /// (`cfd_core::potential::vlm::VlmSettings::wageningen`: the wake aligned to the computed
+    /// inflow angle and the section polar `WAGENINGEN_POLAR`, docs/hydrodynamics.md), for
+    /// the open-water sweep and the actuator line's calibration alike. With it
+    /// `camber_effectiveness` defaults to 0.75. Off by default.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub wageningen_calibration: bool,
 }
 
 /// Water properties (SI).
@@ -446,13 +453,18 @@ impl Scenario {
     }
 
     /// The blade as the hydrodynamic tiers see it: `prop` sampled, with
-    /// `propeller.camber_effectiveness` applied.
+    /// `propeller.camber_effectiveness` applied (0.75 by default with
+    /// `propeller.wageningen_calibration`).
     pub fn hydro_blade(
         &self,
         prop: &propeller_geom::Propeller,
     ) -> Result<cfd_core::potential::BladeDescription, cfd_core::potential::HydroError> {
         let blade = cfd_core::potential::BladeDescription::from_propeller(prop)?;
-        match self.propeller.camber_effectiveness {
+        let calibrated = self
+            .propeller
+            .wageningen_calibration
+            .then_some(cfd_core::potential::section::WAGENINGEN_CAMBER_EFFECTIVENESS);
+        match self.propeller.camber_effectiveness.or(calibrated) {
             Some(eta) => blade.with_camber_effectiveness(eta),
             None => Ok(blade),
         }
@@ -652,6 +664,31 @@ mod tests {
         let bad = SEED_DEFAULT_TOML.replace(spec, &format!("{spec}\ncamber_effectiveness = 0.0"));
         let err = Scenario::from_toml_str(&bad).unwrap_err().to_string();
         assert!(err.contains("propeller.camber_effectiveness"), "{err}");
+    }
+
+    #[test]
+    fn wageningen_calibration_sets_tier_1_and_the_camber_effectiveness() {
+        let spec = r#"spec = "builtin:p1489r-surrogate""#;
+        let on = |extra: &str| {
+            let text = SEED_DEFAULT_TOML.replace(
+                spec,
+                &format!("{spec}\nwageningen_calibration = true{extra}"),
+            );
+            Scenario::from_toml_str(&text).unwrap()
+        };
+        let prop =
+            crate::workflow::resolve_propeller(&Scenario::seed_default().propeller.spec).unwrap();
+        let plain = Scenario::seed_default().hydro_blade(&prop).unwrap();
+        for (s, eta) in [(on(""), 0.75), (on("\ncamber_effectiveness = 0.9"), 0.9)] {
+            assert!(s.propeller.wageningen_calibration);
+            let seen = s.hydro_blade(&prop).unwrap();
+            for (a, b) in plain.sections.iter().zip(&seen.sections) {
+                for (f, g) in a.camber.iter().zip(&b.camber) {
+                    assert!((g - eta * f).abs() < 1e-15);
+                }
+            }
+        }
+        assert!(!Scenario::seed_default().propeller.wageningen_calibration);
     }
 
     #[test]

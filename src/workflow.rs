@@ -65,10 +65,20 @@ pub fn elastic_material(scenario: &Scenario) -> Result<Material, BrashError> {
     Ok(Material::new(m.youngs_modulus, m.poisson, m.density)?)
 }
 
-/// Tier-1 settings for the plan's panel counts.
-fn vlm_settings(plan: &Plan) -> vlm::VlmSettings {
+/// Tier-1 settings for the plan's panel counts: the defaults, or the B-series calibration
+/// with `propeller.wageningen_calibration`.
+fn vlm_settings(scenario: &Scenario, plan: &Plan) -> vlm::VlmSettings {
     let [chordwise, spanwise] = plan.resolution.panels;
-    vlm::VlmSettings::with_panels(spanwise, chordwise)
+    let base = if scenario.propeller.wageningen_calibration {
+        vlm::VlmSettings::wageningen()
+    } else {
+        vlm::VlmSettings::default()
+    };
+    vlm::VlmSettings {
+        spanwise,
+        chordwise,
+        ..base
+    }
 }
 
 /// The tier-1 solution at one J, with the scenario's water.
@@ -81,7 +91,7 @@ pub fn tier1(
     let mut cond = Conditions::new(j, scenario.operation.rps).map_err(hydro)?;
     cond.density = scenario.water.density;
     cond.viscosity = scenario.water.viscosity / scenario.water.density;
-    vlm::solve(blade, &cond, &vlm_settings(plan)).map_err(hydro)
+    vlm::solve(blade, &cond, &vlm_settings(scenario, plan)).map_err(hydro)
 }
 
 fn hydro(e: potential::HydroError) -> BrashError {
@@ -95,7 +105,15 @@ pub fn open_water(
     plan: &Plan,
 ) -> Result<OpenWater, BrashError> {
     let mut out = OpenWater {
-        model: format!("tier 1 vortex lattice, {:?} panels", plan.resolution.panels),
+        model: format!(
+            "tier 1 vortex lattice, {:?} panels{}",
+            plan.resolution.panels,
+            if scenario.propeller.wageningen_calibration {
+                ", B-series calibration (aligned wake, section polar)"
+            } else {
+                ""
+            }
+        ),
         ..OpenWater::default()
     };
     for &j in &scenario.operation.open_water_j {
@@ -365,4 +383,30 @@ fn rule_check(scenario: &Scenario, plan: &Plan, prop: &Propeller) -> Result<Rule
         grid: fem_grid(plan),
         order: element_order(scenario),
     })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tier_1_settings_follow_the_plan_and_the_calibration_switch() {
+        let mut scenario = Scenario::seed_default();
+        let prop = resolve_propeller(&scenario.propeller.spec).unwrap();
+        let plan = Plan::new(&scenario, &prop, Fidelity::Quick, &UnitCosts::default());
+        let [chordwise, spanwise] = plan.resolution.panels;
+        let plain = vlm_settings(&scenario, &plan);
+        assert_eq!(plain, vlm::VlmSettings::with_panels(spanwise, chordwise));
+        scenario.propeller.wageningen_calibration = true;
+        let calibrated = vlm_settings(&scenario, &plan);
+        assert_eq!(
+            (calibrated.spanwise, calibrated.chordwise),
+            (spanwise, chordwise)
+        );
+        assert_eq!(calibrated.polar, vlm::VlmSettings::wageningen().polar);
+        assert_eq!(
+            calibrated.wake_iterations,
+            vlm::VlmSettings::wageningen().wake_iterations
+        );
+    }
 }

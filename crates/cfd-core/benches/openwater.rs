@@ -1,8 +1,9 @@
-//! Open-water solves: tier 0 (blade-element momentum) and tier 1 (vortex lattice) on
-//! B4-55 P/D 1.0 at J = 0.5, one coupled tier-2 step (actuator line + FV step) on the
+//! Open-water solves: tier 0 (blade-element momentum) and tier 1 (vortex lattice, also with
+//! the B-series calibration's aligned wake) on B4-55 P/D 1.0 at J = 0.5, one coupled tier-2 step (actuator line + FV step) on the
 //! 10 cells-per-diameter open-water box, and the smeared-disk theory of its 12 strips.
 
 use cfd_core::bem;
+use cfd_core::potential::section::WAGENINGEN_CAMBER_EFFECTIVENESS;
 use cfd_core::potential::{BladeDescription, Conditions, vlm};
 use cfd_core::rotor::momentum::smeared_disk;
 use cfd_core::rotor::openwater::{OpenWaterCase, OpenWaterSettings};
@@ -22,6 +23,14 @@ fn openwater(c: &mut Criterion) {
             b.iter(|| vlm::solve(&blade, &cond, &s).expect("vlm"))
         });
     }
+    // The B-series calibration: the aligned wake costs one solve per re-alignment.
+    let calibrated = blade
+        .clone()
+        .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)
+        .expect("calibrated blade");
+    c.bench_function("tier1 vlm 14x8 wageningen (aligned wake)", |b| {
+        b.iter(|| vlm::solve(&calibrated, &cond, &vlm::VlmSettings::wageningen()).expect("vlm"))
+    });
     // Tier 2: one coupled step in a developed flow (after one revolution of run-in).
     let t1 = vlm::solve(&blade, &cond, &vlm::VlmSettings::default()).expect("vlm");
     let settings = OpenWaterSettings {

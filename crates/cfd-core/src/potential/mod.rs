@@ -8,7 +8,9 @@
 //! unknowns (milliseconds to a second), while the pressure jump it gives is exactly what the
 //! FEM loads need on face and back. Its outputs: KT, KQ, eta over J, the radial circulation and
 //! loads, and the face/back pressure keyed by (r/R, chord fraction, side) in
-//! [`PressureField`].
+//! [`PressureField`]. For the Wageningen B-series, [`vlm::VlmSettings::wageningen`] with a
+//! blade carrying [`section::WAGENINGEN_CAMBER_EFFECTIVENESS`] is the calibrated model (aligned
+//! wake, [`section::WAGENINGEN_POLAR`]).
 //!
 //! ```
 //! use cfd_core::potential::{BladeDescription, BladeSection, Conditions, vlm};

@@ -8,25 +8,30 @@
 //! 2. Flow tangency at every control point, n . (V_A e_x - Omega x r + v_Gamma + v_sigma) = 0,
 //!    with the induced velocities of all Z blades (the others are rotated copies of the key
 //!    blade carrying the same circulation: steady open-water symmetry).
-//! 3. Prescribed helical wake, no contraction: the trailing vortex from radius r leaves the
-//!    trailing edge on a helix of constant pitch angle beta_w(r), an estimate of the
-//!    hydrodynamic inflow angle beta_i. By default (`wake_iterations = 0`) it is the classical
-//!    estimate beta_w = (beta + phi) / 2, halfway between the undisturbed inflow angle
+//! 3. Helical wake of constant radius: the trailing vortex from radius r leaves the trailing
+//!    edge on a helix of constant pitch angle beta_w(r), an estimate of the hydrodynamic
+//!    inflow angle beta_i. By default (`wake_iterations = 0`) it is the classical estimate
+//!    beta_w = (beta + phi) / 2, halfway between the undisturbed inflow angle
 //!    beta = atan(V_A / omega r) and the blade pitch angle phi (beta_i always lies between
-//!    them). With `wake_iterations > 0` the wake is re-aligned to the computed
-//!    tan(beta_i) = (V_A + u_a) / (omega r - u_t), u_a, u_t induced at mid-chord by everything
-//!    except the key blade's bound vortices (the lifting-line induced velocity). Measured
-//!    against the B-series, full alignment without wake contraction over-predicts KT by 20 to
-//!    50 % and diverges at heavy loading (docs/openwater-accuracy.md), so it is off by
-//!    default; the reported `RadialLoad::beta_i` is always the computed one.
+//!    them). With `wake_iterations > 0` the wake is re-aligned, until it converges, to
+//!    tan(beta_i) = (V_A + u_a) / (omega r - u_t) at each wake line's own radius, with u_a,
+//!    u_t induced at the strips' mid-chords by everything except the key blade's bound
+//!    vortices (the lifting-line induced velocity), interpolated to the strip boundaries.
+//!    With thin-aerofoil sections the aligned wake over-predicts the B-series' KT by 26 % on
+//!    average; the prescribed pitch's denser wake offsets the sections' missing viscous
+//!    lift loss. [`VlmSettings::wageningen`] combines the aligned wake with a calibrated
+//!    [`SectionPolar`] (docs/hydrodynamics.md). The reported `RadialLoad::beta_i` is always
+//!    the computed one.
 //! 4. Forces by Kutta-Joukowski, F = rho Gamma (V x l), on every bound segment and on the
 //!    trailing legs lying on the blade, with the full local velocity (which includes the
 //!    leading-edge suction of the lattice).
 //! 5. Viscous correction: section drag 0.5 rho W^2 c C_D along the local relative velocity,
 //!    C_D from the ITTC-57 friction line with Hoerner's form factor at the strip's Reynolds
-//!    number ([`super::section`]). Optionally ([`ViscousCorrection::BoundaryLayer`]) the
-//!    lift is corrected for the boundary layer's displacement effect (Preston's
-//!    displacement-surface Kutta condition, strip by strip).
+//!    number ([`super::section`]), plus the polar's lift-dependent part k C_L^2. The polar's
+//!    lift slope a 2 pi enters the tangency condition: the key blade's bound vortices, the
+//!    two-dimensional part of the problem, count 1 / a times. Optionally
+//!    ([`ViscousCorrection::BoundaryLayer`]) the lift is corrected for the boundary layer's
+//!    displacement effect (Preston's displacement-surface Kutta condition, strip by strip).
 //! 6. Face and back pressure from Bernoulli in the rotating frame,
 //!    p - p_inf = rho (V_A^2 + omega^2 r^2 - |V_mean +- gamma/2 e_c|^2) / 2,
 //!    with gamma the chordwise vortex-sheet strength (back +, face -).
