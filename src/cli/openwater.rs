@@ -193,10 +193,11 @@ pub fn run(args: Args) -> super::CliResult {
 /// The camber effectiveness asked for: `--camber-effectiveness`, or the B-series value with
 /// `--wageningen` (the two together are refused unless the first is left at 1).
 fn camber_effectiveness(args: &Args) -> Result<f64, Box<dyn std::error::Error>> {
-    match (args.wageningen, args.camber_effectiveness) {
-        (false, eta) => Ok(eta),
-        (true, eta) if eta == 1.0 => Ok(WAGENINGEN_CAMBER_EFFECTIVENESS),
-        (true, eta) => Err(format!(
+    let eta = args.camber_effectiveness;
+    match (args.wageningen, eta == 1.0) {
+        (false, _) => Ok(eta),
+        (true, true) => Ok(WAGENINGEN_CAMBER_EFFECTIVENESS),
+        (true, false) => Err(format!(
             "--camber-effectiveness {eta} with --wageningen: the calibration sets it to \
              {WAGENINGEN_CAMBER_EFFECTIVENESS}; give one or the other"
         )
