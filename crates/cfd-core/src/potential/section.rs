@@ -10,19 +10,23 @@ use super::blade::interp;
 use super::error::check_range;
 
 /// Section lift and drag beyond thin-aerofoil theory and the friction line: the lift slope
-/// `a 2 pi` and a lift-dependent profile drag, `C_D = C_D,ITTC-57 + k C_L^2`.
+/// `a 2 pi` and a profile drag that grows away from the camber's own lift,
+/// `C_D = C_D,ITTC-57 + k (C_L - C_L0)^2` with `C_L0 = -a 2 pi alpha_0`.
 ///
 /// Viscosity lowers a real section's lift slope below the thin-aerofoil 2 pi (the boundary
 /// layer's displacement grows with incidence, Abbott & von Doenhoff 1959, ch. 7: a of 0.85 to
-/// 0.95 for thick sections at Rn near 1e6), and its profile drag grows with the load (the
-/// drag polar; on the thick, flat-faced B-series sections at heavy loading, trailing-edge
-/// separation: van Oossanen 1974, NSMB publ. 457). The default, `a = 1, k = 0`, is thin-aerofoil
-/// lift with friction-line drag. For the Wageningen B-series use [`WAGENINGEN_POLAR`].
+/// 0.95 for thick sections at Rn near 1e6), and its profile drag grows with the incidence
+/// away from the bottom of its drag bucket (on the thick, flat-faced B-series sections at
+/// heavy loading, trailing-edge separation: van Oossanen 1974, NSMB publ. 457). The bucket
+/// is centred on C_L0, the lift of the mean line at zero incidence; for a parabolic mean line
+/// that is the ideal lift coefficient 4 pi f / c (ideal angle zero, Abbott & von Doenhoff
+/// 1959, sec. 4.3). The default, `a = 1, k = 0`, is thin-aerofoil lift with friction-line
+/// drag. For the Wageningen B-series use [`WAGENINGEN_POLAR`].
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct SectionPolar {
     /// Lift slope over 2 pi, a.
     pub lift_slope_factor: f64,
-    /// Profile-drag growth with the lift, k in `k C_L^2`.
+    /// Profile-drag growth with the lift, k in `k (C_L - C_L0)^2`.
     pub lift_drag_factor: f64,
 }
 
@@ -36,9 +40,11 @@ impl Default for SectionPolar {
 }
 
 impl SectionPolar {
-    /// Section drag coefficient at Reynolds number `rn`, thickness `t_over_c` and lift `cl`.
-    pub fn drag(&self, rn: f64, t_over_c: f64, cl: f64) -> f64 {
-        section_drag(rn, t_over_c) + self.lift_drag_factor * cl * cl
+    /// Section drag coefficient at Reynolds number `rn`, thickness `t_over_c` and lift `cl`,
+    /// for a mean line of zero-lift angle `alpha_0` (rad, [`zero_lift_angle`]).
+    pub fn drag(&self, rn: f64, t_over_c: f64, cl: f64, alpha_0: f64) -> f64 {
+        let cl_0 = -self.lift_slope_factor * 2.0 * PI * alpha_0;
+        section_drag(rn, t_over_c) + self.lift_drag_factor * (cl - cl_0).powi(2)
     }
 
     /// Checks the factors: `a` in 0.3..=1.2, `k` in 0..=2.
@@ -78,18 +84,19 @@ pub const WAGENINGEN_CAMBER_EFFECTIVENESS: f64 = 0.75;
 
 /// Section polar of the Wageningen B-series for tier 1 with an aligned wake
 /// ([`super::vlm::VlmSettings::wageningen`]): lift slope 0.78 x 2 pi, profile drag
-/// `C_D,ITTC-57 + 0.14 C_L^2`.
+/// `C_D,ITTC-57 + 0.28 (C_L - C_L0)^2`.
 ///
 /// A calibration, like [`WAGENINGEN_CAMBER_EFFECTIVENESS`] (whose 0.75 it keeps: re-fitted
-/// with the polar, the B4-55 rms is 0.93 / 0.82 / 0.86 at 0.72 / 0.75 / 0.78). Fitted on the
-/// same 20 B4-55 points at Rn 2e6 on the default 14 x 8 lattice, minimising the rms of the
-/// errors over the tolerances (KT / 5 %, 10KQ / 7 %): 0.82 at (0.78, 0.14), 0.83 to 0.84 at
-/// the four neighbours 0.02 away in either factor (0.87 and 0.86 at slopes 0.74 and 0.82), against 1.14 for the camber
-/// effectiveness alone with the prescribed wake. On B4-40 and B4-70, which the fit did not
-/// see, the rms falls from 1.41 to 1.00 (docs/hydrodynamics.md).
+/// with the polar, the B4-55 rms is 0.969 / 0.843 / 0.861 at 0.72 / 0.75 / 0.78). Fitted on
+/// the same 20 B4-55 points at Rn 2e6 on the default 14 x 8 lattice, minimising the rms of
+/// the errors over the tolerances (KT / 5 %, 10KQ / 7 %): 0.843 at (0.78, 0.28), 0.848 to
+/// 0.864 at its neighbours (slopes 0.76 / 0.80: 0.864 / 0.849; drag 0.25 / 0.30: 0.848 /
+/// 0.849), 0.910 / 0.878 at slopes 0.74 / 0.82, against 1.14 for the camber effectiveness alone with the prescribed
+/// wake. On B4-40 and B4-70, which the fit did not see, the rms falls from 1.41 to 0.89
+/// (docs/hydrodynamics.md).
 pub const WAGENINGEN_POLAR: SectionPolar = SectionPolar {
     lift_slope_factor: 0.78,
-    lift_drag_factor: 0.14,
+    lift_drag_factor: 0.28,
 };
 
 /// ITTC-1957 model-ship correlation line, C_F = 0.075 / (log10 Rn - 2)^2
@@ -136,6 +143,32 @@ mod tests {
         let f: Vec<f64> = s.iter().map(|x| 4.0 * 0.03 * x * (1.0 - x)).collect();
         let a0 = zero_lift_angle(&s, &f);
         assert!((a0 + 0.06).abs() < 2e-4, "{a0}");
+    }
+
+    #[test]
+    fn polar_drag_bucket_sits_at_the_camber_lift() {
+        // C_L0 = -a 2 pi alpha_0: there the polar adds nothing, and it grows symmetrically.
+        let polar = WAGENINGEN_POLAR;
+        let alpha_0 = -0.04;
+        let cl_0 = -polar.lift_slope_factor * 2.0 * PI * alpha_0;
+        let base = section_drag(1e6, 0.1);
+        assert!((polar.drag(1e6, 0.1, cl_0, alpha_0) - base).abs() < 1e-15);
+        let (up, down) = (
+            polar.drag(1e6, 0.1, cl_0 + 0.3, alpha_0),
+            polar.drag(1e6, 0.1, cl_0 - 0.3, alpha_0),
+        );
+        assert!((up - down).abs() < 1e-12 && (up - base - 0.28 * 0.09).abs() < 1e-12);
+        assert_eq!(SectionPolar::default().drag(1e6, 0.1, 0.7, alpha_0), base);
+        let bad = SectionPolar {
+            lift_slope_factor: 1.5,
+            ..polar
+        };
+        assert!(
+            bad.validate()
+                .unwrap_err()
+                .to_string()
+                .contains("lift_slope_factor")
+        );
     }
 
     #[test]

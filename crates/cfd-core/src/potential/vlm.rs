@@ -27,7 +27,7 @@
 //!    leading-edge suction of the lattice).
 //! 5. Viscous correction: section drag 0.5 rho W^2 c C_D along the local relative velocity,
 //!    C_D from the ITTC-57 friction line with Hoerner's form factor at the strip's Reynolds
-//!    number ([`super::section`]), plus the polar's lift-dependent part k C_L^2. The polar's
+//!    number ([`super::section`]), plus the polar's lift-dependent part k (C_L - C_L0)^2. The polar's
 //!    lift slope a 2 pi enters the tangency condition: the key blade's bound vortices, the
 //!    two-dimensional part of the problem, count 1 / a times. Optionally
 //!    ([`ViscousCorrection::BoundaryLayer`]) the lift is corrected for the boundary layer's
@@ -49,7 +49,7 @@ use serde::{Deserialize, Serialize};
 
 use super::boundary_layer::{self, Transition};
 use super::lattice::{Lattice, WakeShape};
-use super::section::{SectionPolar, WAGENINGEN_POLAR};
+use super::section::{SectionPolar, WAGENINGEN_POLAR, zero_lift_angle};
 use super::singularity::{V3, add, cross, dot, norm, scale, sub};
 use super::{BladeDescription, Conditions, HydroError, PressureField, RadialLoad};
 use crate::bseries::OpenWaterPoint;
@@ -779,7 +779,13 @@ fn strip_drag(
     let w = norm(v);
     let circulation: f64 = gamma[j * lattice.n..(j + 1) * lattice.n].iter().sum();
     let cl = 2.0 * circulation / (w * chord);
-    let cd = polar.drag(w * chord / cond.viscosity, rv.max_thickness, cl);
+    let camber: Vec<f64> = blade
+        .chord_fractions
+        .iter()
+        .map(|&s| blade.shape_at(lattice.rho_c[j], s).0)
+        .collect();
+    let alpha_0 = zero_lift_angle(&blade.chord_fractions, &camber);
+    let cd = polar.drag(w * chord / cond.viscosity, rv.max_thickness, cl, alpha_0);
     let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * blade.radius();
     let f = scale(v, 0.5 * cond.density * w * chord * cd * dr);
     [-f[0], p[1] * f[2] - p[2] * f[1]]

@@ -286,7 +286,7 @@ fn wageningen_with_slope(a: f64) -> vlm::VlmSettings {
 #[test]
 fn wageningen_polar_is_a_minimum_of_its_fit_in_the_lift_slope() {
     // The polar's stated fit: B4-55, 20 points, aligned wake, camber effectiveness 0.75.
-    // Measured rms of the scaled errors 0.87 / 0.82 / 0.86 at slopes 0.74 / 0.78 / 0.82.
+    // Measured rms of the scaled errors 0.910 / 0.843 / 0.878 at slopes 0.74 / 0.78 / 0.82.
     let a = WAGENINGEN_POLAR.lift_slope_factor;
     let score = |a: f64| {
         rms(&scaled_errors_with(
@@ -298,15 +298,15 @@ fn wageningen_polar_is_a_minimum_of_its_fit_in_the_lift_slope() {
     let (lo, at, hi) = (score(a - 0.04), score(a), score(a + 0.04));
     eprintln!("B4-55 rms: {lo:.3} / {at:.3} / {hi:.3}");
     assert!(at < lo && at < hi, "{lo} {at} {hi}");
-    assert!(at < 0.9, "{at}: the fit gave 0.82");
+    assert!(at < 0.9, "{at}: the fit gave 0.843");
 }
 
 #[test]
 fn wageningen_polar_holds_on_propellers_outside_its_fit() {
-    // B4-40 and B4-70, 40 points the fit did not see. Measured: rms 1.00 with the aligned wake
-    // and the polar against 1.41 with the camber effectiveness alone; KT within 5 % at 27 of 40
-    // (23), 10KQ within 7 % at 24 (22). The target, all 40, is not met: 10KQ stays 10
-    // to 19 % low at J 0.1 for P/D >= 1 on B4-70, and P/D 0.6 is 6 to 11 % high in KT.
+    // B4-40 and B4-70, 40 points the fit did not see. Measured: rms 0.89 with the aligned wake
+    // and the polar against 1.41 with the camber effectiveness alone; KT within 5 % at 29 of 40
+    // (23), 10KQ within 7 % at 29 (22). The target, all 40, is not met: 10KQ stays 13
+    // to 14 % low at P/D 1.2, J <= 0.36 on B4-70, and P/D 0.6 is up to 10 % high in KT.
     let eta = WAGENINGEN_CAMBER_EFFECTIVENESS;
     let calibrated = vlm::VlmSettings::wageningen();
     let held_out = |s: &vlm::VlmSettings| {
@@ -326,8 +326,8 @@ fn wageningen_polar_holds_on_propellers_outside_its_fit() {
         rms(&with),
         rms(&without)
     );
-    assert!(rms(&with) < 0.8 * rms(&without));
-    assert!(kt >= 26 && kt > kt0 && kq >= 23 && kq > kq0);
+    assert!(rms(&with) < 0.7 * rms(&without));
+    assert!(kt >= 28 && kt > kt0 && kq >= 28 && kq > kq0);
 }
 
 #[test]
