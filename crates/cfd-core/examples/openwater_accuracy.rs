@@ -14,7 +14,7 @@
 //!   |KT| error against wall time.
 //!
 //! Run: `cargo run --release -p cfd-core --example openwater_accuracy [-- --grids 10,14,18]`
-//! (31 minutes on two shared cores at load 3-8 with the default grids, plus about 10 for the
+//! (41 minutes in all on two idle cores with the default grids, about 10 of them for the
 //! bollard; `--grids 10` for a quick look; `-- --only bollard` for the bollard part alone,
 //! `-- --skip-bollard` for the rest).
 
@@ -134,7 +134,7 @@ fn bseries_table(md: &mut String) -> Res<()> {
          (`WAGENINGEN_CAMBER_EFFECTIVENESS`, fitted on the B4-55 rows; the B4-40 and B4-70 rows \
          are out of sample). t1w: the B-series calibration, `VlmSettings::wageningen()` (wake \
          aligned to the computed inflow angle, section polar `WAGENINGEN_POLAR`: lift slope \
-         {a} x 2 pi, drag + {k} C_L^2, fitted on the same B4-55 rows) with the same camber \
+         {a} x 2 pi, drag + {k} (C_L - C_L0)^2 about the camber's lift C_L0, fitted on the same B4-55 rows) with the same camber \
          effectiveness. t0: tier 0, thin-aerofoil camber.\n",
         a = WAGENINGEN_POLAR.lift_slope_factor,
         k = WAGENINGEN_POLAR.lift_drag_factor
