@@ -27,9 +27,9 @@
 //!    leading-edge suction of the lattice).
 //! 5. Viscous correction: section drag 0.5 rho W^2 c C_D along the local relative velocity,
 //!    C_D from the ITTC-57 friction line with Hoerner's form factor at the strip's Reynolds
-//!    number ([`super::section`]), plus the polar's lift-dependent part k (C_L - C_L0)^2. The polar's
-//!    lift slope a 2 pi enters the tangency condition: the key blade's bound vortices, the
-//!    two-dimensional part of the problem, count 1 / a times. Optionally
+//!    number ([`super::section`]), plus the polar's lift-dependent part k (C_L - C_L0)^2.
+//!    The polar's lift slope a 2 pi enters the tangency condition: the key blade's bound
+//!    vortices, the two-dimensional part of the problem, count 1 / a times. Optionally
 //!    ([`ViscousCorrection::BoundaryLayer`]) the lift is corrected for the boundary layer's
 //!    displacement effect (Preston's displacement-surface Kutta condition, strip by strip).
 //! 6. Face and back pressure from Bernoulli in the rotating frame,
@@ -577,16 +577,9 @@ fn velocity_at(
 
 /// tan(beta_i) per strip from the lifting-line induced velocity at mid-chord.
 fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius: f64) -> Vec<f64> {
-    let mut work = Work::new(lattice);
-    (0..lattice.m)
-        .map(|j| {
-            let p = mid_chord_point(lattice, j);
-            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
-            let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
-            let e_theta = [0.0, p[2] / r, -p[1] / r];
-            // Relative tangential speed toward the blade is -v . e_theta.
-            (v[0] / (-dot(v, e_theta)).max(1e-9 * omega * r)).max(1e-6)
-        })
+    induced_at_mid_chords(lattice, gamma, v_a, omega, radius)
+        .into_iter()
+        .map(|(r, u_a, u_t)| tan_inflow_angle(v_a, omega, r, u_a, u_t))
         .collect()
 }
 
@@ -600,26 +593,45 @@ fn wake_pitch_at_boundaries(
     omega: f64,
     radius: f64,
 ) -> Vec<f64> {
-    let mut work = Work::new(lattice);
-    let (ua, ut): (Vec<f64>, Vec<f64>) = (0..lattice.m)
-        .map(|j| {
-            let p = mid_chord_point(lattice, j);
-            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
-            let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
-            let e_theta = [0.0, p[2] / r, -p[1] / r];
-            (v[0] - v_a, omega * r + dot(v, e_theta))
-        })
+    let (ua, ut): (Vec<f64>, Vec<f64>) = induced_at_mid_chords(lattice, gamma, v_a, omega, radius)
+        .into_iter()
+        .map(|(_, u_a, u_t)| (u_a, u_t))
         .unzip();
     let (ua, ut) = (at_boundaries(lattice, &ua), at_boundaries(lattice, &ut));
     lattice
         .rho_b
         .iter()
         .zip(ua.iter().zip(&ut))
-        .map(|(&rho, (a, t))| {
-            let r = rho * radius;
-            ((v_a + a) / (omega * r - t).max(1e-9 * omega * r)).max(1e-6)
+        .map(|(&rho, (&a, &t))| tan_inflow_angle(v_a, omega, rho * radius, a, t))
+        .collect()
+}
+
+/// Per strip: the radius of its mid-chord point and the lifting-line induced velocities
+/// there, everything but the key blade's bound vortices (u_a downstream, u_t with the
+/// rotation).
+fn induced_at_mid_chords(
+    lattice: &Lattice,
+    gamma: &[f64],
+    v_a: f64,
+    omega: f64,
+    radius: f64,
+) -> Vec<(f64, f64, f64)> {
+    let mut work = Work::new(lattice);
+    (0..lattice.m)
+        .map(|j| {
+            let p = mid_chord_point(lattice, j);
+            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
+            let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
+            let e_theta = [0.0, p[2] / r, -p[1] / r];
+            // The relative tangential speed toward the blade, -v . e_theta, is omega r - u_t.
+            (r, v[0] - v_a, omega * r + dot(v, e_theta))
         })
         .collect()
+}
+
+/// tan(beta_i) = (V_A + u_a) / (omega r - u_t), kept positive.
+fn tan_inflow_angle(v_a: f64, omega: f64, r: f64, u_a: f64, u_t: f64) -> f64 {
+    ((v_a + u_a) / (omega * r - u_t).max(1e-9 * omega * r)).max(1e-6)
 }
 
 /// Mid-chord point of strip j, on the mean surface (between the two middle control points).
