@@ -339,6 +339,19 @@ mod tests {
         }
     }
 
+    /// A tier-2 point of the coarse default arguments at J = `j`.
+    fn default_tier2_point(j: f64) -> (OpenWaterPoint, Tier2Point) {
+        let a = args(2);
+        let settings = tier2_settings(&a).unwrap();
+        tier2_point(
+            &blade(),
+            Conditions::new(j, 10.0).unwrap(),
+            &tier1_settings(&a),
+            &settings,
+        )
+        .unwrap()
+    }
+
     fn blade() -> BladeDescription {
         let spec: PropellerSpec = "b-series:4:0.55:1.0:0.25".parse().unwrap();
         BladeDescription::from_propeller(&spec.build().unwrap()).unwrap()
@@ -349,14 +362,7 @@ mod tests {
         // 6 cells per D, 4 revolutions (2 trimmed, the last averaged): far from converged, but
         // every stage runs. Measured: KT +2.2 % from tier 1, slipstream 2.05 m/s against the
         // disk's 2.45 (-16 %; -4.7 % on 18 cells per D, docs/openwater-accuracy.md).
-        let settings = tier2_settings(&args(2)).unwrap();
-        let (p, t) = tier2_point(
-            &blade(),
-            Conditions::new(0.5, 10.0).unwrap(),
-            &tier1_settings(&args(2)),
-            &settings,
-        )
-        .unwrap();
+        let (p, t) = default_tier2_point(0.5);
         assert!(
             (p.kt / t.kt_tier1 - 1.0).abs() < 0.1,
             "{} against {}",
@@ -407,14 +413,7 @@ mod tests {
 
     #[test]
     fn tier_2_at_bollard_has_loads_but_no_slipstream_tube() {
-        let settings = tier2_settings(&args(2)).unwrap();
-        let (p, t) = tier2_point(
-            &blade(),
-            Conditions::new(0.0, 10.0).unwrap(),
-            &tier1_settings(&args(2)),
-            &settings,
-        )
-        .unwrap();
+        let (p, t) = default_tier2_point(0.0);
         assert!(p.kt > 0.0 && p.eta == 0.0);
         assert!(t.wake_velocity.is_none() && t.wake_velocity_theory.is_none());
         assert!(t.wake_velocity_smeared_theory.is_none() && t.thrust_inside_disk.is_none());

@@ -260,15 +260,25 @@ fn camber_effectiveness_holds_on_propellers_outside_its_fit() {
     // (J 0.1, P/D >= 1), the model's, not the calibration's (docs/hydrodynamics.md).
     let eta = WAGENINGEN_CAMBER_EFFECTIVENESS;
     let held_out = |e: f64| [scaled_errors(0.40, e), scaled_errors(0.70, e)].concat();
-    let (with, without) = (held_out(eta), held_out(1.0));
-    let ((kt, kq), (kt0, kq0)) = (within(&with), within(&without));
-    eprintln!(
-        "held out: rms {:.3} (uncalibrated {:.3}); KT {kt}/40 ({kt0}), 10KQ {kq}/40 ({kq0})",
-        rms(&with),
-        rms(&without)
-    );
-    assert!(rms(&with) < 0.5 * rms(&without));
+    let (ratio, (kt, kq), (kt0, kq0)) = compare_held_out(&held_out(eta), &held_out(1.0));
+    assert!(ratio < 0.5);
     assert!(kt >= 20 && kt > kt0 && kq >= 20 && kq > kq0);
+}
+
+/// Scaled errors of a calibrated model against a baseline on the same held-out points:
+/// printed, and returned as the rms ratio and the counts within tolerance of each.
+fn compare_held_out(
+    with: &[(f64, f64)],
+    without: &[(f64, f64)],
+) -> (f64, (usize, usize), (usize, usize)) {
+    let ((kt, kq), (kt0, kq0)) = (within(with), within(without));
+    eprintln!(
+        "held out: rms {:.3} (baseline {:.3}); KT {kt}/{n} ({kt0}), 10KQ {kq}/{n} ({kq0})",
+        rms(with),
+        rms(without),
+        n = with.len()
+    );
+    (rms(with) / rms(without), (kt, kq), (kt0, kq0))
 }
 
 /// The B-series calibration with a section lift slope `a` (drag factor and camber
@@ -316,17 +326,11 @@ fn wageningen_polar_holds_on_propellers_outside_its_fit() {
         ]
         .concat()
     };
-    let (with, without) = (
-        held_out(&calibrated),
-        held_out(&vlm::VlmSettings::default()),
+    let (ratio, (kt, kq), (kt0, kq0)) = compare_held_out(
+        &held_out(&calibrated),
+        &held_out(&vlm::VlmSettings::default()),
     );
-    let ((kt, kq), (kt0, kq0)) = (within(&with), within(&without));
-    eprintln!(
-        "held out: rms {:.3} (camber effectiveness alone {:.3}); KT {kt}/40 ({kt0}), 10KQ {kq}/40 ({kq0})",
-        rms(&with),
-        rms(&without)
-    );
-    assert!(rms(&with) < 0.7 * rms(&without));
+    assert!(ratio < 0.7);
     assert!(kt >= 28 && kt > kt0 && kq >= 28 && kq > kq0);
 }
 
