@@ -41,6 +41,10 @@ pub struct Args {
     /// polar `WAGENINGEN_POLAR` (docs/hydrodynamics.md). Replaces --camber-effectiveness.
     #[arg(long)]
     pub wageningen: bool,
+    /// Tier 1 (and tier 2's calibration) with the hub modelled: the lattice and its wake
+    /// imaged in the hub cylinder, so the circulation need not fall to zero at the root.
+    #[arg(long)]
+    pub hub_image: bool,
     /// Tier 2: cubic flow cells per propeller diameter.
     #[arg(long, default_value_t = 14)]
     pub cells_per_diameter: usize,
@@ -74,6 +78,8 @@ pub struct OpenWaterCurve {
     pub camber_effectiveness: f64,
     /// Whether tier 1 ran with the B-series calibration (`--wageningen`).
     pub wageningen: bool,
+    /// Whether tier 1 modelled the hub (`--hub-image`).
+    pub hub_image: bool,
     /// Tier 2 only: the run behind each point.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub tier2: Option<Vec<Tier2Point>>,
@@ -146,6 +152,7 @@ pub fn run(args: Args) -> super::CliResult {
         eta: points.iter().map(|p| p.eta).collect(),
         camber_effectiveness,
         wageningen: args.wageningen,
+        hub_image: args.hub_image,
         tier2,
         wall_time_s: start.elapsed().as_secs_f64(),
     };
@@ -205,12 +212,17 @@ fn camber_effectiveness(args: &Args) -> Result<f64, Box<dyn std::error::Error>> 
     }
 }
 
-/// Tier 1's settings: the defaults, or the B-series calibration with `--wageningen`.
+/// Tier 1's settings: the defaults, or the B-series calibration with `--wageningen`; the
+/// hub image with `--hub-image`.
 fn tier1_settings(args: &Args) -> vlm::VlmSettings {
-    if args.wageningen {
+    let base = if args.wageningen {
         vlm::VlmSettings::wageningen()
     } else {
         vlm::VlmSettings::default()
+    };
+    vlm::VlmSettings {
+        hub_image: args.hub_image,
+        ..base
     }
 }
 
@@ -332,6 +344,7 @@ mod tests {
             rps: 10.0,
             camber_effectiveness: 1.0,
             wageningen: false,
+            hub_image: false,
             cells_per_diameter: 6,
             revolutions: 4,
             trim_force: false,
@@ -477,5 +490,28 @@ mod tests {
         let err = p.kt / reference.kt(0.5) - 1.0;
         eprintln!("KT {:.4}, {:+.1} % from the regression", p.kt, 100.0 * err);
         assert!(err.abs() < 0.05, "{err}");
+    }
+
+    #[test]
+    fn hub_image_loads_the_root() {
+        // B4-55 P/D 1.0, J 0.5: with the hub the root strip carries more circulation and the
+        // propeller a little more thrust (measured: 0.0261 -> 0.0404 m^2/s, KT +1.2 %).
+        let cond = Conditions::new(0.5, 10.0).unwrap();
+        let mut a = args(1);
+        let solve = |a: &Args| vlm::solve(&blade(), &cond, &tier1_settings(a)).unwrap();
+        let without = solve(&a);
+        a.hub_image = true;
+        assert!(tier1_settings(&a).hub_image);
+        let with = solve(&a);
+        let root = |r: &vlm::VlmResult| r.radial[0].circulation;
+        eprintln!(
+            "root circulation {:.4} -> {:.4}, KT {:.4} -> {:.4}",
+            root(&without),
+            root(&with),
+            without.point.kt,
+            with.point.kt
+        );
+        assert!(root(&with) > 1.2 * root(&without));
+        assert!(with.point.kt > without.point.kt && with.point.kt < 1.05 * without.point.kt);
     }
 }

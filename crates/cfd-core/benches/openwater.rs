@@ -1,5 +1,5 @@
 //! Open-water solves: tier 0 (blade-element momentum) and tier 1 (vortex lattice, also with
-//! the B-series calibration's aligned wake) on B4-55 P/D 1.0 at J = 0.5, one coupled tier-2 step (actuator line + FV step) on the
+//! the hub image and with the B-series calibration's aligned wake) on B4-55 P/D 1.0 at J = 0.5, one coupled tier-2 step (actuator line + FV step) on the
 //! 10 cells-per-diameter open-water box, and the smeared-disk theory of its 12 strips.
 
 use cfd_core::bem;
@@ -23,6 +23,14 @@ fn openwater(c: &mut Criterion) {
             b.iter(|| vlm::solve(&blade, &cond, &s).expect("vlm"))
         });
     }
+    // The hub image doubles the vortex segments every influence evaluation sums.
+    let hub = vlm::VlmSettings {
+        hub_image: true,
+        ..vlm::VlmSettings::default()
+    };
+    c.bench_function("tier1 vlm 14x8 hub image", |b| {
+        b.iter(|| vlm::solve(&blade, &cond, &hub).expect("vlm"))
+    });
     // The B-series calibration: the aligned wake costs one solve per re-alignment.
     let calibrated = blade
         .clone()

@@ -43,6 +43,18 @@ pub(crate) struct Lattice {
     pub sources: Vec<f64>,
     /// cos, sin of the blade angles 2 pi b / Z.
     pub angles: Vec<(f64, f64)>,
+    /// The hub image of `lines` (empty without a hub): every point inverted in the hub
+    /// cylinder, r -> r_h^2 / r, carrying the opposite circulation.
+    pub image_lines: Vec<Vec<V3>>,
+}
+
+/// Which singularities the lattice carries besides its horseshoes.
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Singularities {
+    /// Thickness line sources on the bound segments.
+    pub thickness: bool,
+    /// The hub image of every vortex ([`hub_image_point`]).
+    pub hub_image: bool,
 }
 
 /// Wake description per boundary line: tan of the pitch angle of its helix.
@@ -65,7 +77,7 @@ impl Lattice {
         wake: &WakeShape,
         v_a: f64,
         omega: f64,
-        thickness: bool,
+        singularities: Singularities,
     ) -> Self {
         let rho_b = boundary_radii(blade, m);
         let rho_c: Vec<f64> = rho_b.windows(2).map(|w| 0.5 * (w[0] + w[1])).collect();
@@ -75,11 +87,20 @@ impl Lattice {
         let s_c: Vec<f64> = (1..=n)
             .map(|i| 0.5 * (1.0 - (i as f64 * PI / n as f64).cos()))
             .collect();
-        let lines = rho_b
+        let lines: Vec<Vec<V3>> = rho_b
             .iter()
             .zip(&wake.tan_beta)
             .map(|(&rho, &tb)| line_points(blade, rho, &s_v, tb, wake))
             .collect();
+        let image_lines = if singularities.hub_image {
+            let r_h = rho_b[0] * blade.radius();
+            lines
+                .iter()
+                .map(|line| line.iter().map(|&p| hub_image_point(p, r_h)).collect())
+                .collect()
+        } else {
+            Vec::new()
+        };
         let mut cps = Vec::with_capacity(m * n);
         let mut normals = Vec::with_capacity(m * n);
         let mut sources = Vec::with_capacity(m * n);
@@ -94,7 +115,11 @@ impl Lattice {
                 normals.push(normal);
                 let s_prev = if i == 0 { 0.0 } else { s_c[i - 1] };
                 let dt = blade.shape_at(rho, s).1 - blade.shape_at(rho, s_prev).1;
-                sources.push(if thickness { vs * dt * chord } else { 0.0 });
+                sources.push(if singularities.thickness {
+                    vs * dt * chord
+                } else {
+                    0.0
+                });
             }
         }
         let angles = (0..blade.blades)
@@ -115,6 +140,7 @@ impl Lattice {
             normals,
             sources,
             angles,
+            image_lines,
         }
     }
 
@@ -149,8 +175,16 @@ impl Lattice {
                 for w in line[n..].windows(2).rev() {
                     acc = add(acc, vortex_segment(q, w[0], w[1], CORE2));
                 }
+                if let Some(image) = self.image_lines.get(k) {
+                    for w in image[n..].windows(2) {
+                        acc = sub(acc, vortex_segment(q, w[0], w[1], CORE2));
+                    }
+                }
                 for i in (0..n).rev() {
                     acc = add(acc, vortex_segment(q, line[i], line[i + 1], CORE2));
+                    if let Some(image) = self.image_lines.get(k) {
+                        acc = sub(acc, vortex_segment(q, image[i], image[i + 1], CORE2));
+                    }
                     scratch[k * n + i] = acc;
                 }
             }
@@ -161,6 +195,10 @@ impl Lattice {
                     if weight != 0.0 {
                         let (a, c) = self.bound(i, j);
                         v = add(v, scale(vortex_segment(q, a, c, CORE2), weight));
+                    }
+                    if !self.image_lines.is_empty() {
+                        let (a, c) = (self.image_lines[j][i], self.image_lines[j + 1][i]);
+                        v = sub(v, vortex_segment(q, a, c, CORE2));
                     }
                     let e = &mut out[j * n + i];
                     *e = add(*e, rotate_x(v, ca, sa));
@@ -201,6 +239,18 @@ impl Lattice {
             })
             .sum()
     }
+}
+
+/// Inversion of `p` in the hub cylinder of radius `r_h` about the shaft axis x: the image
+/// point of a line vortex parallel to the axis, whose opposite circulation there makes the
+/// cylinder a stream surface (Milne-Thomson 1968, sec. 13.40, the circle theorem). Applied to
+/// the whole lattice and wake it is the hub model of lifting-surface codes (Kerwin & Lee
+/// 1978): the root trailing vortex meets its own image and vanishes, so the circulation no
+/// longer has to fall to zero at the hub.
+fn hub_image_point(p: V3, r_h: f64) -> V3 {
+    let r2 = (p[1] * p[1] + p[2] * p[2]).max(1e-12 * r_h * r_h);
+    let s = r_h * r_h / r2;
+    [p[0], p[1] * s, p[2] * s]
 }
 
 /// Strip boundaries r/R: uniform from the hub, the last inset from the tip by a quarter
@@ -292,4 +342,38 @@ fn surface_normal(blade: &BladeDescription, rho: f64, s: f64) -> V3 {
         blade.surface_point(rho, s, 0.0),
     );
     if dot(n, up) < 0.0 { scale(n, -1.0) } else { n }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn an_axial_vortex_and_its_hub_image_leave_the_hub_a_stream_surface() {
+        // Circle theorem: a line vortex parallel to the axis at radius r_0 and the opposite
+        // one at r_h^2 / r_0 induce no radial velocity anywhere on the cylinder r = r_h.
+        // The segments end 1000 r_h away, which leaves a relative error of order
+        // (2 r_h / 1000 r_h)^2 = 4e-6; no core (the lattice's scales with the segment length:
+        // 0.2 r_h here).
+        let r_h = 0.1;
+        let (a, b) = ([-100.0, 0.13, 0.08], [100.0, 0.13, 0.08]);
+        let (ia, ib) = (hub_image_point(a, r_h), hub_image_point(b, r_h));
+        for k in 0..24 {
+            let theta = 2.0 * PI * k as f64 / 24.0;
+            let p = [
+                0.3 * (k as f64 - 12.0) * r_h,
+                r_h * theta.cos(),
+                r_h * theta.sin(),
+            ];
+            let v = sub(vortex_segment(p, a, b, 0.0), vortex_segment(p, ia, ib, 0.0));
+            let radial = (v[1] * p[1] + v[2] * p[2]) / r_h;
+            assert!(
+                radial.abs() < 1e-5 * norm(v),
+                "theta {theta}: {radial} of {v:?}"
+            );
+        }
+        // Points on the hub are their own images.
+        let on = [0.5, 0.06, 0.08];
+        assert!(norm(sub(hub_image_point(on, r_h), on)) < 1e-15);
+    }
 }

@@ -36,7 +36,16 @@
 //!    p - p_inf = rho (V_A^2 + omega^2 r^2 - |V_mean +- gamma/2 e_c|^2) / 2,
 //!    with gamma the chordwise vortex-sheet strength (back +, face -).
 //!
-//! Limits: no hub image, full leading-edge suction, linear sections (no stall): at the
+//! 7. Hub (optional, [`VlmSettings::hub_image`]): the lattice and its wake inverted in the
+//!    hub cylinder, r -> r_h^2 / r, with the opposite circulation (the circle theorem's image
+//!    of a line vortex parallel to the axis; Kerwin & Lee 1978 model the hub the same way).
+//!    The root trailing vortex meets its own image and vanishes, so the circulation need not
+//!    fall to zero at the hub; the residual radial velocity on the hub is about 3 % of the
+//!    advance speed (the helical and bound segments' inversion is not an exact image). The
+//!    thickness sources are not imaged. Off by default: docs/hydrodynamics.md has what it
+//!    changes against the B-series.
+//!
+//! Limits: no hub unless asked for, full leading-edge suction, linear sections (no stall): at the
 //! bollard point J = 0 the solution is finite but over-predicts KT (documented in
 //! docs/openwater-accuracy.md); past zero thrust the answer is flagged
 //! [`Regime::Windmilling`], and past a -15 degree angle of attack at 0.7 R it is refused.
@@ -48,7 +57,7 @@ use faer::prelude::Solve;
 use serde::{Deserialize, Serialize};
 
 use super::boundary_layer::{self, Transition};
-use super::lattice::{Lattice, WakeShape};
+use super::lattice::{Lattice, Singularities, WakeShape};
 use super::section::{SectionPolar, WAGENINGEN_POLAR, zero_lift_angle};
 use super::singularity::{V3, add, cross, dot, norm, scale, sub};
 use super::{BladeDescription, Conditions, HydroError, PressureField, RadialLoad};
@@ -79,6 +88,10 @@ pub struct VlmSettings {
     pub polar: SectionPolar,
     /// Whether thickness sources are included.
     pub thickness: bool,
+    /// Whether the hub is modelled, as the image of the lattice and wake in the hub
+    /// cylinder (off: the circulation falls to zero at the root).
+    #[serde(default)]
+    pub hub_image: bool,
     /// Viscous correction of the lift (the ITTC-57 section drag is always applied).
     #[serde(default)]
     pub viscous: ViscousCorrection,
@@ -184,6 +197,9 @@ fn default_wake_relaxation() -> f64 {
     1.0
 }
 
+/// Smallest root radius r/R for which the hub image is built.
+const MIN_HUB_RATIO: f64 = 0.05;
+
 /// Pitch-angle change (rad) below which the wake re-alignment has converged.
 const WAKE_TOLERANCE: f64 = 1e-4;
 
@@ -198,6 +214,7 @@ impl Default for VlmSettings {
             wake_relaxation: default_wake_relaxation(),
             polar: SectionPolar::default(),
             thickness: true,
+            hub_image: false,
             viscous: ViscousCorrection::None,
         }
     }
@@ -411,6 +428,15 @@ fn build(
     v_a: f64,
     omega: f64,
 ) -> Result<Lattice, HydroError> {
+    let root = super::lattice::boundary_radii(blade, s.spanwise)[0];
+    if s.hub_image && root < MIN_HUB_RATIO {
+        return Err(HydroError::OutsideModel {
+            reason: format!(
+                "hub_image with the blade root at r/R = {root}: the hub image needs a hub of \
+                 r/R >= {MIN_HUB_RATIO}"
+            ),
+        });
+    }
     let lattice = Lattice::new(
         blade,
         s.spanwise,
@@ -418,7 +444,10 @@ fn build(
         wake,
         v_a,
         omega,
-        s.thickness,
+        Singularities {
+            thickness: s.thickness,
+            hub_image: s.hub_image,
+        },
     );
     check_panels(&lattice, blade)?;
     Ok(lattice)
@@ -689,7 +718,8 @@ impl Loads {
         for k in 0..=m {
             for mi in 0..n {
                 let g = lattice.leg_circulation(gamma, k, mi);
-                if g == 0.0 {
+                // With the hub image the root leg lies on its own image: no vortex is left.
+                if g == 0.0 || (k == 0 && !lattice.image_lines.is_empty()) {
                     continue;
                 }
                 let (a, b) = (lattice.lines[k][mi], lattice.lines[k][mi + 1]);
@@ -1065,4 +1095,55 @@ fn chord_direction(lattice: &Lattice, j: usize, i: usize) -> V3 {
     };
     let d = sub(b, a);
     scale(d, 1.0 / norm(d))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use propeller_geom::Propeller;
+
+    /// Radial velocity on the hub cylinder (rms over points from 0.2 R ahead of the blade to
+    /// 1 R behind it, all around), over omega r_h.
+    fn hub_radial_velocity(hub_image: bool) -> f64 {
+        let prop = Propeller::wageningen_b(4, 0.55, 1.0, 0.25).unwrap();
+        let blade = BladeDescription::from_propeller(&prop).unwrap();
+        let s = VlmSettings {
+            spanwise: 10,
+            chordwise: 6,
+            thickness: false,
+            hub_image,
+            ..VlmSettings::default()
+        };
+        let (n, j) = (10.0, 0.5);
+        let (omega, v_a) = (2.0 * PI * n, j * n * blade.diameter);
+        let wake = initial_wake(&blade, &s, v_a, omega);
+        let lattice = build(&blade, &s, &wake, v_a, omega).unwrap();
+        let system = System::assemble(&lattice, &s.polar, v_a, omega, false);
+        let gamma = system.solve(&system.rhs).unwrap();
+        let r_h = lattice.rho_b[0] * blade.radius();
+        let mut work = Work::new(&lattice);
+        let (mut sum, mut count) = (0.0, 0);
+        for ix in 0..=12 {
+            let x = blade.radius() * (-0.2 + 1.2 * ix as f64 / 12.0);
+            for it in 0..36 {
+                let theta = 2.0 * PI * (it as f64 + 0.5) / 36.0;
+                let p = [x, r_h * theta.sin(), r_h * theta.cos()];
+                let v = velocity_at(&lattice, &gamma, p, v_a, omega, false, &mut work);
+                let v_r = (v[1] * p[1] + v[2] * p[2]) / r_h;
+                sum += v_r * v_r;
+                count += 1;
+            }
+        }
+        (sum / count as f64).sqrt() / (omega * r_h)
+    }
+
+    #[test]
+    fn the_hub_image_makes_the_hub_nearly_a_stream_surface() {
+        let (without, with) = (hub_radial_velocity(false), hub_radial_velocity(true));
+        eprintln!("rms radial velocity on the hub / omega r_h: {without:.4} -> {with:.4}");
+        // Without it the root trailing vortex lies on the hub itself (measured 2.07); with
+        // it what is left comes from the helical and bound segments, whose inversion is not
+        // an exact image (measured 0.026, about 3 % of the advance speed).
+        assert!(with < 0.05 && with < 0.05 * without, "{without} -> {with}");
+    }
 }

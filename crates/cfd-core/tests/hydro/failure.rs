@@ -121,3 +121,23 @@ fn bad_input_names_the_field() {
             .contains("pitch_over_d")
     );
 }
+
+#[test]
+fn hub_image_without_a_hub_is_refused() {
+    // A root at r/R = 0.02 has no hub to image: refused with the limit, not a NaN.
+    let mut blade = bseries_blade(4, 0.55, 1.0);
+    blade.hub_ratio = 0.02;
+    blade.sections[0].r_over_r = 0.02;
+    let cond = Conditions::new(0.5, 10.0).unwrap();
+    let s = vlm::VlmSettings {
+        hub_image: true,
+        ..coarse()
+    };
+    let e = vlm::solve(&blade, &cond, &s).unwrap_err();
+    assert!(
+        matches!(e, HydroError::OutsideModel { .. }) && e.to_string().contains("r/R >= 0.05"),
+        "{e}"
+    );
+    let plain = vlm::solve(&blade, &cond, &coarse()).unwrap();
+    assert!(plain.point.kt.is_finite());
+}

@@ -89,6 +89,33 @@ fn lattice_refinement_converges() {
 }
 
 #[test]
+fn with_the_hub_image_the_root_circulation_converges() {
+    // Without a hub the circulation must vanish at the root, so the root strip's value falls
+    // as the strips narrow (measured 0.0356 / 0.0261 / 0.0189 m^2/s on 7x4 / 14x8 / 28x16).
+    // The hub's image carries the root vortex away, and the root strip's circulation tends
+    // to a finite value (measured 0.0433 / 0.0404 / 0.0390).
+    let blade = bseries_blade(4, 0.55, 1.0);
+    let cond = Conditions::new(0.5, 10.0).unwrap();
+    let root = |hub_image, m, n| {
+        let s = vlm::VlmSettings {
+            hub_image,
+            ..vlm::VlmSettings::with_panels(m, n)
+        };
+        vlm::solve(&blade, &cond, &s).unwrap().radial[0].circulation
+    };
+    let with: Vec<f64> = [(7, 4), (14, 8), (28, 16)]
+        .iter()
+        .map(|&(m, n)| root(true, m, n))
+        .collect();
+    let (coarse_without, fine_without) = (root(false, 14, 8), root(false, 28, 16));
+    eprintln!("root circulation with the hub {with:?}, without {coarse_without} {fine_without}");
+    assert!(with[0] > with[1] && with[1] > with[2]);
+    assert!((with[2] / with[1] - 1.0).abs() < 0.1);
+    assert!(fine_without < 0.8 * coarse_without);
+    assert!(with[2] > 1.5 * fine_without);
+}
+
+#[test]
 fn pressure_field_has_suction_on_the_back_and_integrates_to_thrust_sign() {
     let blade = bseries_blade(4, 0.55, 1.0);
     let r = vlm::solve(&blade, &Conditions::new(0.5, 10.0).unwrap(), &coarse()).unwrap();
