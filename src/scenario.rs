@@ -109,6 +109,11 @@ pub struct PropellerSource {
     /// `camber_effectiveness` defaults to 0.75. Off by default.
     #[serde(default, skip_serializing_if = "std::ops::Not::not")]
     pub wageningen_calibration: bool,
+    /// Tier 1 with the hub modelled (`cfd_core::potential::vlm::VlmSettings::hub_image`: the
+    /// lattice and wake imaged in the hub cylinder, docs/hydrodynamics.md), for the
+    /// open-water sweep and the actuator line's calibration alike. Off by default.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub hub_image: bool,
 }
 
 /// Water properties (SI).
@@ -689,6 +694,19 @@ mod tests {
             }
         }
         assert!(!Scenario::seed_default().propeller.wageningen_calibration);
+    }
+
+    #[test]
+    fn hub_image_is_read_and_checked() {
+        let spec = r#"spec = "builtin:p1489r-surrogate""#;
+        let with = |line: &str| SEED_DEFAULT_TOML.replace(spec, &format!("{spec}\n{line}"));
+        assert!(!Scenario::seed_default().propeller.hub_image);
+        let s = Scenario::from_toml_str(&with("hub_image = true")).unwrap();
+        assert!(s.propeller.hub_image);
+        let err = Scenario::from_toml_str(&with("hub_image = 1"))
+            .unwrap_err()
+            .to_string();
+        assert!(err.contains("hub_image"), "{err}");
     }
 
     #[test]

@@ -66,7 +66,7 @@ pub fn elastic_material(scenario: &Scenario) -> Result<Material, BrashError> {
 }
 
 /// Tier-1 settings for the plan's panel counts: the defaults, or the B-series calibration
-/// with `propeller.wageningen_calibration`.
+/// with `propeller.wageningen_calibration`; the hub image with `propeller.hub_image`.
 fn vlm_settings(scenario: &Scenario, plan: &Plan) -> vlm::VlmSettings {
     let [chordwise, spanwise] = plan.resolution.panels;
     let base = if scenario.propeller.wageningen_calibration {
@@ -77,6 +77,7 @@ fn vlm_settings(scenario: &Scenario, plan: &Plan) -> vlm::VlmSettings {
     vlm::VlmSettings {
         spanwise,
         chordwise,
+        hub_image: scenario.propeller.hub_image,
         ..base
     }
 }
@@ -408,5 +409,8 @@ mod tests {
             calibrated.wake_iterations,
             vlm::VlmSettings::wageningen().wake_iterations
         );
+        assert!(!calibrated.hub_image);
+        scenario.propeller.hub_image = true;
+        assert!(vlm_settings(&scenario, &plan).hub_image);
     }
 }
