@@ -29,13 +29,18 @@ pub struct BladeSection {
     pub r_over_r: f64,
     /// Expanded chord length over diameter, c/D.
     pub chord_over_d: f64,
-    /// Nose-tail pitch over diameter, P/D.
+    /// Pitch of the section's pitch line over diameter, P/D. It is the nose-tail pitch when
+    /// the mean line ends on the pitch line; otherwise [`BladeSection::camber`], measured from
+    /// the pitch line, carries the difference (the B-series' face pitch: at the root the mean
+    /// line's ends lie 0.056 c and 0.044 c off the face, a nose-tail line 0.6 degree off), and
+    /// the zero-lift angle of [`super::section::zero_lift_angle`] includes it.
     pub pitch_over_d: f64,
     /// Skew angle of the mid-chord point, rad, positive against the rotation (skew-back).
     pub skew_rad: f64,
     /// Axial position of the mid-chord point over D, positive downstream (aft rake).
     pub rake_over_d: f64,
-    /// Mean-line ordinate over chord at [`BladeDescription::chord_fractions`], toward the back.
+    /// Mean-line ordinate over chord from the pitch line at
+    /// [`BladeDescription::chord_fractions`], toward the back.
     pub camber: Vec<f64>,
     /// Total section thickness over chord at [`BladeDescription::chord_fractions`].
     pub thickness: Vec<f64>,
