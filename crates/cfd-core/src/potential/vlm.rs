@@ -49,6 +49,11 @@
 //! bollard point J = 0 the solution is finite but over-predicts KT (documented in
 //! docs/openwater-accuracy.md); past zero thrust the answer is flagged
 //! [`Regime::Windmilling`], and past a -15 degree angle of attack at 0.7 R it is refused.
+//! Discretisation: the wake converges in its segments per turn (the default 36 leaves KT
+//! about 0.8 % low), the strips more slowly: KT falls by about 1 % per doubling of the
+//! spanwise count, while the mid-span circulation converges. The default 14 x 8 lattice's
+//! inviscid KT lies about 3 % above the extrapolated limit; the B-series calibration was
+//! fitted on that lattice and absorbs it (docs/hydrodynamics.md, lattice convergence).
 
 use std::f64::consts::PI;
 
