@@ -89,6 +89,35 @@ fn lattice_refinement_converges() {
 }
 
 #[test]
+fn flat_plates_of_the_bseries_outline_converge_at_first_order() {
+    // Without camber and thickness only the planform, the helicoidal lattice and its wake
+    // remain. Refining strips and chordwise elements together (7x4, 14x8, 28x16; 72 wake
+    // segments per turn, which converge the wake), KT converges at about first order
+    // (measured 0.23022 / 0.22675 / 0.22470, order 0.76; 0.96 from 14x8 to 56x32), the free
+    // root edge and the tip moving most. Pinned: order 0.5 to 1.5, finest change below 1.5 %.
+    let mut blade = bseries_blade(4, 0.55, 1.0);
+    for s in &mut blade.sections {
+        s.camber.iter_mut().for_each(|f| *f = 0.0);
+        s.thickness.iter_mut().for_each(|f| *f = 0.0);
+    }
+    let cond = Conditions::new(0.5, 10.0).unwrap();
+    let kt = |m, n| {
+        let s = vlm::VlmSettings {
+            wake_steps_per_turn: 72,
+            wake_turns: 4.0,
+            ..vlm::VlmSettings::with_panels(m, n)
+        };
+        vlm::solve(&blade, &cond, &s).unwrap().inviscid.kt
+    };
+    let (a, b, c) = (kt(7, 4), kt(14, 8), kt(28, 16));
+    let order = ((a - b) / (b - c)).log2();
+    eprintln!("flat plates: KT {a:.5} {b:.5} {c:.5}, observed order {order:.2}");
+    assert!(a > b && b > c, "not monotone: {a} {b} {c}");
+    assert!((0.5..1.5).contains(&order), "order {order}");
+    assert!((b / c - 1.0).abs() < 0.015);
+}
+
+#[test]
 fn with_the_hub_image_the_root_circulation_converges() {
     // Without a hub the circulation must vanish at the root, so the root strip's value falls
     // as the strips narrow (measured 0.0356 / 0.0261 / 0.0189 m^2/s on 7x4 / 14x8 / 28x16).
