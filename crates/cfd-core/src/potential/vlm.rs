@@ -38,7 +38,8 @@
 //!
 //! 7. Hub (optional, [`VlmSettings::hub_image`]): the lattice and its wake inverted in the
 //!    hub cylinder, r -> r_h^2 / r, with the opposite circulation (the circle theorem's image
-//!    of a line vortex parallel to the axis; Kerwin & Lee 1978 model the hub the same way).
+//!    of a line vortex parallel to the axis, as in propeller lifting-line theory: Kerwin &
+//!    Hadler 2010, Principles of Naval Architecture: Propulsion, ch. 4).
 //!    The root trailing vortex meets its own image and vanishes, so the circulation need not
 //!    fall to zero at the hub; the residual radial velocity on the hub is about 3 % of the
 //!    advance speed (the helical and bound segments' inversion is not an exact image). The
