@@ -243,11 +243,11 @@ impl Lattice {
 
 /// Inversion of `p` in the hub cylinder of radius `r_h` about the shaft axis x: the image
 /// point of a line vortex parallel to the axis, whose opposite circulation there makes the
-/// cylinder a stream surface (the circle theorem: Milne-Thomson 1968, Theoretical Hydrodynamics, ch. 6). Applied to
-/// the whole lattice and wake it extends the hub image of propeller lifting-line theory
-/// (Kerwin & Hadler 2010, Principles of Naval Architecture: Propulsion, ch. 4) to the
-/// lifting surface: the root trailing vortex meets its own image and vanishes, so the
-/// circulation no longer has to fall to zero at the hub.
+/// cylinder a stream surface (the circle theorem: Milne-Thomson 1968, Theoretical
+/// Hydrodynamics, ch. 6). Applied to the whole lattice and wake it extends the hub image of
+/// propeller lifting-line theory (Kerwin & Hadler 2010, Principles of Naval Architecture:
+/// Propulsion, ch. 4) to the lifting surface: the root trailing vortex meets its own image
+/// and vanishes, so the circulation no longer has to fall to zero at the hub.
 fn hub_image_point(p: V3, r_h: f64) -> V3 {
     let r2 = (p[1] * p[1] + p[2] * p[2]).max(1e-12 * r_h * r_h);
     let s = r_h * r_h / r2;
