@@ -399,22 +399,19 @@ mod tests {
         // Same coarse case: trimmed on circulation the torque is far below tier 1's, trimmed
         // on the force it is close. Measured: 10KQ -20.5 % and +1.3 % from tier 1.
         let cond = Conditions::new(0.5, 10.0).unwrap();
+        let run = |a: &Args| {
+            tier2_point(
+                &blade(),
+                cond,
+                &tier1_settings(a),
+                &tier2_settings(a).unwrap(),
+            )
+            .unwrap()
+        };
         let mut a = args(2);
-        let plain = tier2_point(
-            &blade(),
-            cond,
-            &tier1_settings(&a),
-            &tier2_settings(&a).unwrap(),
-        )
-        .unwrap();
+        let plain = run(&a);
         a.trim_force = true;
-        let force = tier2_point(
-            &blade(),
-            cond,
-            &tier1_settings(&a),
-            &tier2_settings(&a).unwrap(),
-        )
-        .unwrap();
+        let force = run(&a);
         let err = |(p, t): &(OpenWaterPoint, Tier2Point)| p.kq / t.kq_tier1 - 1.0;
         eprintln!(
             "10KQ error: circulation {:+.3}, force {:+.3}",
