@@ -7,14 +7,15 @@
 //!   0.5 and 0.6 on several grids: mean KT and KQ against tier 1, the slipstream against
 //!   actuator-disk theory, and the thrust spectra (blade-passing frequency, grid artefact);
 //! - `docs/openwater-cost.csv` and `docs/openwater-cost.svg`: mean |KT| error at J 0.4, 0.5,
-//!   0.6 against wall time per point for tier 0, tier 1 at several lattice sizes and tier 2
+//!   0.6 against wall time per point for tier 0, tier 1 (plain, with the hub image, with the
+//!   camber effectiveness, calibrated) at several lattice sizes and tier 2
 //!   on several grids;
 //! - `docs/openwater-bollard.md`, `docs/openwater-bollard-cost.csv` and
 //!   `docs/openwater-bollard-cost.svg`: every tier at bollard (J = 0) against the B-series,
 //!   |KT| error against wall time.
 //!
 //! Run: `cargo run --release -p cfd-core --example openwater_accuracy [-- --grids 10,14,18]`
-//! (41 minutes in all on two idle cores with the default grids, about 10 of them for the
+//! (37 to 41 minutes in all on two idle cores with the default grids, about 10 of them for the
 //! bollard; `--grids 10` for a quick look; `-- --only bollard` for the bollard part alone,
 //! `-- --skip-bollard` for the rest).
 
@@ -639,12 +640,21 @@ const LATTICES: [(usize, usize); 5] = [(6, 4), (10, 6), (14, 8), (20, 10), (28, 
 fn tier1_variants<'a>(
     b: &'a BladeDescription,
     bc: &'a BladeDescription,
-) -> [(&'static str, &'a BladeDescription, vlm::VlmSettings); 3] {
+) -> [(&'static str, &'a BladeDescription, vlm::VlmSettings); 4] {
     [
         ("tier1", b, vlm::VlmSettings::default()),
+        ("tier1h", b, hub_image(vlm::VlmSettings::default())),
         ("tier1c", bc, vlm::VlmSettings::default()),
         ("tier1w", bc, vlm::VlmSettings::wageningen()),
     ]
+}
+
+/// `base` with the hub image.
+fn hub_image(base: vlm::VlmSettings) -> vlm::VlmSettings {
+    vlm::VlmSettings {
+        hub_image: true,
+        ..base
+    }
 }
 
 /// `base` on an M x N lattice.
@@ -698,7 +708,8 @@ fn cost_chart(md: &mut String, docs: &str, tier2: &[Tier2Grid]) -> Res<()> {
          effectiveness {WAGENINGEN_CAMBER_EFFECTIVENESS}, the same lattice and so the same cost. \
          tier1w: the B-series calibration (`VlmSettings::wageningen()`: aligned wake, section \
          polar, the same camber effectiveness), fitted on 14 x 8 at Rn 2e6; each wake \
-         re-alignment costs one more solve.\n"
+         re-alignment costs one more solve. tier1h: tier 1 with the hub image \
+         (`VlmSettings::hub_image`), twice the vortex segments per influence evaluation.\n"
     )?;
     writeln!(md, "| case | wall time per point (s) | mean abs KT error |")?;
     writeln!(md, "|---|---|---|")?;
@@ -932,7 +943,9 @@ fn draw(rows: &[(String, f64, f64)], path: &str, caption: &str, y_label: &str) -
     for (tier, color) in [
         ("tier0", RED),
         ("tier1", BLUE),
+        ("tier1h", RGBColor(0, 0, 120)),
         ("tier1c", MAGENTA),
+        ("tier1w", RGBColor(230, 140, 0)),
         ("tier2", GREEN),
         ("tier2f", CYAN),
     ] {
