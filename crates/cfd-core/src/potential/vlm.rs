@@ -338,6 +338,7 @@ pub fn solve(
     cond.validate()?;
     settings.validate()?;
     check_operating_point(blade, cond)?;
+    check_hub(blade, settings)?;
     let omega = 2.0 * PI * cond.rps;
     let v_a = cond.j * cond.rps * blade.diameter;
     let polar = &settings.polar;
@@ -409,6 +410,20 @@ fn check_operating_point(blade: &BladeDescription, cond: &Conditions) -> Result<
     Ok(())
 }
 
+/// The hub image needs a hub: a blade root at r/R >= [`MIN_HUB_RATIO`].
+fn check_hub(blade: &BladeDescription, s: &VlmSettings) -> Result<(), HydroError> {
+    let root = super::lattice::boundary_radii(blade, s.spanwise)[0];
+    if s.hub_image && root < MIN_HUB_RATIO {
+        return Err(HydroError::OutsideModel {
+            reason: format!(
+                "hub_image with the blade root at r/R = {root}: the hub image needs a hub of \
+                 r/R >= {MIN_HUB_RATIO}"
+            ),
+        });
+    }
+    Ok(())
+}
+
 fn initial_wake(blade: &BladeDescription, s: &VlmSettings, v_a: f64, omega: f64) -> WakeShape {
     let tan_beta = super::lattice::boundary_radii(blade, s.spanwise)
         .into_iter()
@@ -434,15 +449,6 @@ fn build(
     v_a: f64,
     omega: f64,
 ) -> Result<Lattice, HydroError> {
-    let root = super::lattice::boundary_radii(blade, s.spanwise)[0];
-    if s.hub_image && root < MIN_HUB_RATIO {
-        return Err(HydroError::OutsideModel {
-            reason: format!(
-                "hub_image with the blade root at r/R = {root}: the hub image needs a hub of \
-                 r/R >= {MIN_HUB_RATIO}"
-            ),
-        });
-    }
     let lattice = Lattice::new(
         blade,
         s.spanwise,
