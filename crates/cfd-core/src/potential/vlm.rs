@@ -60,6 +60,7 @@ use std::f64::consts::PI;
 
 use faer::Mat;
 use faer::prelude::Solve;
+use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
 use super::boundary_layer::{self, Transition};
@@ -517,7 +518,23 @@ impl System {
         chordwise: bool,
     ) -> Self {
         let nu = lattice.unknowns();
-        let mut work = Work::new(lattice);
+        // A section lift slope a 2 pi: the key blade's own bound vortices, the chordwise
+        // (two-dimensional) part of the problem, act as if 1 / a times stronger.
+        let key_bound_weight = 1.0 / polar.lift_slope_factor;
+        // Unit-circulation velocities at every control point, one row per point, in parallel.
+        // Also the velocity without vortices (inflow and sources), v0.
+        let mut rows = vec![[0.0; 3]; nu * nu];
+        let mut v0s = vec![[0.0; 3]; nu];
+        rows.par_chunks_mut(nu)
+            .zip(v0s.par_iter_mut())
+            .zip(&lattice.cps)
+            .for_each_init(
+                || Work::new(lattice),
+                |work, ((row, v0), &p)| {
+                    lattice.unit_velocities(p, key_bound_weight, &mut work.lines, row);
+                    *v0 = add(inflow(p, v_a, omega), lattice.source_velocity(p));
+                },
+            );
         let mut a = Mat::<f64>::zeros(nu, nu);
         let mut rhs = vec![0.0; nu];
         let (mut u0, mut t) = (Vec::new(), Vec::new());
@@ -525,20 +542,16 @@ impl System {
             u0.reserve(nu);
             t.reserve(nu * nu);
         }
-        // A section lift slope a 2 pi: the key blade's own bound vortices, the chordwise
-        // (two-dimensional) part of the problem, act as if 1 / a times stronger.
-        let key_bound_weight = 1.0 / polar.lift_slope_factor;
-        for (r, (&p, &n)) in lattice.cps.iter().zip(&lattice.normals).enumerate() {
-            lattice.unit_velocities(p, key_bound_weight, &mut work.lines, &mut work.row);
-            for (c, v) in work.row.iter().enumerate() {
+        for (r, (&v0, &n)) in v0s.iter().zip(&lattice.normals).enumerate() {
+            let row = &rows[r * nu..(r + 1) * nu];
+            for (c, v) in row.iter().enumerate() {
                 a[(r, c)] = dot(*v, n);
             }
-            let v0 = add(inflow(p, v_a, omega), lattice.source_velocity(p));
             rhs[r] = -dot(v0, n);
             if chordwise {
                 let e_c = chord_direction(lattice, r / lattice.n, r % lattice.n);
                 u0.push(dot(v0, e_c));
-                t.extend(work.row.iter().map(|v| dot(*v, e_c)));
+                t.extend(row.iter().map(|v| dot(*v, e_c)));
             }
         }
         Self {
@@ -616,6 +629,24 @@ fn velocity_at(
     )
 }
 
+/// [`velocity_at`] at every point of `points`, in parallel (one work buffer per thread).
+fn velocities_at(
+    lattice: &Lattice,
+    gamma: &[f64],
+    points: &[V3],
+    v_a: f64,
+    omega: f64,
+    skip_key_bound: bool,
+) -> Vec<V3> {
+    points
+        .par_iter()
+        .map_init(
+            || Work::new(lattice),
+            |work, &p| velocity_at(lattice, gamma, p, v_a, omega, skip_key_bound, work),
+        )
+        .collect()
+}
+
 /// tan(beta_i) per strip from the lifting-line induced velocity at mid-chord.
 fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius: f64) -> Vec<f64> {
     induced_at_mid_chords(lattice, gamma, v_a, omega, radius)
@@ -657,11 +688,14 @@ fn induced_at_mid_chords(
     omega: f64,
     radius: f64,
 ) -> Vec<(f64, f64, f64)> {
-    let mut work = Work::new(lattice);
-    (0..lattice.m)
-        .map(|j| {
-            let p = mid_chord_point(lattice, j);
-            let v = velocity_at(lattice, gamma, p, v_a, omega, true, &mut work);
+    let points: Vec<V3> = (0..lattice.m)
+        .map(|j| mid_chord_point(lattice, j))
+        .collect();
+    let velocities = velocities_at(lattice, gamma, &points, v_a, omega, true);
+    points
+        .iter()
+        .zip(velocities)
+        .map(|(&p, v)| {
             let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
             let e_theta = [0.0, p[2] / r, -p[1] / r];
             // The relative tangential speed toward the blade, -v . e_theta, is omega r - u_t.
@@ -710,49 +744,62 @@ impl Loads {
         let omega = 2.0 * PI * cond.rps;
         let v_a = cond.j * cond.rps * blade.diameter;
         let (m, n) = (lattice.m, lattice.n);
-        let mut work = Work::new(lattice);
         let mut strip_inv = vec![[0.0_f64; 2]; m];
         let mut add_force = |strip: usize, p: V3, f: V3| {
             // Thrust is -F_x; torque about +x opposing the rotation is (p x F)_x.
             strip_inv[strip][0] += -f[0];
             strip_inv[strip][1] += p[1] * f[2] - p[2] * f[1];
         };
-        for j in 0..m {
-            for i in 0..n {
-                let (a, b) = lattice.bound(i, j);
-                let mid = scale(add(a, b), 0.5);
-                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut work);
-                let f = scale(cross(v, sub(b, a)), cond.density * gamma[j * n + i]);
-                add_force(j, mid, f);
-            }
+        let midpoint = |(a, b): (V3, V3)| scale(add(a, b), 0.5);
+        // Bound segments, strip by strip: the velocities first (in parallel), then the forces.
+        let bound: Vec<(V3, V3)> = (0..m)
+            .flat_map(|j| (0..n).map(move |i| lattice.bound(i, j)))
+            .collect();
+        let mids: Vec<V3> = bound.iter().copied().map(midpoint).collect();
+        let velocities = velocities_at(lattice, gamma, &mids, v_a, omega, false);
+        for (k, ((a, b), v)) in bound.iter().zip(&velocities).enumerate() {
+            let f = scale(cross(*v, sub(*b, *a)), cond.density * gamma[k]);
+            add_force(k / n, mids[k], f);
         }
         // Trailing legs on the blade: half of each leg's force to each neighbouring strip.
-        for k in 0..=m {
-            for mi in 0..n {
-                let g = lattice.leg_circulation(gamma, k, mi);
-                // With the hub image the root leg lies on its own image: no vortex is left.
-                if g == 0.0 || (k == 0 && !lattice.image_lines.is_empty()) {
-                    continue;
-                }
-                let (a, b) = (lattice.lines[k][mi], lattice.lines[k][mi + 1]);
-                let mid = scale(add(a, b), 0.5);
-                let v = velocity_at(lattice, gamma, mid, v_a, omega, false, &mut work);
-                let f = scale(cross(v, sub(b, a)), cond.density * g);
-                let half = scale(f, if k == 0 || k == m { 1.0 } else { 0.5 });
-                if k > 0 {
-                    add_force(k - 1, mid, half);
-                }
-                if k < m {
-                    add_force(k, mid, half);
-                }
+        // With the hub image the root leg lies on its own image: no vortex is left.
+        let legs: Vec<(usize, f64, (V3, V3))> = (0..=m)
+            .flat_map(|k| (0..n).map(move |mi| (k, mi)))
+            .map(|(k, mi)| {
+                let ends = (lattice.lines[k][mi], lattice.lines[k][mi + 1]);
+                (k, lattice.leg_circulation(gamma, k, mi), ends)
+            })
+            .filter(|&(k, g, _)| g != 0.0 && (k != 0 || lattice.image_lines.is_empty()))
+            .collect();
+        let mids: Vec<V3> = legs.iter().map(|&(_, _, ends)| midpoint(ends)).collect();
+        let velocities = velocities_at(lattice, gamma, &mids, v_a, omega, false);
+        for ((&(k, g, (a, b)), &mid), v) in legs.iter().zip(&mids).zip(&velocities) {
+            let f = scale(cross(*v, sub(b, a)), cond.density * g);
+            let half = scale(f, if k == 0 || k == m { 1.0 } else { 0.5 });
+            if k > 0 {
+                add_force(k - 1, mid, half);
+            }
+            if k < m {
+                add_force(k, mid, half);
             }
         }
+        // The strips' mid-chord velocities without the key blade's bound vortices, for drag.
+        let mid_chords: Vec<V3> = (0..m).map(|j| mid_chord_point(lattice, j)).collect();
+        let mid_chord_velocities = velocities_at(lattice, gamma, &mid_chords, v_a, omega, true);
         let radius = blade.radius();
         let mut radial = Vec::with_capacity(m);
         let (mut inv, mut tot) = ([0.0; 2], [0.0; 2]);
         for j in 0..m {
             let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * radius;
-            let drag = strip_drag(lattice, blade, cond, polar, gamma, j, &mut work);
+            let drag = strip_drag(
+                lattice,
+                blade,
+                cond,
+                polar,
+                gamma,
+                j,
+                mid_chord_velocities[j],
+            );
             let strip_total = [strip_inv[j][0] + drag[0], strip_inv[j][1] + drag[1]];
             for c in 0..2 {
                 inv[c] += strip_inv[j][c];
@@ -814,7 +861,8 @@ impl Loads {
     }
 }
 
-/// Section drag force of strip j (thrust, torque contributions of the key blade).
+/// Section drag force of strip j (thrust, torque contributions of the key blade), from the
+/// velocity `v` at its mid-chord point without the key blade's bound vortices.
 fn strip_drag(
     lattice: &Lattice,
     blade: &BladeDescription,
@@ -822,12 +870,9 @@ fn strip_drag(
     polar: &SectionPolar,
     gamma: &[f64],
     j: usize,
-    work: &mut Work,
+    v: V3,
 ) -> [f64; 2] {
-    let omega = 2.0 * PI * cond.rps;
-    let v_a = cond.j * cond.rps * blade.diameter;
     let p = mid_chord_point(lattice, j);
-    let v = velocity_at(lattice, gamma, p, v_a, omega, true, work);
     let rv = blade.at(lattice.rho_c[j]);
     let chord = rv.chord_over_d * blade.diameter;
     let w = norm(v);
@@ -855,7 +900,7 @@ fn pressure_field(
     density: f64,
 ) -> PressureField {
     let (m, n) = (lattice.m, lattice.n);
-    let mut work = Work::new(lattice);
+    let velocities = velocities_at(lattice, gamma, &lattice.cps, v_a, omega, false);
     let mut face = Vec::with_capacity(m * n);
     let mut back = Vec::with_capacity(m * n);
     for j in 0..m {
@@ -863,7 +908,7 @@ fn pressure_field(
         let sheet = sheet_at_controls(lattice, chord, &gamma[j * n..(j + 1) * n]);
         for (i, &g) in sheet.iter().enumerate() {
             let p = lattice.cps[j * n + i];
-            let v = velocity_at(lattice, gamma, p, v_a, omega, false, &mut work);
+            let v = velocities[j * n + i];
             let e_c = chord_direction(lattice, j, i);
             let r2 = p[1] * p[1] + p[2] * p[2];
             let p_ref = v_a * v_a + omega * omega * r2;
