@@ -15,7 +15,7 @@
 //!   |KT| error against wall time.
 //!
 //! Run: `cargo run --release -p cfd-core --example openwater_accuracy [-- --grids 10,14,18]`
-//! (37 to 41 minutes in all on two idle cores with the default grids, about 10 of them for the
+//! (36 to 42 minutes in all on two idle cores with the default grids, about 10 of them for the
 //! bollard; `--grids 10` for a quick look; `-- --only bollard` for the bollard part alone,
 //! `-- --skip-bollard` for the rest).
 

@@ -591,7 +591,7 @@ impl System {
     }
 }
 
-/// Work buffers of the velocity evaluation, allocated once per sweep over points.
+/// Work buffers of the velocity evaluation, allocated once per thread of a sweep over points.
 struct Work {
     lines: Vec<V3>,
     row: Vec<V3>,
