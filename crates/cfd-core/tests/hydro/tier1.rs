@@ -478,3 +478,32 @@ fn the_polar_acts_as_stated() {
         assert!(err.to_string().contains("wake_relaxation"), "{err}");
     }
 }
+
+/// The influence rows and the velocity evaluations run on rayon's threads; the sums stay in
+/// their serial order, so one thread and the whole pool give the same result to the bit
+/// (aligned wake, hub image and thickness on, so every parallel path is taken).
+#[test]
+fn the_result_does_not_depend_on_the_thread_count() {
+    let blade = bseries_blade(4, 0.55, 1.0)
+        .with_camber_effectiveness(WAGENINGEN_CAMBER_EFFECTIVENESS)
+        .expect("calibrated blade");
+    let cond = Conditions::new(0.4, 10.0).expect("conditions");
+    let settings = vlm::VlmSettings {
+        hub_image: true,
+        wake_iterations: 4,
+        ..coarse()
+    };
+    let solve = || vlm::solve(&blade, &cond, &settings).expect("vlm");
+    let one = rayon::ThreadPoolBuilder::new()
+        .num_threads(1)
+        .build()
+        .expect("one-thread pool")
+        .install(solve);
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(3)
+        .build()
+        .expect("three-thread pool")
+        .install(solve);
+    assert_eq!(one, pool);
+    assert!(one.point.kt > 0.0 && one.wake_iterations > 0);
+}
