@@ -381,8 +381,17 @@ pub fn solve(
     if let Some(b) = viscous {
         (gamma, layers) = viscous_coupling(&lattice, &system, blade, cond, gamma, &b)?;
     }
-    let tan_beta_i = inflow_angles(&lattice, &gamma, v_a, omega, blade.radius());
-    let loads = Loads::compute(&lattice, blade, cond, polar, &gamma, &tan_beta_i)?;
+    let mid_chord = mid_chord_velocities(&lattice, &gamma, v_a, omega);
+    let tan_beta_i = inflow_angles(&lattice, &mid_chord, v_a, omega, blade.radius());
+    let loads = Loads::compute(
+        &lattice,
+        blade,
+        cond,
+        polar,
+        &gamma,
+        &tan_beta_i,
+        &mid_chord,
+    )?;
     let pressure = pressure_field(&lattice, blade, &gamma, v_a, omega, cond.density);
     let mut result = loads.into_result(cond, blade, pressure);
     result.boundary_layer = layers;
@@ -647,9 +656,15 @@ fn velocities_at(
         .collect()
 }
 
-/// tan(beta_i) per strip from the lifting-line induced velocity at mid-chord.
-fn inflow_angles(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64, radius: f64) -> Vec<f64> {
-    induced_at_mid_chords(lattice, gamma, v_a, omega, radius)
+/// tan(beta_i) per strip from the velocities at the mid-chords ([`mid_chord_velocities`]).
+fn inflow_angles(
+    lattice: &Lattice,
+    mid_chord: &[V3],
+    v_a: f64,
+    omega: f64,
+    radius: f64,
+) -> Vec<f64> {
+    induced_at_mid_chords(lattice, mid_chord, v_a, omega, radius)
         .into_iter()
         .map(|(r, u_a, u_t)| tan_inflow_angle(v_a, omega, r, u_a, u_t))
         .collect()
@@ -665,10 +680,12 @@ fn wake_pitch_at_boundaries(
     omega: f64,
     radius: f64,
 ) -> Vec<f64> {
-    let (ua, ut): (Vec<f64>, Vec<f64>) = induced_at_mid_chords(lattice, gamma, v_a, omega, radius)
-        .into_iter()
-        .map(|(_, u_a, u_t)| (u_a, u_t))
-        .unzip();
+    let mid_chord = mid_chord_velocities(lattice, gamma, v_a, omega);
+    let (ua, ut): (Vec<f64>, Vec<f64>) =
+        induced_at_mid_chords(lattice, &mid_chord, v_a, omega, radius)
+            .into_iter()
+            .map(|(_, u_a, u_t)| (u_a, u_t))
+            .unzip();
     let (ua, ut) = (at_boundaries(lattice, &ua), at_boundaries(lattice, &ut));
     lattice
         .rho_b
@@ -678,24 +695,29 @@ fn wake_pitch_at_boundaries(
         .collect()
 }
 
+/// Velocity at every strip's mid-chord point from everything but the key blade's bound
+/// vortices: the lifting-line inflow of the strip.
+fn mid_chord_velocities(lattice: &Lattice, gamma: &[f64], v_a: f64, omega: f64) -> Vec<V3> {
+    let points: Vec<V3> = (0..lattice.m)
+        .map(|j| mid_chord_point(lattice, j))
+        .collect();
+    velocities_at(lattice, gamma, &points, v_a, omega, true)
+}
+
 /// Per strip: the radius of its mid-chord point and the lifting-line induced velocities
-/// there, everything but the key blade's bound vortices (u_a downstream, u_t with the
-/// rotation).
+/// there, from its [`mid_chord_velocities`] (u_a downstream, u_t with the rotation).
 fn induced_at_mid_chords(
     lattice: &Lattice,
-    gamma: &[f64],
+    mid_chord: &[V3],
     v_a: f64,
     omega: f64,
     radius: f64,
 ) -> Vec<(f64, f64, f64)> {
-    let points: Vec<V3> = (0..lattice.m)
-        .map(|j| mid_chord_point(lattice, j))
-        .collect();
-    let velocities = velocities_at(lattice, gamma, &points, v_a, omega, true);
-    points
+    mid_chord
         .iter()
-        .zip(velocities)
-        .map(|(&p, v)| {
+        .enumerate()
+        .map(|(j, &v)| {
+            let p = mid_chord_point(lattice, j);
             let r = (p[1] * p[1] + p[2] * p[2]).sqrt().max(1e-6 * radius);
             let e_theta = [0.0, p[2] / r, -p[1] / r];
             // The relative tangential speed toward the blade, -v . e_theta, is omega r - u_t.
@@ -740,6 +762,7 @@ impl Loads {
         polar: &SectionPolar,
         gamma: &[f64],
         tan_beta_i: &[f64],
+        mid_chord: &[V3],
     ) -> Result<Self, HydroError> {
         let omega = 2.0 * PI * cond.rps;
         let v_a = cond.j * cond.rps * blade.diameter;
@@ -783,23 +806,12 @@ impl Loads {
                 add_force(k, mid, half);
             }
         }
-        // The strips' mid-chord velocities without the key blade's bound vortices, for drag.
-        let mid_chords: Vec<V3> = (0..m).map(|j| mid_chord_point(lattice, j)).collect();
-        let mid_chord_velocities = velocities_at(lattice, gamma, &mid_chords, v_a, omega, true);
         let radius = blade.radius();
         let mut radial = Vec::with_capacity(m);
         let (mut inv, mut tot) = ([0.0; 2], [0.0; 2]);
         for j in 0..m {
             let dr = (lattice.rho_b[j + 1] - lattice.rho_b[j]) * radius;
-            let drag = strip_drag(
-                lattice,
-                blade,
-                cond,
-                polar,
-                gamma,
-                j,
-                mid_chord_velocities[j],
-            );
+            let drag = strip_drag(lattice, blade, cond, polar, gamma, j, mid_chord[j]);
             let strip_total = [strip_inv[j][0] + drag[0], strip_inv[j][1] + drag[1]];
             for c in 0..2 {
                 inv[c] += strip_inv[j][c];
