@@ -55,6 +55,10 @@
 //! spanwise count, while the mid-span circulation converges. The default 14 x 8 lattice's
 //! inviscid KT lies about 3 % above the extrapolated limit; the B-series calibration was
 //! fitted on that lattice and absorbs it (docs/hydrodynamics.md, lattice convergence).
+//!
+//! Threads: the influence rows and every velocity evaluation (forces, pressures, wake
+//! re-alignment) run on rayon's pool; the sums keep their serial order, so the result does not
+//! depend on the thread count.
 
 use std::f64::consts::PI;
 
