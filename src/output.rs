@@ -887,6 +887,9 @@ pub fn write_report(
             ));
         }
     }
+    if let Some(edges) = &results.uri3_edges {
+        edge_thickness(&mut md, edges);
+    }
     md.heading("Missing");
     if results.missing.is_empty() {
         md.paragraph("Every stage completed.");
@@ -897,6 +900,64 @@ pub fn write_report(
     md.paragraph(&format!("Wall time: {:.1} s.", results.wall_time_s));
     folder.write_bytes("report.md", md.as_str().as_bytes())?;
     Ok(())
+}
+
+/// The UR I3 edge and tip thickness table: each edge at its thinnest station against the
+/// requirement there (I3.6.5), and the verdict.
+fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
+    use uri3_rules::Edge;
+    let mm = |m: f64| format!("{:.1}", m * 1e3);
+    let rows: Vec<Vec<String>> = [Edge::Leading, Edge::Trailing, Edge::Tip]
+        .into_iter()
+        .filter_map(|edge| edges.governing_of(edge))
+        .map(|s| {
+            vec![
+                s.requirement.edge.name().to_owned(),
+                format!("{:.3}", s.r_over_r),
+                mm(s.requirement.x_m),
+                format!("{}", s.requirement.s),
+                mm(s.requirement.t_min_m),
+                mm(s.actual_m),
+                format!("{:.2}", s.ratio),
+            ]
+        })
+        .collect();
+    md.paragraph(&format!(
+        "Edge and tip thickness (I3.6.5, t >= x S Sice sqrt(3 p_ice / sigma_ref), x = 2.5 % \
+         of the chord, at most 45 mm): each edge at its thinnest station of {} from the root \
+         to 0.975R, the tip at its thickest point above 0.975R. The trailing edge is checked \
+         as for a propeller whose rotation reverses, as load case 5 assumes; the tip's S = 5 \
+         is not confirmed against the rule text.",
+        crate::rules::EDGE_STATIONS
+    ));
+    md.table(
+        &[
+            "edge",
+            "r/R",
+            "x (mm)",
+            "S",
+            "required (mm)",
+            "blade (mm)",
+            "blade / required",
+        ],
+        &rows,
+    );
+    let g = edges.governing();
+    let verdict = if edges.passes() {
+        "meets the edge and tip thickness requirement everywhere".to_owned()
+    } else {
+        let failing = edges.stations().filter(|s| !s.passes()).count();
+        format!(
+            "does not meet it at {failing} of {} stations; the worst is the {} at r/R {:.3}, \
+             {} mm against {} mm required",
+            edges.stations().count(),
+            g.requirement.edge.name(),
+            g.r_over_r,
+            mm(g.actual_m),
+            mm(g.requirement.t_min_m)
+        )
+    };
+    md.paragraph(&format!("The full-scale blade {verdict}."));
 }
 
 #[cfg(test)]
@@ -961,6 +1022,38 @@ mod tests {
         }
     }
 
+    /// The edge check of `prop` at the seed's full scale, PC5, NAB.
+    fn full_scale_edges(prop: &Propeller) -> uri3_rules::EdgeCheck {
+        let full = crate::rules::scaled(prop, 3.19).unwrap();
+        crate::rules::edge_check(&full, uri3_rules::IceClass::PC5, 364.04, true).unwrap()
+    }
+
+    #[test]
+    fn the_report_gives_each_edge_at_its_thinnest_station_and_the_verdict() {
+        let scenario = Scenario::seed_default();
+        let md = report_of(&scenario, "edges");
+        let edges = full_scale_edges(
+            &crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap(),
+        );
+        let le = edges.governing_of(uri3_rules::Edge::Leading).unwrap();
+        let row = format!(
+            "| leading edge | {:.3} | {:.1} | 3.5 | {:.1} | {:.1} | {:.2} |",
+            le.r_over_r,
+            le.requirement.x_m * 1e3,
+            le.requirement.t_min_m * 1e3,
+            le.actual_m * 1e3,
+            le.ratio
+        );
+        assert!(md.contains(&row), "{row} not in the report");
+        assert!(md.contains("| trailing edge |") && md.contains("| tip |"));
+        let failing = edges.stations().filter(|s| !s.passes()).count();
+        assert!(failing > 0);
+        assert!(
+            md.contains(&format!("does not meet it at {failing} of 65 stations")),
+            "{md}"
+        );
+    }
+
     /// `report.md` of a run of `scenario` with one open-water J and one ice-flow point.
     fn report_of(scenario: &Scenario, tag: &str) -> String {
         let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
@@ -989,6 +1082,7 @@ mod tests {
             strength: Vec::new(),
             uri3: Vec::new(),
             uri3_governing: None,
+            uri3_edges: Some(full_scale_edges(&prop)),
             missing: Vec::new(),
             wall_time_s: 1.0,
         };
@@ -1075,6 +1169,7 @@ mod tests {
             strength: Vec::new(),
             uri3: Vec::new(),
             uri3_governing: None,
+            uri3_edges: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };

@@ -189,6 +189,8 @@ pub struct RunResults {
     /// The UR I3 check's governing case and the rule's own beam estimate of the root
     /// stress on the same blade, MPa.
     pub uri3_governing: Option<(String, f64)>,
+    /// The UR I3 edge and tip thickness check of the full-scale blade (I3.6.5).
+    pub uri3_edges: Option<uri3_rules::EdgeCheck>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.

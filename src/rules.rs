@@ -1,6 +1,7 @@
 //! The UR I3 standard check on the FEM blade: the rule's load cases at full scale, each a
 //! uniform pressure on its patch (I3.4.4.3), the blade clamped at the root, SF per case
-//! against sigma_ref (I3.6.3, seed eq. 19), and the case that governs.
+//! against sigma_ref (I3.6.3, seed eq. 19), and the case that governs; and the edge and
+//! tip thickness the rule asks of the same blade (I3.6.5).
 
 use crate::blade::{BladeFem, WettedFace};
 use crate::error::BrashError;
@@ -8,7 +9,9 @@ use crate::results::StrengthCase;
 use fem_tet::{ElementOrder, Material};
 use propeller_geom::{BoundaryTag, Propeller};
 use serde::Serialize;
-use uri3_rules::{Edition, FromEdge, IceClass, IceLoads, PropellerData, Side};
+use uri3_rules::{
+    Edge, EdgeCheck, Edition, FromEdge, IceClass, IceLoads, PropellerData, Side, TipThickness,
+};
 
 /// The full-scale rule check of one blade.
 #[derive(Debug, Clone, Serialize)]
@@ -37,6 +40,8 @@ pub struct RuleCheck {
     /// default C1 = 1.6 (I3.6.3) on the same blade's root section, MPa: the beam estimate
     /// the FEM peak is judged against.
     pub beam_root_stress_mpa: f64,
+    /// Edge and tip thickness of the full-scale blade against I3.6.5.
+    pub edges: EdgeCheck,
 }
 
 /// Inputs of the rule check.
@@ -134,7 +139,61 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         governing_case: governing,
         required_safety_factor: edition.tables().strength.required_sf,
         beam_root_stress_mpa,
+        edges: edge_check(&full, class, sigma_ref, true)?,
     })
+}
+
+/// Radii at which the edge thickness is read, root to 0.975R inclusive.
+pub const EDGE_STATIONS: usize = 32;
+/// Radii sampled above 0.975R for the tip's largest thickness.
+const TIP_SAMPLES: usize = 26;
+
+/// The edge and tip thickness check (UR I3 2007, I3.6.5) of `blade` as it is, at its own
+/// diameter: the thickness at x from each edge along the chord line at [`EDGE_STATIONS`]
+/// radii from the root to 0.975R, and the largest section thickness above 0.975R for the
+/// tip. `trailing` adds the trailing edge, which the rule asks of open propellers whose
+/// rotation reverses (the blade load case 5 assumes one).
+pub fn edge_check(
+    blade: &Propeller,
+    class: IceClass,
+    sigma_ref_mpa: f64,
+    trailing: bool,
+) -> uri3_rules::Result<EdgeCheck> {
+    let edge = Edition::Ur2007Corr1.tables().edge;
+    let (root, top) = (blade.hub_ratio(), edge.tip_r_over_r);
+    let stations: Vec<f64> = (0..EDGE_STATIONS)
+        .map(|i| root + (top - root) * i as f64 / (EDGE_STATIONS - 1) as f64)
+        .collect();
+    let thickness = |r: f64, side: Edge, x_m: f64| {
+        let from_le = x_m / blade.chord(r);
+        let u = if side == Edge::Trailing {
+            1.0 - from_le
+        } else {
+            from_le
+        };
+        blade.thickness_at(r, u)
+    };
+    let tip = (0..TIP_SAMPLES)
+        .map(|i| top + (1.0 - top) * i as f64 / (TIP_SAMPLES - 1) as f64)
+        .map(|r| TipThickness {
+            r_over_r: r,
+            thickness_m: blade.thickness_max(r),
+        })
+        .max_by(|a, b| a.thickness_m.total_cmp(&b.thickness_m))
+        .unwrap_or(TipThickness {
+            r_over_r: top,
+            thickness_m: blade.thickness_max(top),
+        });
+    EdgeCheck::measure(
+        Edition::Ur2007Corr1,
+        class,
+        sigma_ref_mpa,
+        &stations,
+        trailing,
+        |r| blade.chord(r),
+        thickness,
+        tip,
+    )
 }
 
 /// Whether a wetted face lies in a load case's patch (side, r/R range, chord fraction
@@ -157,4 +216,80 @@ pub fn scaled(prop: &Propeller, diameter_m: f64) -> Result<Propeller, BrashError
     let mut desc = prop.description().clone();
     desc.diameter_m = diameter_m;
     Ok(Propeller::new(desc)?)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const SIGMA_REF_NAB: f64 = 364.04;
+
+    fn b4_60(diameter_m: f64) -> Propeller {
+        let model = Propeller::from_spec("b-series:4:0.60:0.80:0.22").unwrap();
+        scaled(&model, diameter_m).unwrap()
+    }
+
+    fn ratios(check: &EdgeCheck) -> Vec<f64> {
+        check.stations().map(|s| s.ratio).collect()
+    }
+
+    /// Below the 45 mm cap on x every length of the check scales with D, so the ratios do
+    /// not depend on the diameter; above it x stops growing and the ratios rise.
+    #[test]
+    fn edge_ratios_are_independent_of_the_diameter_until_x_is_capped() {
+        let small = edge_check(&b4_60(0.22), IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        let full = edge_check(&b4_60(3.19), IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        for (a, b) in ratios(&small).iter().zip(ratios(&full)) {
+            assert!((a - b).abs() < 1e-9 * a, "{a} against {b}");
+        }
+        // At D 12 m the chord passes 1.8 m near 0.6R, where x = 45 mm caps it.
+        let big = edge_check(&b4_60(12.0), IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        for (a, b) in small.leading.iter().zip(&big.leading) {
+            if b.requirement.x_m < 0.045 {
+                assert!((a.ratio - b.ratio).abs() < 1e-9 * a.ratio);
+            } else {
+                assert!(b.ratio > a.ratio, "r/R {}", b.r_over_r);
+            }
+        }
+        assert!(big.leading.iter().any(|s| s.requirement.x_m == 0.045));
+    }
+
+    /// The requirement does not see the thickness, so a blade twice as thick has twice
+    /// every ratio.
+    #[test]
+    fn edge_ratios_scale_with_the_blade_thickness() {
+        let blade = b4_60(3.19);
+        let mut desc = blade.description().clone();
+        desc.radial
+            .thickness_over_d
+            .iter_mut()
+            .for_each(|t| *t *= 2.0);
+        let thick = Propeller::new(desc).unwrap();
+        let one = edge_check(&blade, IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        let two = edge_check(&thick, IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        for (a, b) in ratios(&one).iter().zip(ratios(&two)) {
+            assert!((b - 2.0 * a).abs() < 1e-9 * a);
+        }
+    }
+
+    /// The stations span the blade from its root to 0.975R, and the leading edge reads the
+    /// section at x from the leading edge, the trailing edge at x from the trailing edge.
+    #[test]
+    fn edge_stations_read_the_blade_at_x_from_each_edge() {
+        let blade = b4_60(3.19);
+        let check = edge_check(&blade, IceClass::PC5, SIGMA_REF_NAB, true).unwrap();
+        assert_eq!(check.leading.len(), EDGE_STATIONS);
+        assert_eq!(check.leading[0].r_over_r, blade.hub_ratio());
+        assert!((check.leading[EDGE_STATIONS - 1].r_over_r - 0.975).abs() < 1e-12);
+        for (le, te) in check.leading.iter().zip(&check.trailing) {
+            let c = blade.chord(le.r_over_r);
+            let u = le.requirement.x_m / c;
+            assert_eq!(le.actual_m, blade.thickness_at(le.r_over_r, u));
+            assert_eq!(te.actual_m, blade.thickness_at(te.r_over_r, 1.0 - u));
+        }
+        assert!(check.tip.r_over_r >= 0.975);
+        let without = edge_check(&blade, IceClass::PC5, SIGMA_REF_NAB, false).unwrap();
+        assert!(without.trailing.is_empty());
+        assert_eq!(without.leading, check.leading);
+    }
 }

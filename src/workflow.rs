@@ -310,6 +310,7 @@ pub fn run(
         strength: Vec::new(),
         uri3: Vec::new(),
         uri3_governing: None,
+        uri3_edges: None,
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
@@ -467,6 +468,7 @@ fn finish(
             results.uri3 = check.cases.clone();
             results.uri3_governing =
                 Some((check.governing_case.clone(), check.beam_root_stress_mpa));
+            results.uri3_edges = Some(check.edges.clone());
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }

@@ -5,8 +5,8 @@ use serde::Serialize;
 use std::error::Error;
 use std::time::Instant;
 use uri3_rules::{
-    Arrangement, Assessment, Edition, IceClass, IceLoads, Material, PitchType, PropellerData,
-    PropellerLocation, RootSection, Uri3Error, assess,
+    Arrangement, Assessment, Edge, EdgeCheck, Edition, IceClass, IceLoads, Material, PitchType,
+    PropellerData, PropellerLocation, RootSection, Uri3Error, assess,
 };
 
 use super::{CliResult, significant};
@@ -48,7 +48,8 @@ pub struct Args {
     pub blades: Option<u32>,
     /// Propeller geometry: an offset file (TOML/JSON) or `b-series:Z:EAR:PD:D`. Fills in D,
     /// d/D, EAR, Z, P0.7/D, t0.7/D, c0.7 and the root section, and adds the uniform pressure
-    /// of each load case on its patch (expanded area).
+    /// of each load case on its patch (expanded area) and the edge and tip thickness check
+    /// (I3.6.5; the trailing edge for open propellers, whose rotation load case 5 reverses).
     #[arg(long)]
     pub propeller: Option<String>,
     /// Nominal rotational speed at MCR in free running (rps).
@@ -117,6 +118,7 @@ struct CasePressure {
 struct Report {
     assessment: Assessment,
     pressures: Option<Vec<CasePressure>>,
+    edges: Option<EdgeCheck>,
     geometry: Option<String>,
 }
 
@@ -133,6 +135,8 @@ struct Output<'a> {
     n_ice: f64,
     fatigue_exemption: &'a uri3_rules::FatigueExemption,
     load_case_pressures: Option<&'a [CasePressure]>,
+    /// Edge and tip thickness of the blade given by --propeller (I3.6.5).
+    edge_thickness: Option<&'a EdgeCheck>,
     geometry: Option<&'a str>,
     propeller: &'a PropellerData,
     /// Wall time of the command, s.
@@ -151,6 +155,7 @@ impl<'a> Output<'a> {
             n_ice: a.n_ice,
             fatigue_exemption: &a.fatigue_exemption,
             load_case_pressures: r.pressures.as_deref(),
+            edge_thickness: r.edges.as_ref(),
             geometry: r.geometry.as_deref(),
             propeller: &a.propeller,
             wall_time_s,
@@ -168,6 +173,9 @@ pub fn run(args: Args) -> CliResult {
         super::print_json(&output)
     } else {
         print!("{}", table(&report.assessment, report.pressures.as_deref()));
+        if let Some(edges) = &report.edges {
+            print!("{}", edge_table(edges));
+        }
         Ok(())
     }
 }
@@ -386,9 +394,16 @@ fn build_report(args: &Args) -> Result<Report, Box<dyn Error>> {
         ),
         None => None,
     };
+    let trailing = p.arrangement == Arrangement::Open;
+    let edges = g
+        .blade
+        .as_ref()
+        .map(|b| crate::rules::edge_check(b, class, assessment.sigma_ref_mpa, trailing))
+        .transpose()?;
     Ok(Report {
         assessment,
         pressures,
+        edges,
         geometry: args.propeller.clone(),
     })
 }
@@ -566,6 +581,39 @@ fn table(a: &Assessment, pressures: Option<&[CasePressure]>) -> String {
             c.id, c.force_kn, side, radial, chord
         );
     }
+    s
+}
+
+/// The edge and tip thickness check: each edge at its thinnest station.
+fn edge_table(edges: &EdgeCheck) -> String {
+    use std::fmt::Write;
+    let mut s = String::new();
+    let _ = writeln!(
+        s,
+        "\nedge thickness (I3.6.5), thinnest station of each edge:\n{:<14} {:>6} {:>7} {:>4} {:>13} {:>10} {:>8}",
+        "edge", "r/R", "x mm", "S", "required mm", "blade mm", "ratio"
+    );
+    for edge in [Edge::Leading, Edge::Trailing, Edge::Tip] {
+        let Some(st) = edges.governing_of(edge) else {
+            continue;
+        };
+        let _ = writeln!(
+            s,
+            "{:<14} {:>6.3} {:>7.1} {:>4} {:>13.1} {:>10.1} {:>8.2}  {}",
+            edge.name(),
+            st.r_over_r,
+            st.requirement.x_m * 1e3,
+            st.requirement.s,
+            st.requirement.t_min_m * 1e3,
+            st.actual_m * 1e3,
+            st.ratio,
+            if st.passes() { "passes" } else { "FAILS" }
+        );
+    }
+    let _ = writeln!(
+        s,
+        "(the tip's S = 5 is not confirmed against the rule text)"
+    );
     s
 }
 

@@ -20,7 +20,8 @@
 //!   Qsmax with its 0.25 F c0.7 minimum ([`IceLoads::spindle_torque`]).
 //! - I3.6.3: sigma_ref = min(0.7 su, 0.6 s0.2 + 0.4 su) ([`Material`]), the required safety
 //!   factor 1.5 ([`StressCheck`]) and the simplified root-section stress ([`RootSection`]).
-//! - I3.6.5: edge and tip thickness ([`EdgeThickness`]).
+//! - I3.6.5: edge and tip thickness, at one edge ([`EdgeThickness`]) and along a blade the
+//!   caller measures ([`EdgeCheck`]).
 //! - I3.4.3 and I3.6.4: N_ice, the Weibull load spectrum, the fatigue exemption and the
 //!   structure of the full fatigue check ([`WeibullSpectrum`], [`FatigueExemption`],
 //!   [`FatigueCheck`]).
@@ -62,6 +63,7 @@
 
 mod assessment;
 mod class;
+mod edge;
 mod edition;
 mod error;
 mod fatigue;
@@ -73,6 +75,7 @@ mod strength;
 
 pub use assessment::{Assessment, RootCheck, assess};
 pub use class::IceClass;
+pub use edge::{Edge, EdgeCheck, EdgeStation, EdgeThickness, TipThickness};
 pub use edition::{
     ArrangementTables, BackwardForceCoeffs, ClassParams, EdgeThicknessCoeffs, Edition,
     ForwardForceCoeffs, RuleTables, StrengthCoeffs, TorqueCoeffs, UR_I3_2007,
@@ -86,4 +89,4 @@ pub use load_case::{ForceBasis, FromEdge, LoadCase, LoadCaseSpec, Side};
 pub use loads::{Branch, BranchValue, IceLoads, SpindleTorque, TorqueInputs};
 pub use material::{LIBRARY, Material, MaterialEntry};
 pub use propeller::{Arrangement, MAX_DIAMETER_M, PitchType, PropellerData};
-pub use strength::{Edge, EdgeThickness, RootSection, StressCheck};
+pub use strength::{RootSection, StressCheck};

@@ -1,9 +1,8 @@
-//! Blade strength checks: safety factor, simplified root stress, blade failure load, edge and
-//! tip thickness (UR I3 2007, I3.4.4.5, I3.6.3, I3.6.5).
+//! Blade strength checks: safety factor, simplified root stress and blade failure load
+//! (UR I3 2007, I3.4.4.5, I3.6.3). Edge and tip thickness (I3.6.5) are in `edge`.
 
 use serde::{Deserialize, Serialize};
 
-use crate::class::IceClass;
 use crate::edition::Edition;
 use crate::error::{Result, Uri3Error, positive, within};
 
@@ -138,68 +137,5 @@ impl RootSection {
             });
         }
         Ok(s.fex_coef * self.chord_m * self.thickness_m.powi(2) * sigma_ref_fex_mpa / arm_m)
-    }
-}
-
-/// The blade edge a thickness requirement applies to (UR I3 2007, I3.6.5).
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Edge {
-    /// Leading edge (S = 3.5).
-    Leading,
-    /// Trailing edge (S = 2.5).
-    Trailing,
-    /// Tip above 0.975R (x from the 0.975R chord; S = 5, not confirmed against the rule text).
-    Tip,
-}
-
-/// The minimum thickness at a blade edge (UR I3 2007, I3.6.5).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct EdgeThickness {
-    /// The edge.
-    pub edge: Edge,
-    /// Distance x from the edge at which the thickness is required \[m\].
-    pub x_m: f64,
-    /// Safety factor S.
-    pub s: f64,
-    /// Required thickness at x \[m\].
-    pub t_min_m: f64,
-}
-
-impl EdgeThickness {
-    /// The requirement t_edge >= x S Sice sqrt(3 p_ice / sigma_ref) with x = 2.5 % of the
-    /// chord but at most 45 mm and p_ice = 16 MPa (UR I3 2007, I3.6.5).
-    ///
-    /// `chord_m` is the local chord for the leading and trailing edges and the chord at
-    /// 0.975R for the tip.
-    pub fn required(
-        edition: Edition,
-        class: IceClass,
-        edge: Edge,
-        chord_m: f64,
-        sigma_ref_mpa: f64,
-    ) -> Result<Self> {
-        positive("chord_m", chord_m)?;
-        positive("sigma_ref_mpa", sigma_ref_mpa)?;
-        let t = edition.tables();
-        let e = &t.edge;
-        let s = match edge {
-            Edge::Leading => e.s_leading,
-            Edge::Trailing => e.s_trailing,
-            Edge::Tip => e.s_tip,
-        };
-        let x_m = (e.x_chord_fraction * chord_m).min(e.x_max_m);
-        let t_min_m = x_m * s * t.class(class).sice * (3.0 * e.p_ice_mpa / sigma_ref_mpa).sqrt();
-        Ok(Self {
-            edge,
-            x_m,
-            s,
-            t_min_m,
-        })
-    }
-
-    /// Whether `actual_m`, the blade thickness measured at x from the edge, satisfies it.
-    pub fn is_met_by(&self, actual_m: f64) -> bool {
-        actual_m >= self.t_min_m
     }
 }

@@ -3,7 +3,10 @@
 //! tolerance 1e-12 relative (same closed forms).
 
 use crate::rel;
-use uri3_rules::{Edge, EdgeThickness, Edition, IceClass, Material, RootSection, StressCheck};
+use uri3_rules::{
+    Edge, EdgeCheck, EdgeThickness, Edition, IceClass, Material, RootSection, StressCheck,
+    TipThickness,
+};
 
 const ED: Edition = Edition::Ur2007Corr1;
 const TOL: f64 = 1e-12;
@@ -77,4 +80,120 @@ fn edge_and_tip_thickness() {
     let pc7 = EdgeThickness::required(ED, IceClass::PC7, Edge::Leading, 1.0, sigma_ref).unwrap();
     assert!(rel(pc1.t_min_m / pc7.t_min_m, 1.2) < TOL);
     assert!(EdgeThickness::required(ED, IceClass::PC5, Edge::Leading, -1.0, sigma_ref).is_err());
+}
+
+/// A tapered blade: chord 0.8 m at the root to 0.4 m at 0.975R, edges 12 mm plus 0.4 times
+/// the distance from the edge (a wedge), the tip 25 mm thick.
+fn tapered_check(trailing: bool, scale: f64) -> uri3_rules::Result<EdgeCheck> {
+    EdgeCheck::measure(
+        ED,
+        IceClass::PC5,
+        364.04,
+        &[0.3, 0.5, 0.7, 0.9, 0.975],
+        trailing,
+        |r| 0.8 - 0.4 * (r - 0.3) / 0.675,
+        |_, _, x| scale * (0.012 + 0.4 * x),
+        TipThickness {
+            r_over_r: 0.99,
+            thickness_m: scale * 0.025,
+        },
+    )
+}
+
+#[test]
+fn edge_check_reads_each_station_at_its_own_chord() {
+    let check = tapered_check(true, 1.0).unwrap();
+    assert_eq!(check.leading.len(), 5);
+    assert_eq!(check.trailing.len(), 5);
+    let factor = 1.1 * (48.0_f64 / 364.04).sqrt();
+    for s in &check.leading {
+        let c = 0.8 - 0.4 * (s.r_over_r - 0.3) / 0.675;
+        assert!(
+            rel(s.requirement.x_m, 0.025 * c) < TOL,
+            "x at r/R {}",
+            s.r_over_r
+        );
+        let t_min = 0.025 * c * 3.5 * factor;
+        assert!(rel(s.requirement.t_min_m, t_min) < TOL);
+        let actual = 0.012 + 0.4 * 0.025 * c;
+        assert!(rel(s.ratio, actual / t_min) < TOL);
+    }
+    // Trailing edge: S 2.5 instead of 3.5 at the same x.
+    for (le, te) in check.leading.iter().zip(&check.trailing) {
+        assert!(rel(te.requirement.t_min_m / le.requirement.t_min_m, 2.5 / 3.5) < TOL);
+    }
+    // Tip: x from the 0.975R chord (0.4 m), S 5: 10 mm x 5 x 0.3994 = 19.97 mm < 25 mm.
+    assert!(rel(check.tip.requirement.t_min_m, 0.010 * 5.0 * factor) < TOL);
+    assert!(check.tip.passes());
+    // The wedge's 12 mm offset makes the leading edge weakest where its chord is longest.
+    let g = check.governing();
+    assert_eq!(g.requirement.edge, Edge::Leading);
+    assert_eq!(g.r_over_r, 0.3);
+    assert!(!g.passes() && !check.passes());
+    assert_eq!(check.governing_of(Edge::Tip), Some(&check.tip));
+}
+
+#[test]
+fn edge_check_without_the_trailing_edge_leaves_it_out() {
+    let check = tapered_check(false, 1.0).unwrap();
+    assert!(check.trailing.is_empty());
+    assert!(check.governing_of(Edge::Trailing).is_none());
+    assert_eq!(check.stations().count(), 6);
+}
+
+#[test]
+fn edge_check_refuses_bad_measurements_by_name() {
+    let field = |e: uri3_rules::Uri3Error| match e {
+        uri3_rules::Uri3Error::NotFinite { field, .. }
+        | uri3_rules::Uri3Error::OutOfRange { field, .. } => field,
+        other => panic!("unexpected {other}"),
+    };
+    let nan = EdgeCheck::measure(
+        ED,
+        IceClass::PC5,
+        364.04,
+        &[0.5],
+        true,
+        |_| 1.0,
+        |_, _, _| f64::NAN,
+        TipThickness {
+            r_over_r: 0.99,
+            thickness_m: 0.02,
+        },
+    );
+    assert_eq!(field(nan.unwrap_err()), "thickness_m");
+    let outside = |stations: &[f64], tip_r: f64, chord: f64| {
+        EdgeCheck::measure(
+            ED,
+            IceClass::PC5,
+            364.04,
+            stations,
+            true,
+            |_| chord,
+            |_, _, _| 0.02,
+            TipThickness {
+                r_over_r: tip_r,
+                thickness_m: 0.02,
+            },
+        )
+        .unwrap_err()
+    };
+    assert_eq!(field(outside(&[0.99], 0.99, 1.0)), "station r_over_r");
+    assert_eq!(field(outside(&[0.0], 0.99, 1.0)), "station r_over_r");
+    assert_eq!(field(outside(&[0.5], 0.9, 1.0)), "tip r_over_r");
+    assert_eq!(field(outside(&[0.5], 0.99, -1.0)), "chord_m");
+}
+
+proptest::proptest! {
+    /// The requirement does not depend on the thickness, so scaling the blade's thickness
+    /// scales every ratio by the same factor.
+    #[test]
+    fn edge_ratios_scale_with_the_thickness(scale in 0.1_f64..10.0) {
+        let one = tapered_check(true, 1.0).unwrap();
+        let scaled = tapered_check(true, scale).unwrap();
+        for (a, b) in one.stations().zip(scaled.stations()) {
+            proptest::prop_assert!(rel(b.ratio, scale * a.ratio) < 1e-12);
+            proptest::prop_assert_eq!(a.requirement, b.requirement);
+        }
+    }
 }
