@@ -948,8 +948,8 @@ fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
     } else {
         let failing = edges.stations().filter(|s| !s.passes()).count();
         format!(
-            "does not meet it at {failing} of {} stations; the worst is the {} at r/R {:.3}, \
-             {} mm against {} mm required",
+            "does not meet the edge and tip thickness requirement at {failing} of {} \
+             stations; the worst is the {} at r/R {:.3}, {} mm against {} mm required",
             edges.stations().count(),
             g.requirement.edge.name(),
             g.r_over_r,
@@ -1049,7 +1049,9 @@ mod tests {
         let failing = edges.stations().filter(|s| !s.passes()).count();
         assert!(failing > 0);
         assert!(
-            md.contains(&format!("does not meet it at {failing} of 65 stations")),
+            md.contains(&format!(
+                "does not meet the edge and tip thickness requirement at {failing} of 65 stations"
+            )),
             "{md}"
         );
     }

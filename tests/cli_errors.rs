@@ -439,66 +439,42 @@ fn inputs_that_would_print_non_finite_numbers_are_refused_by_name() {
 
 #[test]
 fn uri3_of_a_propeller_checks_its_edge_and_tip_thickness() {
-    let full_scale = "b-series:4:0.60:0.80:3.19";
-    let open = json_of(&[
-        "uri3",
-        "--class",
-        "PC5",
-        "--propeller",
-        full_scale,
-        "--rps",
-        "2.63",
-        "--json",
-    ]);
+    let of_blade = |extra: &[&'static str]| {
+        let mut v = vec![
+            "uri3",
+            "--class",
+            "PC5",
+            "--propeller",
+            "b-series:4:0.60:0.80:3.19",
+        ];
+        v.extend_from_slice(&["--rps", "2.63"]);
+        v.extend_from_slice(extra);
+        v
+    };
+    let open = json_of(&of_blade(&["--json"]));
     let edges = &open["edge_thickness"];
     let leading = edges["leading"].as_array().expect("leading-edge stations");
     assert_eq!(leading.len(), 32);
     assert_eq!(edges["trailing"].as_array().map(Vec::len), Some(32));
     for s in leading {
-        let (t, t_min) = (
-            s["actual_m"].as_f64().unwrap(),
-            s["requirement"]["t_min_m"].as_f64().unwrap(),
-        );
+        let t = s["actual_m"].as_f64().unwrap();
+        let t_min = s["requirement"]["t_min_m"].as_f64().unwrap();
         assert!((s["ratio"].as_f64().unwrap() - t / t_min).abs() < 1e-12);
     }
     // An open-water B-series blade is far thinner at its edges than an ice-class one: near
     // the tip it has 2 mm where the rule asks 21 mm.
-    let worst = leading
-        .iter()
-        .map(|s| s["ratio"].as_f64().unwrap())
-        .fold(f64::INFINITY, f64::min);
+    let ratios = leading.iter().map(|s| s["ratio"].as_f64().unwrap());
+    let worst = ratios.fold(f64::INFINITY, f64::min);
     assert!(worst < 0.2, "{worst}");
-    let text = stdout(&brash(&[
-        "uri3",
-        "--class",
-        "PC5",
-        "--propeller",
-        full_scale,
-        "--rps",
-        "2.63",
-    ]));
+    let text = stdout(&brash(&of_blade(&[])));
     assert!(
         text.contains("leading edge") && text.contains("FAILS"),
         "{text}"
     );
     // A ducted propeller's trailing edge is not asked for.
-    let ducted = json_of(&[
-        "uri3",
-        "--class",
-        "PC5",
-        "--propeller",
-        full_scale,
-        "--rps",
-        "2.63",
-        "--ducted",
-        "--json",
-    ]);
-    assert_eq!(
-        ducted["edge_thickness"]["trailing"]
-            .as_array()
-            .map(Vec::len),
-        Some(0)
-    );
+    let ducted = json_of(&of_blade(&["--ducted", "--json"]));
+    let trailing = ducted["edge_thickness"]["trailing"].as_array();
+    assert_eq!(trailing.map(Vec::len), Some(0));
     // Without a geometry there is nothing to measure.
     assert!(json_of(&uri3(&["--rps", "2.5", "--json"]))["edge_thickness"].is_null());
 }
