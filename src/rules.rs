@@ -57,12 +57,8 @@ pub struct RuleInputs<'a> {
     pub rps: f64,
     /// Blade material strength (sigma_ref).
     pub strength: &'a uri3_rules::Material,
-    /// Blade elastic constants.
-    pub elastic: Material,
-    /// FEM grid, span × chord × thickness.
-    pub grid: [usize; 3],
-    /// Element order.
-    pub order: ElementOrder,
+    /// The FEM blade.
+    pub fem: FemBlade,
 }
 
 /// Runs every load case of the class on the full-scale FEM blade.
@@ -86,25 +82,62 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
     .with_chord_07_m(r07.chord_m);
     let loads = IceLoads::compute(&data, edition)?;
     let sigma_ref = inputs.strength.sigma_ref_mpa(edition);
-    let blade = BladeFem::new(&full, inputs.grid, inputs.order)?;
-    let analysis = blade.analysis(inputs.elastic)?;
+    let (cases, pressures) = load_cases(&full, &loads, sigma_ref, &inputs.fem)?;
+    Ok(RuleCheck {
+        class: inputs.class.to_uppercase(),
+        diameter_m: inputs.diameter_m,
+        rps: inputs.rps,
+        fb_kn: loads.fb_kn,
+        ff_kn: loads.ff_kn,
+        sigma_ref_mpa: sigma_ref,
+        governing_case: governing(&cases),
+        cases,
+        patch_pressure_mpa: pressures,
+        required_safety_factor: edition.tables().strength.required_sf,
+        beam_root_stress_mpa: beam_root_stress_mpa(&full, &loads)?,
+        edges: edge_check(&full, class, sigma_ref, true)?,
+    })
+}
+
+/// The FEM model of a blade for the rule's load cases.
+#[derive(Debug, Clone, Copy)]
+pub struct FemBlade {
+    /// Blade elastic constants.
+    pub elastic: Material,
+    /// Mapped grid, span × chord × thickness.
+    pub grid: [usize; 3],
+    /// Element order.
+    pub order: ElementOrder,
+}
+
+/// Solves each of `loads`' blade load cases on `blade` as it is (at its own diameter): a
+/// uniform pressure on the case's patch of the wetted surface, sized so that it carries the
+/// case's force (I3.4.4.3), the blade clamped at the root, the peak von Mises stress
+/// against `sigma_ref_mpa` (I3.6.3). Returns the cases and their patch pressures, MPa.
+pub fn load_cases(
+    blade: &Propeller,
+    loads: &IceLoads,
+    sigma_ref_mpa: f64,
+    fem: &FemBlade,
+) -> Result<(Vec<StrengthCase>, Vec<f64>), BrashError> {
+    let model = BladeFem::new(blade, fem.grid, fem.order)?;
+    let analysis = model.analysis(fem.elastic)?;
     let mut cases = Vec::new();
     let mut pressures = Vec::new();
     for case in &loads.load_cases {
         let inside = |f: &WettedFace| covers(case, f);
-        let area = blade.area_where(inside);
-        let p_mpa = case.uniform_pressure_mpa(area)?;
-        let field = blade
+        let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
+        let field = model
             .wetted
             .iter()
             .map(|f| if inside(f) { p_mpa * 1e6 } else { 0.0 })
             .collect();
-        let sol = analysis.solve(&[blade.face_pressures(field)])?;
+        let sol = analysis.solve(&[model.face_pressures(field)])?;
         let s_max = BladeFem::peak_von_mises_mpa(&sol);
         cases.push(StrengthCase {
             case: format!("UR I3 case {}", case.id),
             max_von_mises_mpa: s_max,
-            safety_factor: sigma_ref / s_max,
+            safety_factor: sigma_ref_mpa / s_max,
             max_displacement_m: sol.max_displacement().0,
             equilibrium_residual: sol.equilibrium_error,
             critical_time_s: None,
@@ -113,34 +146,31 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         });
         pressures.push(p_mpa);
     }
-    let root = full.section(full.hub_ratio());
-    let beam_root_stress_mpa =
-        uri3_rules::RootSection::new(full.hub_ratio(), root.chord_m, root.thickness_max_m)?
-            .simplified_stress_mpa(
-                edition,
-                0.5 * inputs.diameter_m,
-                loads.fb_kn.abs().max(loads.ff_kn),
-                None,
-            )?;
-    let governing = cases
+    Ok((cases, pressures))
+}
+
+/// The name of the case with the lowest safety factor.
+pub fn governing(cases: &[StrengthCase]) -> String {
+    cases
         .iter()
         .min_by(|a, b| a.safety_factor.total_cmp(&b.safety_factor))
         .map(|c| c.case.clone())
-        .unwrap_or_default();
-    Ok(RuleCheck {
-        class: inputs.class.to_uppercase(),
-        diameter_m: inputs.diameter_m,
-        rps: inputs.rps,
-        fb_kn: loads.fb_kn,
-        ff_kn: loads.ff_kn,
-        sigma_ref_mpa: sigma_ref,
-        cases,
-        patch_pressure_mpa: pressures,
-        governing_case: governing,
-        required_safety_factor: edition.tables().strength.required_sf,
-        beam_root_stress_mpa,
-        edges: edge_check(&full, class, sigma_ref, true)?,
-    })
+        .unwrap_or_default()
+}
+
+/// The rule's simplified root stress sigma_st = C1 M_bl / (100 c t^2) with the default
+/// C1 = 1.6 (I3.6.3) on `blade`'s root section, under the larger of |Fb| and Ff, MPa.
+pub fn beam_root_stress_mpa(blade: &Propeller, loads: &IceLoads) -> Result<f64, BrashError> {
+    let root = blade.section(blade.hub_ratio());
+    Ok(
+        uri3_rules::RootSection::new(blade.hub_ratio(), root.chord_m, root.thickness_max_m)?
+            .simplified_stress_mpa(
+                Edition::Ur2007Corr1,
+                blade.radius(),
+                loads.fb_kn.abs().max(loads.ff_kn),
+                None,
+            )?,
+    )
 }
 
 /// Radii at which the edge thickness is read, root to 0.975R inclusive.

@@ -581,9 +581,11 @@ fn rule_check(scenario: &Scenario, plan: &Plan, prop: &Propeller) -> Result<Rule
         diameter_m: d_full,
         rps,
         strength: &strength,
-        elastic: elastic_material(scenario)?,
-        grid: fem_grid(plan),
-        order: element_order(scenario),
+        fem: rules::FemBlade {
+            elastic: elastic_material(scenario)?,
+            grid: fem_grid(plan),
+            order: element_order(scenario),
+        },
     })
 }
 

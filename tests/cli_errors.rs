@@ -479,6 +479,119 @@ fn uri3_of_a_propeller_checks_its_edge_and_tip_thickness() {
     assert!(json_of(&uri3(&["--rps", "2.5", "--json"]))["edge_thickness"].is_null());
 }
 
+/// The surrogate propeller file at full scale (D 3.19 m), its thickness times `factor`.
+fn surrogate_at_full_scale(factor: f64) -> PathBuf {
+    let text = std::fs::read_to_string("data/propellers/p1489r-surrogate.toml").unwrap();
+    let scaled: Vec<String> = text
+        .lines()
+        .map(|line| match line.strip_prefix("thickness_over_d = [") {
+            Some(rest) => {
+                let values: Vec<String> = rest
+                    .trim_end_matches(']')
+                    .split(',')
+                    .map(|v| format!("{}", factor * v.trim().parse::<f64>().unwrap()))
+                    .collect();
+                format!("thickness_over_d = [{}]", values.join(", "))
+            }
+            None => line.replace("diameter_m = 0.22", "diameter_m = 3.19"),
+        })
+        .collect();
+    temp_file(&format!("surrogate-x{factor}.toml"), &scaled.join("\n"))
+}
+
+#[test]
+fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
+    let fem_of = |file: &PathBuf, extra: &[&str]| {
+        let path = file.to_str().unwrap();
+        let mut v = vec![
+            "uri3",
+            "--class",
+            "PC5",
+            "--propeller",
+            path,
+            "--rps",
+            "2.63",
+        ];
+        v.extend_from_slice(&["--fem", "--json"]);
+        v.extend_from_slice(extra);
+        json_of(&v)
+    };
+    let thin = surrogate_at_full_scale(1.0);
+    let out = fem_of(&thin, &[]);
+    let fem = &out["fem"];
+    let cases = fem["cases"].as_array().expect("fem cases");
+    assert_eq!(cases.len(), 5);
+    let sigma_ref = out["sigma_ref_mpa"].as_f64().unwrap();
+    let sf = |c: &serde_json::Value| c["safety_factor"].as_f64().unwrap();
+    for c in cases {
+        let peak = c["max_von_mises_mpa"].as_f64().unwrap();
+        assert!((sf(c) - sigma_ref / peak).abs() < 1e-12 * sf(c));
+        assert!(c["equilibrium_residual"].as_f64().unwrap() < 1e-8);
+    }
+    let lowest = cases.iter().min_by(|a, b| sf(a).total_cmp(&sf(b))).unwrap();
+    assert_eq!(fem["governing_case"], lowest["case"]);
+    // The open-water B-series thickness fails the rule at full scale (SF 0.38, case 2) ...
+    assert_eq!(fem["passes"], false);
+    assert!(sf(lowest) < 0.5, "{}", sf(lowest));
+    // ... and twice that thickness passes it (SF 1.9), while the edges, whose shape the
+    // factor keeps, still fail I3.6.5.
+    let thick = fem_of(&surrogate_at_full_scale(2.0), &[]);
+    assert_eq!(thick["fem"]["passes"], true);
+    let ratios = thick["edge_thickness"]["leading"]
+        .as_array()
+        .unwrap()
+        .iter();
+    assert!(
+        ratios
+            .map(|s| s["ratio"].as_f64().unwrap())
+            .any(|r| r < 1.0)
+    );
+    // A ducted propeller has load cases 1, 3 and 5 only.
+    let ducted = fem_of(&thin, &["--ducted"]);
+    assert_eq!(ducted["fem"]["cases"].as_array().map(Vec::len), Some(3));
+    // Without --fem there is no FEM result.
+    let plain = json_of(&[
+        "uri3",
+        "--class",
+        "PC5",
+        "--propeller",
+        thin.to_str().unwrap(),
+        "--rps",
+        "2.63",
+        "--json",
+    ]);
+    assert!(plain["fem"].is_null());
+}
+
+#[test]
+fn uri3_fem_options_are_checked_by_name() {
+    let err = error_of(&uri3(&["--rps", "2.5", "--fem"]));
+    assert!(err.contains("--fem needs --propeller"), "{err}");
+    let with = |extra: &[&'static str]| {
+        let mut v = vec![
+            "uri3",
+            "--class",
+            "PC5",
+            "--propeller",
+            BSERIES,
+            "--rps",
+            "2.5",
+            "--fem",
+        ];
+        v.extend_from_slice(extra);
+        error_of(&v)
+    };
+    assert!(with(&["--fem-order", "3"]).contains("--fem-order 3: must be 1 or 2"));
+    assert!(with(&["--fem-grid", "12,10"]).contains("--fem-grid"));
+    let zero = with(&["--fem-grid", "0,10,2"]);
+    assert!(
+        zero.contains("--fem-grid 0,10,2") && zero.contains("span"),
+        "{zero}"
+    );
+    assert!(with(&["--young", "-1"]).contains("--young -1"));
+    assert!(with(&["--poisson", "0.5"]).contains("--poisson 0.5"));
+}
+
 // 5. Rounded text.
 
 #[test]

@@ -99,6 +99,22 @@ pub struct Args {
     /// Propeller location for N_ice: centre, wing or pulling (k1 = 1, 2, 3).
     #[arg(long, default_value = "centre")]
     pub location: String,
+    /// Also solve the blade load cases on the FEM blade of --propeller, clamped at the root:
+    /// the peak von Mises stress and sigma_ref / sigma of each case against 1.5 (I3.6.3).
+    #[arg(long)]
+    pub fem: bool,
+    /// Mapped FEM grid of the blade with --fem: cells span,chord,thickness.
+    #[arg(long, value_delimiter = ',', default_values_t = [12, 10, 2])]
+    pub fem_grid: Vec<usize>,
+    /// Element order with --fem: 1 (TET4) or 2 (TET10).
+    #[arg(long, default_value_t = 2)]
+    pub fem_order: u8,
+    /// Young's modulus with --fem (Pa); the default is NAB's (seed Table 3).
+    #[arg(long, default_value_t = 117.6e9)]
+    pub young: f64,
+    /// Poisson ratio with --fem; the default is NAB's.
+    #[arg(long, default_value_t = 0.34)]
+    pub poisson: f64,
     /// Print JSON instead of a table (with `wall_time_s`, the command's wall time in s).
     #[arg(long)]
     pub json: bool,
@@ -119,6 +135,7 @@ struct Report {
     assessment: Assessment,
     pressures: Option<Vec<CasePressure>>,
     edges: Option<EdgeCheck>,
+    fem: Option<FemCases>,
     geometry: Option<String>,
 }
 
@@ -137,6 +154,8 @@ struct Output<'a> {
     load_case_pressures: Option<&'a [CasePressure]>,
     /// Edge and tip thickness of the blade given by --propeller (I3.6.5).
     edge_thickness: Option<&'a EdgeCheck>,
+    /// The load cases on the FEM blade, with --fem.
+    fem: Option<&'a FemCases>,
     geometry: Option<&'a str>,
     propeller: &'a PropellerData,
     /// Wall time of the command, s.
@@ -156,6 +175,7 @@ impl<'a> Output<'a> {
             fatigue_exemption: &a.fatigue_exemption,
             load_case_pressures: r.pressures.as_deref(),
             edge_thickness: r.edges.as_ref(),
+            fem: r.fem.as_ref(),
             geometry: r.geometry.as_deref(),
             propeller: &a.propeller,
             wall_time_s,
@@ -175,6 +195,9 @@ pub fn run(args: Args) -> CliResult {
         print!("{}", table(&report.assessment, report.pressures.as_deref()));
         if let Some(edges) = &report.edges {
             print!("{}", edge_table(edges));
+        }
+        if let Some(fem) = &report.fem {
+            print!("{}", fem_table(fem));
         }
         Ok(())
     }
@@ -400,10 +423,18 @@ fn build_report(args: &Args) -> Result<Report, Box<dyn Error>> {
         .as_ref()
         .map(|b| crate::rules::edge_check(b, class, assessment.sigma_ref_mpa, trailing))
         .transpose()?;
+    let fem = match (&g.blade, args.fem) {
+        (Some(blade), true) => Some(fem_cases(args, blade, &assessment)?),
+        (None, true) => {
+            return Err("--fem needs --propeller: the load cases are solved on its blade".into());
+        }
+        _ => None,
+    };
     Ok(Report {
         assessment,
         pressures,
         edges,
+        fem,
         geometry: args.propeller.clone(),
     })
 }
@@ -582,6 +613,102 @@ fn table(a: &Assessment, pressures: Option<&[CasePressure]>) -> String {
         );
     }
     s
+}
+
+/// The blade load cases on the FEM blade (`--fem`).
+#[derive(Serialize, Debug)]
+struct FemCases {
+    /// Mapped grid, span × chord × thickness cells.
+    grid: [usize; 3],
+    /// 4 (TET4) or 10 (TET10).
+    nodes_per_element: usize,
+    /// One result per load case; `case` names it.
+    cases: Vec<crate::results::StrengthCase>,
+    /// Each case's uniform pressure on its patch of the FEM blade's wetted surface, MPa.
+    patch_pressure_mpa: Vec<f64>,
+    /// The case with the lowest safety factor.
+    governing_case: String,
+    /// The rule's simplified root stress on the same root section (I3.6.3, C1 1.6), MPa.
+    beam_root_stress_mpa: f64,
+    /// Whether every case reaches the required safety factor.
+    passes: bool,
+}
+
+/// Solves the assessment's load cases on `blade`, with the options' FEM model.
+fn fem_cases(
+    args: &Args,
+    blade: &propeller_geom::Propeller,
+    a: &Assessment,
+) -> Result<FemCases, Box<dyn Error>> {
+    let order = match args.fem_order {
+        1 => fem_tet::ElementOrder::Linear,
+        2 => fem_tet::ElementOrder::Quadratic,
+        o => return Err(format!("--fem-order {o}: must be 1 or 2").into()),
+    };
+    let grid: [usize; 3] = args
+        .fem_grid
+        .as_slice()
+        .try_into()
+        .map_err(|_| format!("--fem-grid: expected three cell counts span,chord,thickness"))?;
+    let elastic = fem_tet::Material::new(args.young, args.poisson, 0.0).map_err(|e| match e {
+        fem_tet::FemError::InvalidParameter {
+            field: field @ ("young" | "poisson"),
+            value,
+            limit,
+        } => format!("--{field} {value}: must be {limit}"),
+        other => other.to_string(),
+    })?;
+    let fem = crate::rules::FemBlade {
+        elastic,
+        grid,
+        order,
+    };
+    let (cases, patch_pressure_mpa) =
+        crate::rules::load_cases(blade, &a.loads, a.sigma_ref_mpa, &fem).map_err(|e| {
+            let [s, c, t] = grid;
+            let spec = args.propeller.as_deref().unwrap_or_default();
+            format!("--fem with --fem-grid {s},{c},{t} on --propeller {spec}: {e}")
+        })?;
+    Ok(FemCases {
+        grid,
+        nodes_per_element: if args.fem_order == 1 { 4 } else { 10 },
+        governing_case: crate::rules::governing(&cases),
+        passes: cases.iter().all(|c| c.safety_factor >= a.required_sf),
+        beam_root_stress_mpa: crate::rules::beam_root_stress_mpa(blade, &a.loads)?,
+        cases,
+        patch_pressure_mpa,
+    })
+}
+
+/// The FEM load cases: peak stress and safety factor of each.
+fn fem_table(fem: &FemCases) -> String {
+    use std::fmt::Write;
+    let [s, c, t] = fem.grid;
+    let mut out = String::new();
+    let _ = writeln!(
+        out,
+        "\nFEM blade, TET{} {s}x{c}x{t}, clamped at the root (I3.6.3, required SF 1.5):\n{:<14} {:>12} {:>16} {:>8}",
+        fem.nodes_per_element, "case", "p MPa", "von Mises MPa", "SF"
+    );
+    for (case, p) in fem.cases.iter().zip(&fem.patch_pressure_mpa) {
+        let verdict = if case.safety_factor >= 1.5 {
+            "passes"
+        } else {
+            "FAILS"
+        };
+        let _ = writeln!(
+            out,
+            "{:<14} {p:>12.3} {:>16.1} {:>8.2}  {verdict}",
+            case.case, case.max_von_mises_mpa, case.safety_factor
+        );
+    }
+    let _ = writeln!(
+        out,
+        "governing: {}; the rule's simplified root stress on the same root section is {:.1} MPa. \
+         The peaks under the tip cases grow with the mesh on a thin tip: compare at equal grids.",
+        fem.governing_case, fem.beam_root_stress_mpa
+    );
+    out
 }
 
 /// The edge and tip thickness check: each edge at its thinnest station.
