@@ -21,7 +21,7 @@ enum Command {
     /// The superposition workflow end to end on a scenario (default: the seed's case).
     Run(brash::cli::run::Args),
     /// IACS UR I3 polar-class propeller ice loads, load cases and blade checks.
-    Uri3(brash::cli::uri3::Args),
+    Uri3(Box<brash::cli::uri3::Args>),
 }
 
 fn main() {
@@ -31,7 +31,7 @@ fn main() {
         Command::Geom(a) => brash::cli::geom::run(a),
         Command::Openwater(a) => brash::cli::openwater::run(a),
         Command::Run(a) => brash::cli::run::run(a),
-        Command::Uri3(a) => brash::cli::uri3::run(a),
+        Command::Uri3(a) => brash::cli::uri3::run(*a),
     };
     if let Err(e) = result {
         eprintln!("error: {e}");

@@ -887,6 +887,15 @@ pub fn write_report(
             ));
         }
     }
+    if let Some(f) = &results.uri3_fatigue {
+        md.paragraph(&format!(
+            "Fatigue (I3.6.4): the stress amplitude (sigma_ice)max = 0.5 ((sigma_ice)f,max - \
+             (sigma_ice)b,max), half the principal stress range between load cases {} and {} \
+             in the root area (r/R < 0.5), is {:.1} MPa at r/R {:.2}. The fatigue check \
+             itself needs the material's fatigue data (`brash uri3 --fem --sigma-exp ...`).",
+            f.backward_case, f.forward_case, f.sigma_ice_max_mpa, f.r_over_r
+        ));
+    }
     if let Some(edges) = &results.uri3_edges {
         edge_thickness(&mut md, edges);
     }
@@ -1046,6 +1055,11 @@ mod tests {
         );
         assert!(md.contains(&row), "{row} not in the report");
         assert!(md.contains("| trailing edge |") && md.contains("| tip |"));
+        assert!(
+            md.contains(
+                "load cases 1 and 3 in the root area (r/R < 0.5), is 364.2 MPa at r/R 0.22"
+            )
+        );
         let failing = edges.stations().filter(|s| !s.passes()).count();
         assert!(failing > 0);
         assert!(
@@ -1085,6 +1099,12 @@ mod tests {
             uri3: Vec::new(),
             uri3_governing: None,
             uri3_edges: Some(full_scale_edges(&prop)),
+            uri3_fatigue: Some(crate::rules::FatigueAmplitude {
+                backward_case: 1,
+                forward_case: 3,
+                sigma_ice_max_mpa: 364.2,
+                r_over_r: 0.22,
+            }),
             missing: Vec::new(),
             wall_time_s: 1.0,
         };
@@ -1172,6 +1192,7 @@ mod tests {
             uri3: Vec::new(),
             uri3_governing: None,
             uri3_edges: None,
+            uri3_fatigue: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };

@@ -191,6 +191,8 @@ pub struct RunResults {
     pub uri3_governing: Option<(String, f64)>,
     /// The UR I3 edge and tip thickness check of the full-scale blade (I3.6.5).
     pub uri3_edges: Option<uri3_rules::EdgeCheck>,
+    /// The fatigue stress amplitude of the UR I3 load-case pairs in the root area (I3.6.4).
+    pub uri3_fatigue: Option<crate::rules::FatigueAmplitude>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.

@@ -42,6 +42,8 @@ pub struct RuleCheck {
     pub beam_root_stress_mpa: f64,
     /// Edge and tip thickness of the full-scale blade against I3.6.5.
     pub edges: EdgeCheck,
+    /// The fatigue stress amplitude of the load-case pairs (I3.6.4).
+    pub fatigue: Option<FatigueAmplitude>,
 }
 
 /// Inputs of the rule check.
@@ -82,7 +84,11 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
     .with_chord_07_m(r07.chord_m);
     let loads = IceLoads::compute(&data, edition)?;
     let sigma_ref = inputs.strength.sigma_ref_mpa(edition);
-    let (cases, pressures) = load_cases(&full, &loads, sigma_ref, &inputs.fem)?;
+    let RuleCases {
+        cases,
+        patch_pressure_mpa,
+        fatigue,
+    } = load_cases(&full, &loads, sigma_ref, &inputs.fem)?;
     Ok(RuleCheck {
         class: inputs.class.to_uppercase(),
         diameter_m: inputs.diameter_m,
@@ -92,7 +98,8 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         sigma_ref_mpa: sigma_ref,
         governing_case: governing(&cases),
         cases,
-        patch_pressure_mpa: pressures,
+        patch_pressure_mpa,
+        fatigue,
         required_safety_factor: edition.tables().strength.required_sf,
         beam_root_stress_mpa: beam_root_stress_mpa(&full, &loads)?,
         edges: edge_check(&full, class, sigma_ref, true)?,
@@ -110,20 +117,52 @@ pub struct FemBlade {
     pub order: ElementOrder,
 }
 
+/// The blade load cases on the FEM blade (I3.4.4.3, I3.6.3) and the fatigue stress amplitude
+/// of their forward-backward pairs (I3.6.4).
+#[derive(Debug, Clone, Serialize)]
+pub struct RuleCases {
+    /// One result per load case; `case` names it.
+    pub cases: Vec<StrengthCase>,
+    /// Each case's uniform pressure on its patch of the FEM blade's wetted surface, MPa.
+    pub patch_pressure_mpa: Vec<f64>,
+    /// The largest fatigue stress amplitude of the pairs the arrangement has.
+    pub fatigue: Option<FatigueAmplitude>,
+}
+
+/// The backward-forward load-case pairs of the fatigue amplitude (UR I3 2007, I3.6.4): cases
+/// 1 and 3, or 2 and 4; case 5 is left out.
+pub const FATIGUE_PAIRS: [[u8; 2]; 2] = [[1, 3], [2, 4]];
+
+/// The stress amplitude (sigma_ice)max = 0.5 ((sigma_ice)f,max - (sigma_ice)b,max) of one
+/// pair of load cases (UR I3 2007, I3.6.4): half the range of the principal stress at the
+/// same point between the forward and the backward load.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct FatigueAmplitude {
+    /// The backward load case (Fb on the back).
+    pub backward_case: u8,
+    /// The forward load case (Ff on the face).
+    pub forward_case: u8,
+    /// The amplitude, MPa: the largest over the elements of the root area (r/R < 0.5).
+    pub sigma_ice_max_mpa: f64,
+    /// Radius of the element where it is largest, r/R.
+    pub r_over_r: f64,
+}
+
 /// Solves each of `loads`' blade load cases on `blade` as it is (at its own diameter): a
 /// uniform pressure on the case's patch of the wetted surface, sized so that it carries the
 /// case's force (I3.4.4.3), the blade clamped at the root, the peak von Mises stress
-/// against `sigma_ref_mpa` (I3.6.3). Returns the cases and their patch pressures, MPa.
+/// against `sigma_ref_mpa` (I3.6.3); and the fatigue amplitude of the case pairs (I3.6.4).
 pub fn load_cases(
     blade: &Propeller,
     loads: &IceLoads,
     sigma_ref_mpa: f64,
     fem: &FemBlade,
-) -> Result<(Vec<StrengthCase>, Vec<f64>), BrashError> {
+) -> Result<RuleCases, BrashError> {
     let model = BladeFem::new(blade, fem.grid, fem.order)?;
     let analysis = model.analysis(fem.elastic)?;
     let mut cases = Vec::new();
     let mut pressures = Vec::new();
+    let mut stresses = Vec::new();
     for case in &loads.load_cases {
         let inside = |f: &WettedFace| covers(case, f);
         let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
@@ -145,8 +184,71 @@ pub fn load_cases(
             candidate_stresses_mpa: Vec::new(),
         });
         pressures.push(p_mpa);
+        stresses.push((case.id, sol.element_stress));
     }
-    Ok((cases, pressures))
+    let stress_of = |id: u8| stresses.iter().find(|(i, _)| *i == id).map(|(_, s)| s);
+    let fatigue = FATIGUE_PAIRS
+        .iter()
+        .filter_map(|&[b, f]| {
+            let amplitude = fatigue_amplitude(&model, stress_of(b)?, stress_of(f)?, blade);
+            Some(FatigueAmplitude {
+                backward_case: b,
+                forward_case: f,
+                sigma_ice_max_mpa: amplitude.0,
+                r_over_r: amplitude.1,
+            })
+        })
+        .max_by(|a, b| a.sigma_ice_max_mpa.total_cmp(&b.sigma_ice_max_mpa));
+    Ok(RuleCases {
+        cases,
+        patch_pressure_mpa: pressures,
+        fatigue,
+    })
+}
+
+/// The largest half range of the principal stress between two load cases over the
+/// elements of the root area, MPa, and that element's r/R. At each element centroid the
+/// range is the principal value of largest magnitude of the difference of the two stress
+/// tensors: the difference of the principal stresses when the two loads share principal
+/// axes, as the forward and backward bending of a blade does.
+///
+/// The root area is where the rule's simplified root stress applies, r/R below 0.5
+/// (I3.6.3). Beyond it the thin edge and tip cells of the mapped mesh carry a spurious
+/// triaxial stress that von Mises hides and a principal stress does not: over the whole
+/// blade the amplitude grows with the mesh without bound (docs/workflow.md).
+fn fatigue_amplitude(
+    model: &BladeFem,
+    backward: &[[f64; 6]],
+    forward: &[[f64; 6]],
+    blade: &Propeller,
+) -> (f64, f64) {
+    let mesh = &model.mesh;
+    let root_area = Edition::Ur2007Corr1.tables().strength.root_r_over_r_max;
+    let centroid_r_over_r = |e: usize| {
+        let c = mesh.cell(e)[..4]
+            .iter()
+            .map(|&n| mesh.points()[n])
+            .fold([0.0; 3], |c, p| std::array::from_fn(|k| c[k] + 0.25 * p[k]));
+        c[1].hypot(c[2]) / blade.radius()
+    };
+    let (range, r_over_r) = backward
+        .iter()
+        .zip(forward)
+        .enumerate()
+        .map(|(e, (b, f))| (e, centroid_r_over_r(e), b, f))
+        .filter(|&(_, r, _, _)| r < root_area)
+        .map(|(_, r, b, f)| (principal_half_range(b, f), r))
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .unwrap_or((f64::NAN, f64::NAN));
+    (range / 1e6, r_over_r)
+}
+
+/// Half the principal stress range between two stress states (Voigt): half the principal
+/// value of largest magnitude of `forward - backward`.
+fn principal_half_range(backward: &[f64; 6], forward: &[f64; 6]) -> f64 {
+    let d: [f64; 6] = std::array::from_fn(|k| forward[k] - backward[k]);
+    let p = fem_tet::material::principal_stresses(&d);
+    0.5 * p[0].abs().max(p[2].abs())
 }
 
 /// The name of the case with the lowest safety factor.
@@ -300,6 +402,61 @@ mod tests {
         for (a, b) in ratios(&one).iter().zip(ratios(&two)) {
             assert!((b - 2.0 * a).abs() < 1e-9 * a);
         }
+    }
+
+    #[test]
+    fn the_half_range_is_half_the_principal_stress_difference() {
+        // Uniaxial bending stress reversing from -100 to +300: half the range is 200.
+        let b = [-100.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        let f = [300.0, 0.0, 0.0, 0.0, 0.0, 0.0];
+        assert!((principal_half_range(&b, &f) - 200.0).abs() < 1e-9);
+        assert!((principal_half_range(&f, &b) - 200.0).abs() < 1e-9);
+        assert_eq!(principal_half_range(&f, &f), 0.0);
+        // The same pair turned 30 degrees about z: the range does not see the axes.
+        let (c, s) = (30f64.to_radians().cos(), 30f64.to_radians().sin());
+        let turn = |v: f64| [v * c * c, v * s * s, 0.0, v * c * s, 0.0, 0.0];
+        assert!((principal_half_range(&turn(-100.0), &turn(300.0)) - 200.0).abs() < 1e-9);
+        // A hydrostatic part of the range counts in full, which von Mises would hide.
+        let h = [50.0, 50.0, 50.0, 0.0, 0.0, 0.0];
+        assert!((principal_half_range(&[0.0; 6], &h) - 25.0).abs() < 1e-9);
+    }
+
+    /// In the root area the amplitude settles with the mesh: 398 and 417 MPa on 20×16×3
+    /// and 24×20×4 TET10 (364 on 12×10×2).
+    #[test]
+    fn the_fatigue_amplitude_of_the_root_area_settles_with_the_mesh() {
+        let blade = b4_60(3.19);
+        let data = PropellerData::new(
+            IceClass::PC5,
+            3.19,
+            blade.hub_ratio(),
+            blade.expanded_area_ratio(),
+            4,
+            2.63,
+        )
+        .unwrap();
+        let loads = IceLoads::compute(&data, Edition::Ur2007Corr1).unwrap();
+        let amplitude = |grid: [usize; 3]| {
+            let fem = FemBlade {
+                elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
+                grid,
+                order: ElementOrder::Quadratic,
+            };
+            load_cases(&blade, &loads, SIGMA_REF_NAB, &fem)
+                .unwrap()
+                .fatigue
+                .unwrap()
+        };
+        let (medium, fine) = (amplitude([20, 16, 3]), amplitude([24, 20, 4]));
+        for a in [medium, fine] {
+            assert_eq!([a.backward_case, a.forward_case], [1, 3]);
+            assert!(a.r_over_r < 0.5);
+        }
+        let change = (fine.sigma_ice_max_mpa - medium.sigma_ice_max_mpa).abs();
+        assert!(
+            change < 0.08 * fine.sigma_ice_max_mpa,
+            "{medium:?} {fine:?}"
+        );
     }
 
     /// The stations span the blade from its root to 0.975R, and the leading edge reads the

@@ -311,6 +311,7 @@ pub fn run(
         uri3: Vec::new(),
         uri3_governing: None,
         uri3_edges: None,
+        uri3_fatigue: None,
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
@@ -469,6 +470,7 @@ fn finish(
             results.uri3_governing =
                 Some((check.governing_case.clone(), check.beam_root_stress_mpa));
             results.uri3_edges = Some(check.edges.clone());
+            results.uri3_fatigue = check.fatigue;
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }

@@ -549,6 +549,30 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     // A ducted propeller has load cases 1, 3 and 5 only.
     let ducted = fem_of(&thin, &["--ducted"]);
     assert_eq!(ducted["fem"]["cases"].as_array().map(Vec::len), Some(3));
+    // The fatigue amplitude of cases 1 and 3 in the root area, and the full check on it
+    // when its four inputs are given: sigma_fat / sigma_eq against the required factor.
+    let amplitude = &fem["fatigue"];
+    assert_eq!(amplitude["backward_case"], 1);
+    assert!(amplitude["r_over_r"].as_f64().unwrap() < 0.5);
+    assert!(fem["fatigue_check"].is_null());
+    let inputs = [
+        "--sigma-exp",
+        "100",
+        "--sn-slope",
+        "10",
+        "--fatigue-reduction",
+        "0.5",
+        "--fatigue-sf",
+        "1.5",
+    ];
+    let check = fem_of(&thin, &inputs)["fem"]["fatigue_check"].clone();
+    let (eq, fat) = (
+        check["sigma_eq_mpa"].as_f64().unwrap(),
+        check["sigma_fat_mpa"].as_f64().unwrap(),
+    );
+    assert_eq!(fat, 50.0);
+    assert!((check["safety_factor"].as_f64().unwrap() - fat / eq).abs() < 1e-12);
+    assert!(eq < amplitude["sigma_ice_max_mpa"].as_f64().unwrap());
     // Without --fem there is no FEM result.
     let plain = json_of(&[
         "uri3",
@@ -567,6 +591,8 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
 fn uri3_fem_options_are_checked_by_name() {
     let err = error_of(&uri3(&["--rps", "2.5", "--fem"]));
     assert!(err.contains("--fem needs --propeller"), "{err}");
+    let err = error_of(&uri3(&["--rps", "2.5", "--fatigue-sf", "1.5"]));
+    assert!(err.contains("--fatigue-sf needs --fem"), "{err}");
     let with = |extra: &[&'static str]| {
         let mut v = vec![
             "uri3",
@@ -590,6 +616,11 @@ fn uri3_fem_options_are_checked_by_name() {
     );
     assert!(with(&["--young", "-1"]).contains("--young -1"));
     assert!(with(&["--poisson", "0.5"]).contains("--poisson 0.5"));
+    let partial = with(&["--sn-slope", "10", "--sigma-exp", "100"]);
+    assert!(
+        partial.contains("missing --fatigue-reduction, --fatigue-sf"),
+        "{partial}"
+    );
 }
 
 // 5. Rounded text.

@@ -5,8 +5,9 @@ use serde::Serialize;
 use std::error::Error;
 use std::time::Instant;
 use uri3_rules::{
-    Arrangement, Assessment, Edge, EdgeCheck, Edition, IceClass, IceLoads, Material, PitchType,
-    PropellerData, PropellerLocation, RootSection, Uri3Error, assess,
+    Arrangement, Assessment, Edge, EdgeCheck, Edition, FatigueCheck, FatigueInputs, IceClass,
+    IceLoads, Material, PitchType, PropellerData, PropellerLocation, RootSection, Uri3Error,
+    WeibullSpectrum, assess,
 };
 
 use super::{CliResult, significant};
@@ -96,6 +97,17 @@ pub struct Args {
     /// exemption (the rule's default per material is not confirmed, so it is an input).
     #[arg(long)]
     pub sigma_exp: Option<f64>,
+    /// S-N slope m of the full fatigue check with --fem (not confirmed from the rule text).
+    #[arg(long)]
+    pub sn_slope: Option<f64>,
+    /// Product of the reduction factors on sigma_Exp for the full fatigue check with --fem
+    /// (not confirmed from the rule text).
+    #[arg(long)]
+    pub fatigue_reduction: Option<f64>,
+    /// Required sigma_fat / sigma_eq of the full fatigue check with --fem (not confirmed
+    /// from the rule text).
+    #[arg(long)]
+    pub fatigue_sf: Option<f64>,
     /// Propeller location for N_ice: centre, wing or pulling (k1 = 1, 2, 3).
     #[arg(long, default_value = "centre")]
     pub location: String,
@@ -428,7 +440,20 @@ fn build_report(args: &Args) -> Result<Report, Box<dyn Error>> {
         (None, true) => {
             return Err("--fem needs --propeller: the load cases are solved on its blade".into());
         }
-        _ => None,
+        (_, false) => {
+            let fatigue = [
+                ("--sn-slope", args.sn_slope),
+                ("--fatigue-reduction", args.fatigue_reduction),
+                ("--fatigue-sf", args.fatigue_sf),
+            ];
+            if let Some((name, _)) = fatigue.iter().find(|(_, v)| v.is_some()) {
+                return Err(format!(
+                    "{name} needs --fem: the full fatigue check uses the FEM blade's stress"
+                )
+                .into());
+            }
+            None
+        }
     };
     Ok(Report {
         assessment,
@@ -622,10 +647,11 @@ struct FemCases {
     grid: [usize; 3],
     /// 4 (TET4) or 10 (TET10).
     nodes_per_element: usize,
-    /// One result per load case; `case` names it.
-    cases: Vec<crate::results::StrengthCase>,
-    /// Each case's uniform pressure on its patch of the FEM blade's wetted surface, MPa.
-    patch_pressure_mpa: Vec<f64>,
+    /// The cases, their patch pressures and the fatigue amplitude.
+    #[serde(flatten)]
+    rule: crate::rules::RuleCases,
+    /// The full fatigue check on that amplitude, when its four inputs are given.
+    fatigue_check: Option<uri3_rules::FatigueCheck>,
     /// The case with the lowest safety factor.
     governing_case: String,
     /// The rule's simplified root stress on the same root section (I3.6.3, C1 1.6), MPa.
@@ -645,11 +671,10 @@ fn fem_cases(
         2 => fem_tet::ElementOrder::Quadratic,
         o => return Err(format!("--fem-order {o}: must be 1 or 2").into()),
     };
-    let grid: [usize; 3] = args
-        .fem_grid
-        .as_slice()
-        .try_into()
-        .map_err(|_| format!("--fem-grid: expected three cell counts span,chord,thickness"))?;
+    let grid: [usize; 3] =
+        args.fem_grid.as_slice().try_into().map_err(|_| {
+            "--fem-grid: expected three cell counts span,chord,thickness".to_string()
+        })?;
     let elastic = fem_tet::Material::new(args.young, args.poisson, 0.0).map_err(|e| match e {
         fem_tet::FemError::InvalidParameter {
             field: field @ ("young" | "poisson"),
@@ -663,21 +688,68 @@ fn fem_cases(
         grid,
         order,
     };
-    let (cases, patch_pressure_mpa) =
-        crate::rules::load_cases(blade, &a.loads, a.sigma_ref_mpa, &fem).map_err(|e| {
-            let [s, c, t] = grid;
-            let spec = args.propeller.as_deref().unwrap_or_default();
-            format!("--fem with --fem-grid {s},{c},{t} on --propeller {spec}: {e}")
-        })?;
+    let rule = crate::rules::load_cases(blade, &a.loads, a.sigma_ref_mpa, &fem).map_err(|e| {
+        let [s, c, t] = grid;
+        let spec = args.propeller.as_deref().unwrap_or_default();
+        format!("--fem with --fem-grid {s},{c},{t} on --propeller {spec}: {e}")
+    })?;
+    let fatigue_check = match (fatigue_inputs(args)?, &rule.fatigue) {
+        (Some(inputs), Some(amplitude)) => {
+            let spectrum =
+                WeibullSpectrum::new(Edition::Ur2007Corr1, a.loads.arrangement, a.n_ice)?;
+            Some(FatigueCheck::new(
+                &spectrum,
+                amplitude.sigma_ice_max_mpa,
+                &inputs,
+            )?)
+        }
+        _ => None,
+    };
     Ok(FemCases {
         grid,
         nodes_per_element: if args.fem_order == 1 { 4 } else { 10 },
-        governing_case: crate::rules::governing(&cases),
-        passes: cases.iter().all(|c| c.safety_factor >= a.required_sf),
+        governing_case: crate::rules::governing(&rule.cases),
+        passes: rule.cases.iter().all(|c| c.safety_factor >= a.required_sf),
         beam_root_stress_mpa: crate::rules::beam_root_stress_mpa(blade, &a.loads)?,
-        cases,
-        patch_pressure_mpa,
+        rule,
+        fatigue_check,
     })
+}
+
+/// The full fatigue check's inputs: all four options, or none.
+fn fatigue_inputs(args: &Args) -> Result<Option<FatigueInputs>, String> {
+    let given = [
+        ("--sigma-exp", args.sigma_exp),
+        ("--sn-slope", args.sn_slope),
+        ("--fatigue-reduction", args.fatigue_reduction),
+        ("--fatigue-sf", args.fatigue_sf),
+    ];
+    match given {
+        [
+            (_, Some(sigma_exp_mpa)),
+            (_, Some(sn_slope_m)),
+            (_, Some(reduction_factor)),
+            (_, Some(required_sf)),
+        ] => Ok(Some(FatigueInputs {
+            sigma_exp_mpa,
+            reduction_factor,
+            sn_slope_m,
+            required_sf,
+        })),
+        _ if given[1..].iter().all(|(_, v)| v.is_none()) => Ok(None),
+        _ => {
+            let missing: Vec<&str> = given
+                .iter()
+                .filter(|(_, v)| v.is_none())
+                .map(|(name, _)| *name)
+                .collect();
+            Err(format!(
+                "the full fatigue check needs --sigma-exp, --sn-slope, --fatigue-reduction and \
+                 --fatigue-sf together; missing {}",
+                missing.join(", ")
+            ))
+        }
+    }
 }
 
 /// The FEM load cases: peak stress and safety factor of each.
@@ -690,7 +762,7 @@ fn fem_table(fem: &FemCases) -> String {
         "\nFEM blade, TET{} {s}x{c}x{t}, clamped at the root (I3.6.3, required SF 1.5):\n{:<14} {:>12} {:>16} {:>8}",
         fem.nodes_per_element, "case", "p MPa", "von Mises MPa", "SF"
     );
-    for (case, p) in fem.cases.iter().zip(&fem.patch_pressure_mpa) {
+    for (case, p) in fem.rule.cases.iter().zip(&fem.rule.patch_pressure_mpa) {
         let verdict = if case.safety_factor >= 1.5 {
             "passes"
         } else {
@@ -708,6 +780,32 @@ fn fem_table(fem: &FemCases) -> String {
          The peaks under the tip cases grow with the mesh on a thin tip: compare at equal grids.",
         fem.governing_case, fem.beam_root_stress_mpa
     );
+    if let Some(f) = &fem.rule.fatigue {
+        let _ = writeln!(
+            out,
+            "fatigue (I3.6.4): (sigma_ice)max {:.1} MPa, half the principal stress range \
+             between cases {} and {}, at r/R {:.2}",
+            f.sigma_ice_max_mpa, f.backward_case, f.forward_case, f.r_over_r
+        );
+    }
+    match &fem.fatigue_check {
+        Some(c) => {
+            let _ = writeln!(
+                out,
+                "  sigma_eq at 1e8 cycles {:.1} MPa, sigma_fat {:.1} MPa, SF {:.2}: {}",
+                c.sigma_eq_mpa,
+                c.sigma_fat_mpa,
+                c.safety_factor,
+                if c.passes { "passes" } else { "FAILS" }
+            );
+        }
+        None => {
+            let _ = writeln!(
+                out,
+                "  the full check needs --sigma-exp, --sn-slope, --fatigue-reduction and --fatigue-sf"
+            );
+        }
+    }
     out
 }
 
