@@ -61,6 +61,8 @@ pub struct RuleInputs<'a> {
     pub strength: &'a uri3_rules::Material,
     /// The FEM blade.
     pub fem: FemBlade,
+    /// Where to write the load cases' stress fields (VTU), if anywhere.
+    pub vtu: Option<&'a std::path::Path>,
 }
 
 /// Runs every load case of the class on the full-scale FEM blade.
@@ -88,7 +90,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         cases,
         patch_pressure_mpa,
         fatigue,
-    } = load_cases(&full, &loads, sigma_ref, &inputs.fem)?;
+    } = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
     Ok(RuleCheck {
         class: inputs.class.to_uppercase(),
         diameter_m: inputs.diameter_m,
@@ -152,17 +154,20 @@ pub struct FatigueAmplitude {
 /// uniform pressure on the case's patch of the wetted surface, sized so that it carries the
 /// case's force (I3.4.4.3), the blade clamped at the root, the peak von Mises stress
 /// against `sigma_ref_mpa` (I3.6.3); and the fatigue amplitude of the case pairs (I3.6.4).
+/// With `vtu`, writes every case's displacement and stress fields there, prefixed `case1_`
+/// to `case5_`, for ParaView.
 pub fn load_cases(
     blade: &Propeller,
     loads: &IceLoads,
     sigma_ref_mpa: f64,
     fem: &FemBlade,
+    vtu: Option<&std::path::Path>,
 ) -> Result<RuleCases, BrashError> {
     let model = BladeFem::new(blade, fem.grid, fem.order)?;
     let analysis = model.analysis(fem.elastic)?;
     let mut cases = Vec::new();
     let mut pressures = Vec::new();
-    let mut stresses = Vec::new();
+    let mut solutions = Vec::new();
     for case in &loads.load_cases {
         let inside = |f: &WettedFace| covers(case, f);
         let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
@@ -184,9 +189,26 @@ pub fn load_cases(
             candidate_stresses_mpa: Vec::new(),
         });
         pressures.push(p_mpa);
-        stresses.push((case.id, sol.element_stress));
+        solutions.push((case.id, sol));
     }
-    let stress_of = |id: u8| stresses.iter().find(|(i, _)| *i == id).map(|(_, s)| s);
+    if let Some(path) = vtu {
+        let names: Vec<String> = solutions
+            .iter()
+            .map(|(id, _)| format!("case{id}"))
+            .collect();
+        let cases: Vec<(&str, &fem_tet::StaticSolution)> = names
+            .iter()
+            .zip(&solutions)
+            .map(|(name, (_, sol))| (name.as_str(), sol))
+            .collect();
+        fem_tet::io::write_vtu_cases(path, &model.mesh, &cases)?;
+    }
+    let stress_of = |id: u8| {
+        solutions
+            .iter()
+            .find(|(i, _)| *i == id)
+            .map(|(_, s)| &s.element_stress)
+    };
     let fatigue = FATIGUE_PAIRS
         .iter()
         .filter_map(|&[b, f]| {
@@ -442,7 +464,7 @@ mod tests {
                 grid,
                 order: ElementOrder::Quadratic,
             };
-            load_cases(&blade, &loads, SIGMA_REF_NAB, &fem)
+            load_cases(&blade, &loads, SIGMA_REF_NAB, &fem, None)
                 .unwrap()
                 .fatigue
                 .unwrap()

@@ -463,7 +463,7 @@ fn finish(
     points: &[OperatingLoads],
     start: Instant,
 ) -> Result<RunResults, BrashError> {
-    match rule_check(scenario, plan, prop) {
+    match rule_check(scenario, plan, prop, folder) {
         Ok(check) => {
             folder.write_json("uri3.json", &check)?;
             results.uri3 = check.cases.clone();
@@ -570,7 +570,13 @@ fn strength(
 }
 
 /// Stage 6: the rule check at full scale.
-fn rule_check(scenario: &Scenario, plan: &Plan, prop: &Propeller) -> Result<RuleCheck, BrashError> {
+fn rule_check(
+    scenario: &Scenario,
+    plan: &Plan,
+    prop: &Propeller,
+    folder: &RunFolder,
+) -> Result<RuleCheck, BrashError> {
+    let vtu = folder.path("uri3_cases.vtu");
     let d_full = scenario.rules.full_scale_diameter;
     let rps = scenario.rules.full_scale_rps.unwrap_or_else(|| {
         // Froude similarity: n_full = n_model sqrt(D_model / D_full).
@@ -588,6 +594,7 @@ fn rule_check(scenario: &Scenario, plan: &Plan, prop: &Propeller) -> Result<Rule
             grid: fem_grid(plan),
             order: element_order(scenario),
         },
+        vtu: scenario.output.vtk.then(|| vtu.as_path()),
     })
 }
 

@@ -573,6 +573,13 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     assert_eq!(fat, 50.0);
     assert!((check["safety_factor"].as_f64().unwrap() - fat / eq).abs() < 1e-12);
     assert!(eq < amplitude["sigma_ice_max_mpa"].as_f64().unwrap());
+    // --vtu writes every case's fields to one ParaView file.
+    let vtu = std::env::temp_dir().join(format!("brash-cli-{}-uri3.vtu", std::process::id()));
+    fem_of(&thin, &["--vtu", vtu.to_str().unwrap()]);
+    let text = std::fs::read_to_string(&vtu).unwrap();
+    for case in 1..=5 {
+        assert!(text.contains(&format!("Name=\"case{case}_von_mises\"")));
+    }
     // Without --fem there is no FEM result.
     let plain = json_of(&[
         "uri3",
@@ -591,6 +598,8 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
 fn uri3_fem_options_are_checked_by_name() {
     let err = error_of(&uri3(&["--rps", "2.5", "--fem"]));
     assert!(err.contains("--fem needs --propeller"), "{err}");
+    let err = error_of(&uri3(&["--rps", "2.5", "--vtu", "x.vtu"]));
+    assert!(err.contains("--vtu needs --fem"), "{err}");
     let err = error_of(&uri3(&["--rps", "2.5", "--fatigue-sf", "1.5"]));
     assert!(err.contains("--fatigue-sf needs --fem"), "{err}");
     let with = |extra: &[&'static str]| {

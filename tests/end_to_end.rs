@@ -95,7 +95,8 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     assert!(cases.iter().any(|c| c.contains("3 strips")), "{cases:?}");
     assert!(cases.iter().any(|c| c.contains("full field")), "{cases:?}");
 
-    // UR I3: five load cases, each with a finite positive safety factor.
+    // UR I3: five load cases, each with a finite positive safety factor, the fatigue
+    // amplitude of a case pair in the root area and the edge check along both edges.
     assert_eq!(results.uri3.len(), 5);
     for c in &results.uri3 {
         assert!(
@@ -103,6 +104,11 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
             "{c:?}"
         );
     }
+    let fatigue = results.uri3_fatigue.expect("fatigue amplitude");
+    assert!(fatigue.sigma_ice_max_mpa > 0.0 && fatigue.r_over_r < 0.5);
+    let edges = results.uri3_edges.as_ref().expect("edge check");
+    assert_eq!(edges.leading.len(), brash::rules::EDGE_STATIONS);
+    assert_eq!(edges.trailing.len(), brash::rules::EDGE_STATIONS);
 
     // The run folder: the report, the tables as JSON, the histories, the ParaView file.
     for file in [
@@ -113,6 +119,7 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         "ice_flow.json",
         "history_j0_50.csv",
         "blade_stress.vtu",
+        "uri3_cases.vtu",
     ] {
         assert!(
             out.join(file).is_file(),

@@ -97,6 +97,10 @@ pub struct Args {
     /// exemption (the rule's default per material is not confirmed, so it is an input).
     #[arg(long)]
     pub sigma_exp: Option<f64>,
+    /// With --fem, write each load case's displacement and stress fields to this .vtu
+    /// (fields prefixed case1_ to case5_).
+    #[arg(long)]
+    pub vtu: Option<std::path::PathBuf>,
     /// S-N slope m of the full fatigue check with --fem (not confirmed from the rule text).
     #[arg(long)]
     pub sn_slope: Option<f64>,
@@ -441,16 +445,17 @@ fn build_report(args: &Args) -> Result<Report, Box<dyn Error>> {
             return Err("--fem needs --propeller: the load cases are solved on its blade".into());
         }
         (_, false) => {
+            let vtu = args.vtu.as_ref().map(|_| 0.0);
             let fatigue = [
+                ("--vtu", vtu),
                 ("--sn-slope", args.sn_slope),
                 ("--fatigue-reduction", args.fatigue_reduction),
                 ("--fatigue-sf", args.fatigue_sf),
             ];
             if let Some((name, _)) = fatigue.iter().find(|(_, v)| v.is_some()) {
-                return Err(format!(
-                    "{name} needs --fem: the full fatigue check uses the FEM blade's stress"
-                )
-                .into());
+                return Err(
+                    format!("{name} needs --fem: it is about the FEM blade's stress").into(),
+                );
             }
             None
         }
@@ -688,11 +693,13 @@ fn fem_cases(
         grid,
         order,
     };
-    let rule = crate::rules::load_cases(blade, &a.loads, a.sigma_ref_mpa, &fem).map_err(|e| {
-        let [s, c, t] = grid;
-        let spec = args.propeller.as_deref().unwrap_or_default();
-        format!("--fem with --fem-grid {s},{c},{t} on --propeller {spec}: {e}")
-    })?;
+    let vtu = args.vtu.as_deref();
+    let rule =
+        crate::rules::load_cases(blade, &a.loads, a.sigma_ref_mpa, &fem, vtu).map_err(|e| {
+            let [s, c, t] = grid;
+            let spec = args.propeller.as_deref().unwrap_or_default();
+            format!("--fem with --fem-grid {s},{c},{t} on --propeller {spec}: {e}")
+        })?;
     let fatigue_check = match (fatigue_inputs(args)?, &rule.fatigue) {
         (Some(inputs), Some(amplitude)) => {
             let spectrum =

@@ -1,7 +1,7 @@
 //! File formats: Gmsh MSH 4.1 import (a Gmsh 4.8 TET10 file, tests/data/beam_small.msh
 //! from beam_small.geo), VTU and CalculiX export.
 
-use fem_tet::io::{InpModel, read_msh, write_inp, write_vtu};
+use fem_tet::io::{InpModel, read_msh, write_inp, write_vtu, write_vtu_cases};
 use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis};
 
 use crate::common::*;
@@ -71,6 +71,17 @@ fn vtu_and_inp_export() {
             "missing {field}"
         );
     }
+    // Two cases in one file: each field once per case, prefixed by the case's name.
+    let both = dir.join("beam_cases.vtu");
+    write_vtu_cases(&both, &mesh, &[("up", &s), ("down", &s)]).unwrap();
+    let text = std::fs::read_to_string(&both).unwrap();
+    for case in ["up", "down"] {
+        for field in ["displacement", "von_mises", "element_von_mises"] {
+            let tag = format!("Name=\"{case}_{field}\"");
+            assert_eq!(text.matches(&tag).count(), 1, "{tag}");
+        }
+    }
+    assert!(!text.contains("Name=\"von_mises\""));
     let inp = dir.join("beam.inp");
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
     let loads = [

@@ -6,4 +6,4 @@ mod vtu;
 
 pub use inp::{InpModel, write_inp};
 pub use msh::{parse_msh, read_msh};
-pub use vtu::write_vtu;
+pub use vtu::{write_vtu, write_vtu_cases};

@@ -20,6 +20,18 @@ pub fn write_vtu(
     mesh: &TetMesh,
     solution: Option<&StaticSolution>,
 ) -> Result<()> {
+    let cases: Vec<(&str, &StaticSolution)> = solution.map(|s| ("", s)).into_iter().collect();
+    write_vtu_cases(path, mesh, &cases)
+}
+
+/// Writes `mesh` as a `.vtu` file with the fields of [`write_vtu`] for each of several load
+/// cases on it, each field's name prefixed by its case's name and `_` (`case1_von_mises`);
+/// an empty name leaves the fields unprefixed.
+pub fn write_vtu_cases(
+    path: impl AsRef<std::path::Path>,
+    mesh: &TetMesh,
+    cases: &[(&str, &StaticSolution)],
+) -> Result<()> {
     let path = path.as_ref();
     let npc = mesh.order().nodes_per_cell();
     let cell_type = match mesh.order() {
@@ -27,22 +39,30 @@ pub fn write_vtu(
         ElementOrder::Quadratic => CellType::QuadraticTetra,
     };
     let mut data = Attributes::new();
-    if let Some(s) = solution {
+    for (case, s) in cases {
+        let name = |field: &str| {
+            if case.is_empty() {
+                field.to_owned()
+            } else {
+                format!("{case}_{field}")
+            }
+        };
         let flat = |rows: &[[f64; 3]]| rows.iter().flatten().copied().collect::<Vec<f64>>();
         let flat6 = |rows: &[[f64; 6]]| rows.iter().flatten().copied().collect::<Vec<f64>>();
         data.point
-            .push(Attribute::vectors("displacement").with_data(flat(&s.displacement)));
+            .push(Attribute::vectors(name("displacement")).with_data(flat(&s.displacement)));
         data.point
-            .push(Attribute::generic("stress", 6).with_data(flat6(&s.nodal_stress)));
+            .push(Attribute::generic(name("stress"), 6).with_data(flat6(&s.nodal_stress)));
         data.point
-            .push(Attribute::generic("strain", 6).with_data(flat6(&s.nodal_strain)));
+            .push(Attribute::generic(name("strain"), 6).with_data(flat6(&s.nodal_strain)));
         data.point
-            .push(Attribute::scalars("von_mises", 1).with_data(s.von_mises()));
+            .push(Attribute::scalars(name("von_mises"), 1).with_data(s.von_mises()));
         data.point.push(
-            Attribute::generic("principal_stress", 3).with_data(flat(&s.principal_stresses())),
+            Attribute::generic(name("principal_stress"), 3)
+                .with_data(flat(&s.principal_stresses())),
         );
         data.cell.push(
-            Attribute::scalars("element_von_mises", 1)
+            Attribute::scalars(name("element_von_mises"), 1)
                 .with_data(s.element_stress.iter().map(von_mises).collect::<Vec<f64>>()),
         );
     }
