@@ -257,7 +257,8 @@ fn realisations_table(md: &mut Markdown, results: &RunResults, strips: usize) {
     md.paragraph(
         "Each point ran several times, each run releasing the ice a fraction of a blade \
          passage later, so the runs meet the blades at evenly spread phases. Table 7 above is \
-         each point's first run; the strength stage takes its critical instant from all runs.",
+         each point's first run; the trend check below takes the mean of the runs, and the \
+         strength stage its critical instant from all runs.",
     );
     let table: Vec<Vec<String>> = rows
         .iter()
@@ -616,16 +617,52 @@ fn seed_growth_against(ice: &[&IceFlowPoint], seed: &SeedIceFlow) -> Option<Stri
     ))
 }
 
+/// `point` with its eta drop and error taken over all its runs when it ran several times
+/// (`ice.realisations` > 1): the mean, and as its error the larger of the runs' standard
+/// error and the runs' own batch-means errors combined for a mean. With a handful of runs
+/// their scatter alone is too uncertain an error (two degrees of freedom for three runs).
+fn with_drop_of_all_runs(point: &IceFlowPoint, runs: &[RealisationRow]) -> IceFlowPoint {
+    let own: Vec<&RealisationRow> = runs.iter().filter(|r| r.j == point.j).collect();
+    if own.len() < 2 {
+        return point.clone();
+    }
+    let n = own.len() as f64;
+    let drops: Vec<f64> = own.iter().map(|r| r.eta_drop).collect();
+    let (mean, sd) = mean_and_sd(&drops);
+    let batch = own
+        .iter()
+        .map(|r| r.eta_drop_error.powi(2))
+        .sum::<f64>()
+        .sqrt()
+        / n;
+    IceFlowPoint {
+        eta_drop: mean,
+        eta_drop_error: (sd / n.sqrt()).max(batch),
+        ..point.clone()
+    }
+}
+
 /// The seed's three trends, each checked on this run's numbers; with `seed` (the seed's
 /// case) also against the seed's own growth of the eta drop.
 fn trends(md: &mut Markdown, results: &RunResults, seed: Option<&SeedIceFlow>) {
     md.heading("The seed's trends, checked");
-    let mut ice: Vec<&IceFlowPoint> = results.ice_flow.iter().filter(|p| p.j > 0.0).collect();
-    ice.sort_by(|a, b| a.j.total_cmp(&b.j));
+    let mut points: Vec<IceFlowPoint> = results
+        .ice_flow
+        .iter()
+        .filter(|p| p.j > 0.0)
+        .map(|p| with_drop_of_all_runs(p, &results.realisations))
+        .collect();
+    points.sort_by(|a, b| a.j.total_cmp(&b.j));
+    let ice: Vec<&IceFlowPoint> = points.iter().collect();
     if ice.is_empty() {
         md.paragraph("No ice-flow point ran: no trend can be checked.");
         return;
     }
+    let runs = results
+        .realisations
+        .iter()
+        .filter(|r| r.j == ice[0].j)
+        .count();
     let drops: Vec<String> = ice
         .iter()
         .map(|p| {
@@ -637,6 +674,10 @@ fn trends(md: &mut Markdown, results: &RunResults, seed: Option<&SeedIceFlow>) {
             )
         })
         .collect();
+    let drops_text = match runs {
+        0 | 1 => drops.join("; "),
+        n => format!("mean of {n} runs: {}", drops.join("; ")),
+    };
     let drop_trend = drop_trend(&ice);
     let seed_growth = seed.and_then(|s| seed_growth_against(&ice, s));
     let kq_up_kt_down: Vec<String> = ice
@@ -672,7 +713,7 @@ fn trends(md: &mut Markdown, results: &RunResults, seed: Option<&SeedIceFlow>) {
         &[
             vec![
                 "the eta drop grows with J".into(),
-                drops.join("; "),
+                drops_text,
                 match &seed_growth {
                     Some(g) => format!("{drop_trend}; {g}"),
                     None => drop_trend.into(),
@@ -1236,6 +1277,41 @@ mod tests {
         let mut md = Markdown::new("t");
         realisations_table(&mut md, &results, 7);
         assert!(!md.as_str().contains("Independent runs"));
+    }
+
+    #[test]
+    fn the_drop_trend_of_several_runs_takes_their_mean_and_the_larger_error() {
+        let row = |j: f64, index: usize, eta_drop: f64, eta_drop_error: f64| RealisationRow {
+            j,
+            index,
+            release_delay_s: 0.0,
+            eta_drop,
+            eta_drop_error,
+            impacts: 10,
+            largest_full_field_mpa: f64::NAN,
+            largest_strips_mpa: f64::NAN,
+        };
+        // Three runs at 2, 3 and 4 %: mean 3 %, standard error 0.577 points, larger than
+        // the batch-means 0.3 points each combined, 0.173.
+        let runs = [
+            row(0.4, 0, 0.02, 0.003),
+            row(0.4, 1, 0.03, 0.003),
+            row(0.4, 2, 0.04, 0.003),
+        ];
+        let p = with_drop_of_all_runs(&point(0.4, 0.02, 0.003), &runs);
+        assert!((p.eta_drop - 0.03).abs() < 1e-12);
+        assert!((p.eta_drop_error - 0.01 / 3f64.sqrt()).abs() < 1e-12);
+        // Runs that agree better than their own errors keep the batch-means error.
+        let close = [
+            row(0.4, 0, 0.030, 0.006),
+            row(0.4, 1, 0.031, 0.006),
+            row(0.4, 2, 0.029, 0.006),
+        ];
+        let p = with_drop_of_all_runs(&point(0.4, 0.03, 0.006), &close);
+        assert!((p.eta_drop_error - 0.006 * 3f64.sqrt() / 3.0).abs() < 1e-12);
+        // One run, or runs of other J: the point as it is.
+        let p = with_drop_of_all_runs(&point(0.5, 0.05, 0.004), &runs);
+        assert_eq!((p.eta_drop, p.eta_drop_error), (0.05, 0.004));
     }
 
     #[test]
