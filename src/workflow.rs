@@ -594,7 +594,7 @@ fn rule_check(
             grid: fem_grid(plan),
             order: element_order(scenario),
         },
-        vtu: scenario.output.vtk.then(|| vtu.as_path()),
+        vtu: scenario.output.vtk.then_some(vtu.as_path()),
     })
 }
 
