@@ -30,6 +30,8 @@ pub struct WettedFace {
     pub area: f64,
     /// Centroid in blade-0 coordinates, m.
     pub centroid: [f64; 3],
+    /// Unit outward normal.
+    pub normal: [f64; 3],
 }
 
 /// One blade ready for fem-tet.
@@ -77,6 +79,7 @@ impl BladeFem {
                         chord_fraction: face.params[1],
                         area: solid.face_area(f),
                         centroid: solid.face_centroid(f),
+                        normal: solid.face_normal(f),
                     });
                 }
             }

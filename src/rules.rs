@@ -90,6 +90,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         cases,
         patch_pressure_mpa,
         fatigue,
+        ..
     } = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
     Ok(RuleCheck {
         class: inputs.class.to_uppercase(),
@@ -129,6 +130,8 @@ pub struct RuleCases {
     pub patch_pressure_mpa: Vec<f64>,
     /// The largest fatigue stress amplitude of the pairs the arrangement has.
     pub fatigue: Option<FatigueAmplitude>,
+    /// Each case's torque about the spindle axis, kNm (see [`spindle_torque_knm`]).
+    pub spindle_torque_knm: Vec<f64>,
 }
 
 /// The backward-forward load-case pairs of the fatigue amplitude (UR I3 2007, I3.6.4): cases
@@ -168,6 +171,7 @@ pub fn load_cases(
     let mut cases = Vec::new();
     let mut pressures = Vec::new();
     let mut solutions = Vec::new();
+    let mut spindle = Vec::new();
     for case in &loads.load_cases {
         let inside = |f: &WettedFace| covers(case, f);
         let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
@@ -189,6 +193,7 @@ pub fn load_cases(
             candidate_stresses_mpa: Vec::new(),
         });
         pressures.push(p_mpa);
+        spindle.push(spindle_torque_knm(&model, p_mpa, inside));
         solutions.push((case.id, sol));
     }
     if let Some(path) = vtu {
@@ -225,6 +230,7 @@ pub fn load_cases(
         cases,
         patch_pressure_mpa: pressures,
         fatigue,
+        spindle_torque_knm: spindle,
     })
 }
 
@@ -271,6 +277,28 @@ fn principal_half_range(backward: &[f64; 6], forward: &[f64; 6]) -> f64 {
     let d: [f64; 6] = std::array::from_fn(|k| forward[k] - backward[k]);
     let p = fem_tet::material::principal_stresses(&d);
     0.5 * p[0].abs().max(p[2].abs())
+}
+
+/// The torque about the spindle axis of a uniform pressure `p_mpa` on the wetted faces
+/// `inside` keeps, kNm (UR I3 2007, I3.4.4.6: the spindle torque of a load case on its
+/// area). The spindle axis is blade 0's reference line, the z axis through the shaft
+/// centre; positive turns the blade from +x toward +y. A face carries -p A n, n its unit
+/// outward normal.
+pub fn spindle_torque_knm(
+    model: &BladeFem,
+    p_mpa: f64,
+    inside: impl Fn(&WettedFace) -> bool,
+) -> f64 {
+    let torque_nm: f64 = model
+        .wetted
+        .iter()
+        .filter(|f| inside(f))
+        .map(|f| {
+            let force = f.normal.map(|n| -p_mpa * 1e6 * f.area * n);
+            f.centroid[0] * force[1] - f.centroid[1] * force[0]
+        })
+        .sum();
+    torque_nm / 1e3
 }
 
 /// The name of the case with the lowest safety factor.
@@ -479,6 +507,61 @@ mod tests {
             change < 0.08 * fine.sigma_ice_max_mpa,
             "{medium:?} {fine:?}"
         );
+    }
+
+    /// Each case's spindle torque, summed over its faces, is the moment about the spindle
+    /// axis that the FEM's root reactions balance. The FEM spreads the pressure over the
+    /// curved TET10 faces, the torque over their flat corner triangles: they agree to 1 %
+    /// (measured 0.12 to 0.47 %).
+    #[test]
+    fn the_spindle_torque_is_balanced_by_the_root_reactions() {
+        let blade = b4_60(3.19);
+        let data = PropellerData::new(
+            IceClass::PC5,
+            3.19,
+            0.2,
+            blade.expanded_area_ratio(),
+            4,
+            2.63,
+        )
+        .unwrap();
+        let loads = IceLoads::compute(&data, Edition::Ur2007Corr1).unwrap();
+        let model = BladeFem::new(&blade, [12, 10, 2], ElementOrder::Quadratic).unwrap();
+        let analysis = model
+            .analysis(Material::new(117.6e9, 0.34, 0.0).unwrap())
+            .unwrap();
+        for case in &loads.load_cases {
+            let inside = |f: &WettedFace| covers(case, f);
+            let p = case.uniform_pressure_mpa(model.area_where(inside)).unwrap();
+            let torque = spindle_torque_knm(&model, p, inside);
+            let field = model
+                .wetted
+                .iter()
+                .map(|f| if inside(f) { p * 1e6 } else { 0.0 })
+                .collect();
+            let sol = analysis.solve(&[model.face_pressures(field)]).unwrap();
+            let points = model.mesh.points();
+            let reaction: f64 = sol
+                .reactions
+                .iter()
+                .zip(points)
+                .map(|(r, x)| x[0] * r[1] - x[1] * r[0])
+                .sum();
+            let balance = (torque + reaction / 1e3).abs() / torque.abs();
+            assert!(
+                balance < 0.01,
+                "case {}: {torque} kNm against {} kNm",
+                case.id,
+                -reaction / 1e3
+            );
+            // The lever arm is a fraction of the chord (0.17 to 0.47 m; c0.7 is 1.06 m).
+            let arm = torque / case.force_kn;
+            assert!(
+                arm.abs() < blade.chord(0.7),
+                "case {}: arm {arm} m",
+                case.id
+            );
+        }
     }
 
     /// The stations span the blade from its root to 0.975R, and the leading edge reads the

@@ -549,6 +549,16 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     // A ducted propeller has load cases 1, 3 and 5 only.
     let ducted = fem_of(&thin, &["--ducted"]);
     assert_eq!(ducted["fem"]["cases"].as_array().map(Vec::len), Some(3));
+    // The spindle torque: the largest of the cases' torques about the spindle axis, at
+    // least the rule's minimum.
+    let torques = fem["spindle_torque_knm"].as_array().unwrap().iter();
+    let largest = torques
+        .map(|q| q.as_f64().unwrap().abs())
+        .fold(0.0, f64::max);
+    let q = &fem["spindle_torque"];
+    assert_eq!(q["from_load_cases_knm"].as_f64(), Some(largest));
+    let minimum = q["minimum_knm"].as_f64().unwrap();
+    assert_eq!(q["qsmax_knm"].as_f64(), Some(largest.max(minimum)));
     // The fatigue amplitude of cases 1 and 3 in the root area, and the full check on it
     // when its four inputs are given: sigma_fat / sigma_eq against the required factor.
     let amplitude = &fem["fatigue"];

@@ -657,6 +657,9 @@ struct FemCases {
     rule: crate::rules::RuleCases,
     /// The full fatigue check on that amplitude, when its four inputs are given.
     fatigue_check: Option<uri3_rules::FatigueCheck>,
+    /// Qsmax from the load cases' torques about the spindle axis, at least 0.25 F c0.7
+    /// (I3.4.4.6).
+    spindle_torque: uri3_rules::SpindleTorque,
     /// The case with the lowest safety factor.
     governing_case: String,
     /// The rule's simplified root stress on the same root section (I3.6.3, C1 1.6), MPa.
@@ -712,7 +715,16 @@ fn fem_cases(
         }
         _ => None,
     };
+    let arms: Vec<(u8, f64)> = a
+        .loads
+        .load_cases
+        .iter()
+        .zip(&rule.spindle_torque_knm)
+        .map(|(c, q)| (c.id, q / c.force_kn))
+        .collect();
+    let spindle_torque = a.loads.spindle_torque(blade.chord(0.7), &arms)?;
     Ok(FemCases {
+        spindle_torque,
         grid,
         nodes_per_element: if args.fem_order == 1 { 4 } else { 10 },
         governing_case: crate::rules::governing(&rule.cases),
@@ -786,6 +798,15 @@ fn fem_table(fem: &FemCases) -> String {
         "governing: {}; the rule's simplified root stress on the same root section is {:.1} MPa. \
          The peaks under the tip cases grow with the mesh on a thin tip: compare at equal grids.",
         fem.governing_case, fem.beam_root_stress_mpa
+    );
+    let q = &fem.spindle_torque;
+    let _ = writeln!(
+        out,
+        "spindle torque (I3.4.4.6): largest of the cases on the blade {:.1} kNm, minimum \
+         0.25 F c0.7 {:.1} kNm, Qsmax {:.1} kNm",
+        q.from_load_cases_knm.unwrap_or(f64::NAN),
+        q.minimum_knm,
+        q.qsmax_knm
     );
     if let Some(f) = &fem.rule.fatigue {
         let _ = writeln!(

@@ -232,6 +232,27 @@ fn surface_volume_matches_tet_volume() {
     assert!((vs / vt - 1.0).abs() < 5e-3, "surface {vs} vs tets {vt}");
 }
 
+/// The faces' normals are outward and close the surface: the sum of n A vanishes, and
+/// (1/3) sum (c . n) A over the faces is the TET4 volume (divergence theorem, exact for
+/// flat faces).
+#[test]
+fn face_normals_are_outward_and_close_the_surface() {
+    let m = b4_60()
+        .blade_solid_mesh(&opts(8, 10, 2, TetOrder::Linear))
+        .unwrap();
+    let mut sum = [0.0; 3];
+    let mut volume = 0.0;
+    for f in 0..m.boundary.len() {
+        let (n, a, c) = (m.face_normal(f), m.face_area(f), m.face_centroid(f));
+        assert!((n.iter().map(|x| x * x).sum::<f64>() - 1.0).abs() < 1e-12);
+        (0..3).for_each(|k| sum[k] += n[k] * a);
+        volume += (c[0] * n[0] + c[1] * n[1] + c[2] * n[2]) * a / 3.0;
+    }
+    let area: f64 = (0..m.boundary.len()).map(|f| m.face_area(f)).sum();
+    assert!(sum.iter().all(|s| s.abs() < 1e-12 * area), "{sum:?}");
+    assert!((volume / m.volume() - 1.0).abs() < 1e-10);
+}
+
 /// Boundary faces close the solid, wound outward: as a surface they form a closed
 /// oriented manifold whose enclosed volume equals the TET4 volume (divergence theorem,
 /// exact up to rounding). Every tag is present.

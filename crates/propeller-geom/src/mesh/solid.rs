@@ -239,6 +239,15 @@ impl SolidMesh {
         0.5 * dot(v, v).sqrt()
     }
 
+    /// Unit outward normal of boundary face `f` (of its corner triangle).
+    pub fn face_normal(&self, f: usize) -> [f64; 3] {
+        let n = &self.boundary[f].nodes;
+        let [a, b, c] = [n[0], n[1], n[2]].map(|k| self.points[k]);
+        let v = cross(sub(b, a), sub(c, a));
+        let len = dot(v, v).sqrt();
+        v.map(|x| x / len)
+    }
+
     /// Centroid of boundary face `f` (of its corner triangle), m.
     pub fn face_centroid(&self, f: usize) -> [f64; 3] {
         let n = &self.boundary[f].nodes;
