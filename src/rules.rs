@@ -1,7 +1,8 @@
 //! The UR I3 standard check on the FEM blade: the rule's load cases at full scale, each a
 //! uniform pressure on its patch (I3.4.4.3), the blade clamped at the root, SF per case
-//! against sigma_ref (I3.6.3, seed eq. 19), and the case that governs; and the edge and
-//! tip thickness the rule asks of the same blade (I3.6.5).
+//! against sigma_ref (I3.6.3, seed eq. 19), and the case that governs; the fatigue stress
+//! amplitude of the forward-backward case pairs (I3.6.4), each case's spindle torque
+//! (I3.4.4.6), and the edge and tip thickness the rule asks of the same blade (I3.6.5).
 
 use crate::blade::{BladeFem, WettedFace};
 use crate::error::BrashError;
