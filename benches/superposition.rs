@@ -1,7 +1,9 @@
 //! Cost of the workflow's own steps around the solvers: planning the default scenario,
 //! spreading DEM contact forces over the FEM surface (the contact footprint), and one
 //! strength case on the quick blade (superposed pressure, strip average, solve on the
-//! factorised TET10 blade). The solvers have their own benches in their crates.
+//! factorised TET10 blade), and the whole UR I3 check of the quick blade at full scale
+//! (mesh, factorisation, five load cases, fatigue amplitude, spindle torques) and its edge
+//! thickness. The solvers have their own benches in their crates.
 
 use brash::blade::BladeFem;
 use brash::ice::ContactSample;
@@ -56,6 +58,32 @@ fn bench(c: &mut Criterion) {
                 BladeFem::centrifugal(10.0),
             ];
             analysis.solve(&loads).expect("solve")
+        })
+    });
+
+    let full = brash::rules::scaled(&prop, 3.19).expect("full scale");
+    let data = uri3_rules::PropellerData::new(
+        uri3_rules::IceClass::PC5,
+        3.19,
+        full.hub_ratio(),
+        full.expanded_area_ratio(),
+        4,
+        2.63,
+    )
+    .expect("PC5 propeller");
+    let loads =
+        uri3_rules::IceLoads::compute(&data, uri3_rules::Edition::Ur2007Corr1).expect("rule loads");
+    let blade = brash::rules::FemBlade {
+        elastic: material,
+        grid: [12, 10, 2],
+        order: ElementOrder::Quadratic,
+    };
+    c.bench_function("uri3_load_cases_quick_blade_full_scale", |b| {
+        b.iter(|| brash::rules::load_cases(black_box(&full), &loads, 364.04, &blade, None))
+    });
+    c.bench_function("uri3_edge_check_32_stations", |b| {
+        b.iter(|| {
+            brash::rules::edge_check(black_box(&full), uri3_rules::IceClass::PC5, 364.04, true)
         })
     });
 }
