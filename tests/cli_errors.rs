@@ -590,6 +590,26 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     for case in 1..=5 {
         assert!(text.contains(&format!("Name=\"case{case}_von_mises\"")));
     }
+    // The model-scale file scaled to D 3.19 m is the full-scale blade.
+    let model = "data/propellers/p1489r-surrogate.toml";
+    let scaled = json_of(&[
+        "uri3",
+        "--class",
+        "PC5",
+        "--propeller",
+        model,
+        "--scale-to",
+        "3.19",
+        "--rps",
+        "2.63",
+        "--fem",
+        "--json",
+    ]);
+    assert_eq!(scaled["fem"]["cases"], out["fem"]["cases"]);
+    assert_eq!(
+        scaled["edge_thickness"]["tip"]["ratio"],
+        out["edge_thickness"]["tip"]["ratio"]
+    );
     // Without --fem there is no FEM result.
     let plain = json_of(&[
         "uri3",
@@ -608,6 +628,8 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
 fn uri3_fem_options_are_checked_by_name() {
     let err = error_of(&uri3(&["--rps", "2.5", "--fem"]));
     assert!(err.contains("--fem needs --propeller"), "{err}");
+    let err = error_of(&uri3(&["--rps", "2.5", "--scale-to", "3"]));
+    assert!(err.contains("--scale-to needs --propeller"), "{err}");
     let err = error_of(&uri3(&["--rps", "2.5", "--vtu", "x.vtu"]));
     assert!(err.contains("--vtu needs --fem"), "{err}");
     let err = error_of(&uri3(&["--rps", "2.5", "--fatigue-sf", "1.5"]));
@@ -627,6 +649,11 @@ fn uri3_fem_options_are_checked_by_name() {
         error_of(&v)
     };
     assert!(with(&["--fem-order", "3"]).contains("--fem-order 3: must be 1 or 2"));
+    let negative = with(&["--scale-to", "-1"]);
+    assert!(
+        negative.contains("--scale-to -1") && negative.contains("> 0"),
+        "{negative}"
+    );
     assert!(with(&["--fem-grid", "12,10"]).contains("--fem-grid"));
     let zero = with(&["--fem-grid", "0,10,2"]);
     assert!(

@@ -53,6 +53,10 @@ pub struct Args {
     /// (I3.6.5; the trailing edge for open propellers, whose rotation load case 5 reverses).
     #[arg(long)]
     pub propeller: Option<String>,
+    /// Scale the --propeller geometry to this diameter (m) first: every length with D, as
+    /// `brash run` takes a model to full scale.
+    #[arg(long)]
+    pub scale_to: Option<f64>,
     /// Nominal rotational speed at MCR in free running (rps).
     #[arg(long)]
     pub rps: f64,
@@ -327,6 +331,9 @@ fn check_root_outside_hub(args: &Args, hub_ratio: f64, root: &RootSection) -> Cl
 
 fn geometry(args: &Args) -> Result<Geometry, Box<dyn Error>> {
     let Some(spec) = &args.propeller else {
+        if args.scale_to.is_some() {
+            return Err("--scale-to needs --propeller: it scales that geometry".into());
+        }
         let missing = |name: &str| format!("--{name} is required without --propeller");
         let root = match (args.root_r_over_r, args.root_chord, args.root_thickness) {
             (Some(r), Some(c), Some(t)) => Some(RootSection::new(r, c, t)?),
@@ -346,7 +353,10 @@ fn geometry(args: &Args) -> Result<Geometry, Box<dyn Error>> {
             blade: None,
         });
     };
-    let blade = propeller_geom::Propeller::from_spec(spec)?;
+    let mut blade = propeller_geom::Propeller::from_spec(spec)?;
+    if let Some(d) = args.scale_to {
+        blade = crate::rules::scaled(&blade, d).map_err(|e| format!("--scale-to {d}: {e}"))?;
+    }
     let d = blade.diameter();
     let root_r = args.root_r_over_r.unwrap_or(DEFAULT_ROOT_R_OVER_R);
     let root = RootSection::new(root_r, blade.chord(root_r), blade.thickness_max(root_r))?;
