@@ -41,7 +41,7 @@ pub struct BladeFem {
     pub mesh: TetMesh,
     /// The wetted faces, in the order of the [`WETTED`] group.
     pub wetted: Vec<WettedFace>,
-    /// Hub radius, m (the centrifugal axis passes through the origin along x).
+    /// Propeller radius R, m (the centrifugal axis passes through the origin along x).
     pub radius: f64,
 }
 

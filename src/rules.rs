@@ -209,30 +209,38 @@ pub fn load_cases(
             .collect();
         fem_tet::io::write_vtu_cases(path, &model.mesh, &cases)?;
     }
+    Ok(RuleCases {
+        cases,
+        patch_pressure_mpa: pressures,
+        fatigue: largest_fatigue_amplitude(&model, &solutions),
+        spindle_torque_knm: spindle,
+    })
+}
+
+/// The largest fatigue amplitude of the [`FATIGUE_PAIRS`] among `solutions` (by case
+/// number), if the arrangement has a pair.
+fn largest_fatigue_amplitude(
+    model: &BladeFem,
+    solutions: &[(u8, fem_tet::StaticSolution)],
+) -> Option<FatigueAmplitude> {
     let stress_of = |id: u8| {
         solutions
             .iter()
             .find(|(i, _)| *i == id)
             .map(|(_, s)| &s.element_stress)
     };
-    let fatigue = FATIGUE_PAIRS
+    FATIGUE_PAIRS
         .iter()
         .filter_map(|&[b, f]| {
-            let amplitude = fatigue_amplitude(&model, stress_of(b)?, stress_of(f)?, blade);
+            let (amplitude, r) = fatigue_amplitude(model, stress_of(b)?, stress_of(f)?);
             Some(FatigueAmplitude {
                 backward_case: b,
                 forward_case: f,
-                sigma_ice_max_mpa: amplitude.0,
-                r_over_r: amplitude.1,
+                sigma_ice_max_mpa: amplitude,
+                r_over_r: r,
             })
         })
-        .max_by(|a, b| a.sigma_ice_max_mpa.total_cmp(&b.sigma_ice_max_mpa));
-    Ok(RuleCases {
-        cases,
-        patch_pressure_mpa: pressures,
-        fatigue,
-        spindle_torque_knm: spindle,
-    })
+        .max_by(|a, b| a.sigma_ice_max_mpa.total_cmp(&b.sigma_ice_max_mpa))
 }
 
 /// The largest half range of the principal stress between two load cases over the
@@ -245,20 +253,11 @@ pub fn load_cases(
 /// (I3.6.3). Beyond it the thin edge and tip cells of the mapped mesh carry a spurious
 /// triaxial stress that von Mises hides and a principal stress does not: over the whole
 /// blade the amplitude grows with the mesh without bound (docs/workflow.md).
-fn fatigue_amplitude(
-    model: &BladeFem,
-    backward: &[[f64; 6]],
-    forward: &[[f64; 6]],
-    blade: &Propeller,
-) -> (f64, f64) {
-    let mesh = &model.mesh;
+fn fatigue_amplitude(model: &BladeFem, backward: &[[f64; 6]], forward: &[[f64; 6]]) -> (f64, f64) {
     let root_area = Edition::Ur2007Corr1.tables().strength.root_r_over_r_max;
     let centroid_r_over_r = |e: usize| {
-        let c = mesh.cell(e)[..4]
-            .iter()
-            .map(|&n| mesh.points()[n])
-            .fold([0.0; 3], |c, p| std::array::from_fn(|k| c[k] + 0.25 * p[k]));
-        c[1].hypot(c[2]) / blade.radius()
+        let c = model.mesh.cell_centroid(e);
+        c[1].hypot(c[2]) / model.radius
     };
     let (range, r_over_r) = backward
         .iter()

@@ -142,6 +142,13 @@ impl TetMesh {
         }
     }
 
+    /// Centroid of element `e`, the mean of its four corners (where
+    /// [`crate::StaticSolution::element_stress`] is evaluated).
+    pub fn cell_centroid(&self, e: usize) -> [f64; 3] {
+        let corners = &self.cell(e)[..4];
+        std::array::from_fn(|k| corners.iter().map(|&n| self.points[n][k]).sum::<f64>() / 4.0)
+    }
+
     /// Names of the face groups.
     pub fn face_group_names(&self) -> impl Iterator<Item = &str> {
         self.face_groups.keys().map(String::as_str)
