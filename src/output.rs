@@ -928,6 +928,9 @@ pub fn write_report(
             ));
         }
     }
+    if let Some(m) = &results.uri3_mesh {
+        rule_mesh_check(&mut md, &results.uri3, m);
+    }
     if let Some(f) = &results.uri3_fatigue {
         md.paragraph(&format!(
             "Fatigue (I3.6.4): the stress amplitude (sigma_ice)max = 0.5 ((sigma_ice)f,max - \
@@ -950,6 +953,56 @@ pub fn write_report(
     md.paragraph(&format!("Wall time: {:.1} s.", results.wall_time_s));
     folder.write_bytes("report.md", md.as_str().as_bytes())?;
     Ok(())
+}
+
+/// The rule's load cases on the run's blade mesh and on a finer one: the peak and the
+/// root-area peak of each, and how far they move.
+fn rule_mesh_check(md: &mut Markdown, cases: &[StrengthCase], m: &crate::rules::RuleMeshCheck) {
+    let grid = |g: [usize; 3]| format!("{}×{}×{}", g[0], g[1], g[2]);
+    let (coarse, fine) = (grid(m.grid), grid(m.finer_grid));
+    let change = |a: f64, b: f64| 100.0 * (b / a - 1.0);
+    let rows: Vec<Vec<String>> = cases
+        .iter()
+        .enumerate()
+        .map(|(i, c)| {
+            let (p, pf) = (m.peak_mpa[i], m.finer_peak_mpa[i]);
+            let (r, rf) = (m.root_area_peak_mpa[i], m.finer_root_area_peak_mpa[i]);
+            vec![
+                c.case.clone(),
+                format!("{p:.1}"),
+                format!("{pf:.1}"),
+                format!("{:+.0} %", change(p, pf)),
+                format!("{r:.1}"),
+                format!("{rf:.1}"),
+                format!("{:+.0} %", change(r, rf)),
+            ]
+        })
+        .collect();
+    let largest = |a: &[f64], b: &[f64]| {
+        a.iter()
+            .zip(b)
+            .map(|(x, y)| change(*x, *y).abs())
+            .fold(0.0, f64::max)
+    };
+    md.paragraph(&format!(
+        "Mesh check: the same cases on a finer blade. The peaks move by up to {:.0} %, the \
+         root-area (r/R < 0.5) peaks by up to {:.0} %. A peak that moves with the mesh is not \
+         converged: on the thin B-series tip and edges it does not settle (docs/workflow.md).",
+        largest(&m.peak_mpa, &m.finer_peak_mpa),
+        largest(&m.root_area_peak_mpa, &m.finer_root_area_peak_mpa)
+    ));
+    md.table(
+        &[
+            "case",
+            &format!("peak, {coarse} (MPa)"),
+            &format!("peak, {fine} (MPa)"),
+            "change",
+            &format!("root area, {coarse} (MPa)"),
+            &format!("root area, {fine} (MPa)"),
+            "change",
+        ],
+        &rows,
+    );
 }
 
 /// The UR I3 edge and tip thickness table: each edge at its thinnest station against the
@@ -1079,6 +1132,46 @@ mod tests {
     }
 
     #[test]
+    fn the_mesh_check_gives_each_case_on_both_meshes_and_the_largest_changes() {
+        let case = |name: &str| StrengthCase {
+            case: name.into(),
+            max_von_mises_mpa: f64::NAN,
+            safety_factor: f64::NAN,
+            max_displacement_m: f64::NAN,
+            equilibrium_residual: f64::NAN,
+            critical_time_s: None,
+            critical_run: None,
+            candidate_stresses_mpa: Vec::new(),
+        };
+        let m = crate::rules::RuleMeshCheck {
+            grid: [12, 10, 2],
+            finer_grid: [20, 16, 3],
+            peak_mpa: vec![100.0, 200.0],
+            finer_peak_mpa: vec![150.0, 180.0],
+            root_area_peak_mpa: vec![50.0, 40.0],
+            finer_root_area_peak_mpa: vec![52.0, 40.0],
+        };
+        let mut md = Markdown::new("t");
+        rule_mesh_check(&mut md, &[case("UR I3 case 1"), case("UR I3 case 2")], &m);
+        let text = md.as_str();
+        assert!(
+            text.contains("| UR I3 case 1 | 100.0 | 150.0 | +50 % | 50.0 | 52.0 | +4 % |"),
+            "{text}"
+        );
+        assert!(
+            text.contains("| UR I3 case 2 | 200.0 | 180.0 | -10 % | 40.0 | 40.0 | +0 % |"),
+            "{text}"
+        );
+        assert!(text.contains("peak, 20×16×3 (MPa)"), "{text}");
+        assert!(
+            text.contains(
+                "The peaks move by up to 50 %, the root-area (r/R < 0.5) peaks by up to 4 %"
+            ),
+            "{text}"
+        );
+    }
+
+    #[test]
     fn the_report_gives_each_edge_at_its_thinnest_station_and_the_verdict() {
         let scenario = Scenario::seed_default();
         let md = report_of(&scenario, "edges");
@@ -1146,6 +1239,7 @@ mod tests {
                 sigma_ice_max_mpa: 364.2,
                 r_over_r: 0.22,
             }),
+            uri3_mesh: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };
@@ -1234,6 +1328,7 @@ mod tests {
             uri3_governing: None,
             uri3_edges: None,
             uri3_fatigue: None,
+            uri3_mesh: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };

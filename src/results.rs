@@ -193,6 +193,8 @@ pub struct RunResults {
     pub uri3_edges: Option<uri3_rules::EdgeCheck>,
     /// The fatigue stress amplitude of the UR I3 load-case pairs in the root area (I3.6.4).
     pub uri3_fatigue: Option<crate::rules::FatigueAmplitude>,
+    /// The UR I3 load cases on the run's blade mesh and on a finer one.
+    pub uri3_mesh: Option<crate::rules::RuleMeshCheck>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.

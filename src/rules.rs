@@ -45,6 +45,8 @@ pub struct RuleCheck {
     pub edges: EdgeCheck,
     /// The fatigue stress amplitude of the load-case pairs (I3.6.4).
     pub fatigue: Option<FatigueAmplitude>,
+    /// The same cases on a finer blade mesh.
+    pub mesh_check: RuleMeshCheck,
 }
 
 /// Inputs of the rule check.
@@ -87,12 +89,27 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
     .with_chord_07_m(r07.chord_m);
     let loads = IceLoads::compute(&data, edition)?;
     let sigma_ref = inputs.strength.sigma_ref_mpa(edition);
+    let run = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
+    let finer_fem = FemBlade {
+        grid: finer_grid(inputs.fem.grid),
+        ..inputs.fem
+    };
+    let finer = load_cases(&full, &loads, sigma_ref, &finer_fem, None)?;
+    let peaks = |c: &RuleCases| c.cases.iter().map(|c| c.max_von_mises_mpa).collect();
+    let mesh_check = RuleMeshCheck {
+        grid: inputs.fem.grid,
+        finer_grid: finer_fem.grid,
+        peak_mpa: peaks(&run),
+        finer_peak_mpa: peaks(&finer),
+        root_area_peak_mpa: run.root_area_von_mises_mpa.clone(),
+        finer_root_area_peak_mpa: finer.root_area_von_mises_mpa,
+    };
     let RuleCases {
         cases,
         patch_pressure_mpa,
         fatigue,
         ..
-    } = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
+    } = run;
     Ok(RuleCheck {
         class: inputs.class.to_uppercase(),
         diameter_m: inputs.diameter_m,
@@ -107,6 +124,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         required_safety_factor: edition.tables().strength.required_sf,
         beam_root_stress_mpa: beam_root_stress_mpa(&full, &loads)?,
         edges: edge_check(&full, class, sigma_ref, true)?,
+        mesh_check,
     })
 }
 
@@ -133,6 +151,34 @@ pub struct RuleCases {
     pub fatigue: Option<FatigueAmplitude>,
     /// Each case's torque about the spindle axis, kNm (see [`spindle_torque_knm`]).
     pub spindle_torque_knm: Vec<f64>,
+    /// Each case's peak von Mises stress in the root area (r/R < 0.5), MPa.
+    pub root_area_von_mises_mpa: Vec<f64>,
+}
+
+/// The rule's load cases on the run's blade mesh and on a finer one: how far the peaks
+/// move with the mesh. On the thin B-series tip they do not settle; in the root area they
+/// do (docs/workflow.md).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RuleMeshCheck {
+    /// The run's grid, span × chord × thickness.
+    pub grid: [usize; 3],
+    /// The finer grid ([`finer_grid`]).
+    pub finer_grid: [usize; 3],
+    /// Each case's peak von Mises stress on the run's grid, MPa.
+    pub peak_mpa: Vec<f64>,
+    /// The same on the finer grid, MPa.
+    pub finer_peak_mpa: Vec<f64>,
+    /// Each case's peak in the root area (r/R < 0.5) on the run's grid, MPa.
+    pub root_area_peak_mpa: Vec<f64>,
+    /// The same on the finer grid, MPa.
+    pub finer_root_area_peak_mpa: Vec<f64>,
+}
+
+/// The next finer blade grid: 5/3 the spanwise and 8/5 the chordwise cells and one more
+/// layer through the thickness (12×10×2 becomes 20×16×3, the standard fidelity's blade).
+pub fn finer_grid(grid: [usize; 3]) -> [usize; 3] {
+    let [s, c, t] = grid;
+    [(s * 5).div_ceil(3), (c * 8).div_ceil(5), t + 1]
 }
 
 /// The backward-forward load-case pairs of the fatigue amplitude (UR I3 2007, I3.6.4): cases
@@ -173,6 +219,7 @@ pub fn load_cases(
     let mut pressures = Vec::new();
     let mut solutions = Vec::new();
     let mut spindle = Vec::new();
+    let mut root_peaks = Vec::new();
     for case in &loads.load_cases {
         let inside = |f: &WettedFace| covers(case, f);
         let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
@@ -195,6 +242,7 @@ pub fn load_cases(
         });
         pressures.push(p_mpa);
         spindle.push(spindle_torque_knm(&model, p_mpa, inside));
+        root_peaks.push(root_area_von_mises_mpa(&model, &sol));
         solutions.push((case.id, sol));
     }
     if let Some(path) = vtu {
@@ -214,6 +262,7 @@ pub fn load_cases(
         patch_pressure_mpa: pressures,
         fatigue: largest_fatigue_amplitude(&model, &solutions),
         spindle_torque_knm: spindle,
+        root_area_von_mises_mpa: root_peaks,
     })
 }
 
@@ -254,7 +303,6 @@ fn largest_fatigue_amplitude(
 /// triaxial stress that von Mises hides and a principal stress does not: over the whole
 /// blade the amplitude grows with the mesh without bound (docs/workflow.md).
 fn fatigue_amplitude(model: &BladeFem, backward: &[[f64; 6]], forward: &[[f64; 6]]) -> (f64, f64) {
-    let root_area = Edition::Ur2007Corr1.tables().strength.root_r_over_r_max;
     let centroid_r_over_r = |e: usize| {
         let c = model.mesh.cell_centroid(e);
         c[1].hypot(c[2]) / model.radius
@@ -263,12 +311,29 @@ fn fatigue_amplitude(model: &BladeFem, backward: &[[f64; 6]], forward: &[[f64; 6
         .iter()
         .zip(forward)
         .enumerate()
-        .map(|(e, (b, f))| (e, centroid_r_over_r(e), b, f))
-        .filter(|&(_, r, _, _)| r < root_area)
-        .map(|(_, r, b, f)| (principal_half_range(b, f), r))
+        .filter(|&(e, _)| in_root_area(model, e))
+        .map(|(e, (b, f))| (principal_half_range(b, f), centroid_r_over_r(e)))
         .max_by(|a, b| a.0.total_cmp(&b.0))
         .unwrap_or((f64::NAN, f64::NAN));
     (range / 1e6, r_over_r)
+}
+
+/// Whether element `e`'s centroid lies in the root area, r/R below 0.5, where the rule's
+/// simplified root stress applies (I3.6.3).
+fn in_root_area(model: &BladeFem, e: usize) -> bool {
+    let c = model.mesh.cell_centroid(e);
+    c[1].hypot(c[2]) / model.radius < Edition::Ur2007Corr1.tables().strength.root_r_over_r_max
+}
+
+/// The peak element von Mises stress of `sol` in the root area, MPa.
+fn root_area_von_mises_mpa(model: &BladeFem, sol: &fem_tet::StaticSolution) -> f64 {
+    sol.element_stress
+        .iter()
+        .enumerate()
+        .filter(|&(e, _)| in_root_area(model, e))
+        .map(|(_, s)| fem_tet::material::von_mises(s))
+        .fold(0.0, f64::max)
+        / 1e6
 }
 
 /// Half the principal stress range between two stress states (Voigt): half the principal
@@ -507,6 +572,13 @@ mod tests {
             change < 0.08 * fine.sigma_ice_max_mpa,
             "{medium:?} {fine:?}"
         );
+    }
+
+    #[test]
+    fn the_finer_grid_of_the_quick_blade_is_the_standard_one() {
+        assert_eq!(finer_grid([12, 10, 2]), [20, 16, 3]);
+        assert_eq!(finer_grid([20, 16, 3]), [34, 26, 4]);
+        assert_eq!(finer_grid([1, 1, 1]), [2, 2, 2]);
     }
 
     /// Each case's spindle torque, summed over its faces, is the moment about the spindle

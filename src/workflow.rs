@@ -312,6 +312,7 @@ pub fn run(
         uri3_governing: None,
         uri3_edges: None,
         uri3_fatigue: None,
+        uri3_mesh: None,
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
@@ -471,6 +472,7 @@ fn finish(
                 Some((check.governing_case.clone(), check.beam_root_stress_mpa));
             results.uri3_edges = Some(check.edges.clone());
             results.uri3_fatigue = check.fatigue;
+            results.uri3_mesh = Some(check.mesh_check.clone());
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }

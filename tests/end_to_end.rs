@@ -106,6 +106,19 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     }
     let fatigue = results.uri3_fatigue.expect("fatigue amplitude");
     assert!(fatigue.sigma_ice_max_mpa > 0.0 && fatigue.r_over_r < 0.5);
+    let mesh = results
+        .uri3_mesh
+        .as_ref()
+        .expect("mesh check of the rule cases");
+    assert_eq!(mesh.finer_grid, brash::rules::finer_grid(mesh.grid));
+    assert_eq!(mesh.finer_peak_mpa.len(), 5);
+    for (peak, root) in mesh
+        .finer_peak_mpa
+        .iter()
+        .zip(&mesh.finer_root_area_peak_mpa)
+    {
+        assert!(root.is_finite() && root <= peak, "{root} > {peak}");
+    }
     let edges = results.uri3_edges.as_ref().expect("edge check");
     assert_eq!(edges.leading.len(), brash::rules::EDGE_STATIONS);
     assert_eq!(edges.trailing.len(), brash::rules::EDGE_STATIONS);
