@@ -174,11 +174,11 @@ pub struct RuleMeshCheck {
     pub finer_root_area_peak_mpa: Vec<f64>,
 }
 
-/// The next finer blade grid: 5/3 the spanwise and 8/5 the chordwise cells and one more
-/// layer through the thickness (12×10×2 becomes 20×16×3, the standard fidelity's blade).
+/// The finer blade grid of the mesh check: the mesh study's finest scale, 1.5 times the
+/// cells along each axis (12×10×2 becomes 18×15×3), which the scenario's grid limits keep
+/// within the mesher's.
 pub fn finer_grid(grid: [usize; 3]) -> [usize; 3] {
-    let [s, c, t] = grid;
-    [(s * 5).div_ceil(3), (c * 8).div_ceil(5), t + 1]
+    crate::studies::scaled_grid(grid, crate::studies::finest_mesh_scale())
 }
 
 /// The backward-forward load-case pairs of the fatigue amplitude (UR I3 2007, I3.6.4): cases
@@ -575,10 +575,14 @@ mod tests {
     }
 
     #[test]
-    fn the_finer_grid_of_the_quick_blade_is_the_standard_one() {
-        assert_eq!(finer_grid([12, 10, 2]), [20, 16, 3]);
-        assert_eq!(finer_grid([20, 16, 3]), [34, 26, 4]);
-        assert_eq!(finer_grid([1, 1, 1]), [2, 2, 2]);
+    fn the_finer_grid_is_the_mesh_studys_finest() {
+        assert_eq!(finer_grid([12, 10, 2]), [18, 15, 3]);
+        assert_eq!(finer_grid([20, 16, 3]), [30, 24, 5]);
+        assert_eq!(finer_grid([2, 2, 1]), [3, 3, 2]);
+        // The largest grid a scenario takes still meshes at this scale (scenario tests).
+        let max = crate::scenario::fem_grid_max();
+        let finest = finer_grid(max);
+        assert!((0..3).all(|k| finest[k] <= crate::scenario::MESHER_MAX_CELLS[k]));
     }
 
     /// Each case's spindle torque, summed over its faces, is the moment about the spindle

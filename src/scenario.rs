@@ -330,14 +330,11 @@ pub const FEM_GRID_MIN: [usize; 3] = [2, 2, 1];
 pub const MAX_FEM_CELLS: usize = 200_000;
 
 /// Largest `fidelity.fem_grid` counts: the mesher's ([`MESHER_MAX_CELLS`]) over the mesh
-/// study's finest scale ([`crate::studies::MESH_SCALES`]), so that every mesh of the study
-/// can be built. The study runs above quick fidelity and `brash run --fidelity` can raise
+/// study's finest scale ([`crate::studies::MESH_SCALES`]), so that every mesh of the study,
+/// and the UR I3 check's finer blade ([`crate::rules::finer_grid`]), can be built. The study runs above quick fidelity and `brash run --fidelity` can raise
 /// the level after parsing, so the bound holds at every level.
 pub fn fem_grid_max() -> [usize; 3] {
-    let finest = crate::studies::MESH_SCALES
-        .iter()
-        .copied()
-        .fold(1.0, f64::max);
+    let finest = crate::studies::finest_mesh_scale();
     MESHER_MAX_CELLS.map(|m| (m as f64 / finest).floor() as usize)
 }
 

@@ -104,6 +104,19 @@ fn with_changes(mut rows: Vec<StudyRow>) -> Vec<StudyRow> {
 /// Mesh scales of the mesh study, against the planned FEM grid.
 pub const MESH_SCALES: [f64; 4] = [0.5, 0.75, 1.0, 1.5];
 
+/// The mesh study's finest scale, the largest of [`MESH_SCALES`]: the scenario's grid
+/// limits keep a grid this much finer within the mesher's.
+pub fn finest_mesh_scale() -> f64 {
+    MESH_SCALES.iter().copied().fold(1.0, f64::max)
+}
+
+/// `grid` (span × chord × thickness) with every count scaled by `k` and rounded, at least
+/// 2 along the span and chord and 1 through the thickness.
+pub fn scaled_grid(grid: [usize; 3], k: f64) -> [usize; 3] {
+    let scaled = |n: usize, min: usize| ((n as f64 * k).round() as usize).max(min);
+    [scaled(grid[0], 2), scaled(grid[1], 2), scaled(grid[2], 1)]
+}
+
 /// Runs the strip study and (if planned) the mesh study; writes `strip_study.json` and
 /// `mesh_study.json`; returns their cases for the strength table. The mesh study solves
 /// the seed's 3 strips and, when `fem.full_field` is set, the full field on every mesh.
@@ -133,8 +146,7 @@ pub fn run(
         }
         let mut mesh_rows = Vec::new();
         for k in MESH_SCALES {
-            let g = grid.map(|n| ((n as f64 * k).round() as usize).max(2));
-            let g = [g[0], g[1], ((grid[2] as f64 * k).round() as usize).max(1)];
+            let g = scaled_grid(grid, k);
             for (row, mut case) in solve_rows(scenario, prop, point, g, &choices, sigma_ref)? {
                 case.case = format!("mesh study, {} elements: {}", row.elements, case.case);
                 mesh_rows.push(row);
