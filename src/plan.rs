@@ -161,11 +161,16 @@ impl Plan {
         steps.push(PlannedStep {
             step: "UR I3 rule check".into(),
             model: format!(
-                "{} load cases at full scale (D {} m), same FEM blade",
+                "{} load cases at full scale (D {} m), same FEM blade and a 1.5 times finer one",
                 scenario.rules.class, scenario.rules.full_scale_diameter
             ),
-            why: "the standard check the superposition result is judged against".into(),
-            estimated_s: estimate(5.0 * fem_cost(&res, costs)),
+            why: "the standard check the superposition result is judged against; the finer \
+                  blade shows how far its peaks move with the mesh"
+                .into(),
+            estimated_s: estimate(
+                5.0 * (fem_cost(res.fem_grid, costs)
+                    + fem_cost(crate::rules::finer_grid(res.fem_grid), costs)),
+            ),
         });
         let estimated_total_s = steps.iter().filter_map(|s| s.estimated_s).sum();
         Self {
@@ -385,8 +390,9 @@ fn tier0_kt(prop: &Propeller, scenario: &Scenario, j: f64) -> f64 {
     kt.map_or(0.2, |r| r.point.kt)
 }
 
-fn fem_cost(res: &Resolution, costs: &UnitCosts) -> f64 {
-    let [s, c, t] = res.fem_grid;
+/// The cost of one FEM solve on a blade `grid`, s.
+fn fem_cost(grid: [usize; 3], costs: &UnitCosts) -> f64 {
+    let [s, c, t] = grid;
     let nodes = ((2 * s + 1) * (2 * c + 1) * (2 * t + 1)) as f64;
     3.0 * nodes * costs.fem_dof_s
 }
@@ -416,7 +422,7 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
             if res.mesh_study { "; mesh study" } else { "" }
         ),
         why: why.into(),
-        estimated_s: estimate((cases as f64 + study) * fem_cost(res, costs)),
+        estimated_s: estimate((cases as f64 + study) * fem_cost(res.fem_grid, costs)),
     }
 }
 
