@@ -152,16 +152,16 @@ fn shape_functions_partition_of_unity() {
 
 proptest! {
     /// The element centroid is the mean of the four corners, also for a TET10 whose midside
-    /// nodes are elsewhere: the point where a linear field takes its element mean.
+    /// nodes are off their edges: the point where a linear field takes its element mean.
     #[test]
-    fn cell_centroid_is_the_mean_of_the_corners(c in corners()) {
+    fn cell_centroid_is_the_mean_of_the_corners(c in corners(), bend in -0.02f64..0.02) {
         let c = if volume(&c) > 0.0 { c } else { [c[0], c[2], c[1], c[3]] };
         let mut points = tet10(c);
-        // A midside node off its edge does not move the centroid.
-        points[4] = [0, 1, 2].map(|q| points[4][q] + 0.01);
-        let mesh = fem_tet::TetMesh::new(points, fem_tet::ElementOrder::Quadratic, (0..10).collect())
-            .unwrap();
-        let centroid = mesh.cell_centroid(0);
+        points[4] = [0, 1, 2].map(|q| points[4][q] + bend);
+        let mesh = fem_tet::TetMesh::new(points, fem_tet::ElementOrder::Quadratic, (0..10).collect());
+        // A shape the mesh refuses (nearly flat, or inverted by the bend) has no centroid.
+        prop_assume!(mesh.is_ok());
+        let centroid = mesh.unwrap().cell_centroid(0);
         for q in 0..3 {
             let mean = (c[0][q] + c[1][q] + c[2][q] + c[3][q]) / 4.0;
             prop_assert!((centroid[q] - mean).abs() < 1e-15);
