@@ -902,6 +902,17 @@ pub fn write_report(
         trends(&mut md, results, seed.as_ref().map(|s| &s.ice_flow));
     }
     md.heading("UR I3 check at full scale");
+    let r = &scenario.rules;
+    let pitch = match r.pitch {
+        uri3_rules::PitchType::Fixed => "fixed-pitch",
+        uri3_rules::PitchType::Controllable => "controllable-pitch",
+    };
+    md.paragraph(&format!(
+        "{}, {} {pitch} propeller, D {} m.",
+        r.class.to_uppercase(),
+        r.arrangement.name(),
+        r.full_scale_diameter
+    ));
     let rows: Vec<Vec<String>> = results
         .uri3
         .iter()
@@ -927,6 +938,15 @@ pub fn write_report(
                 sigma_ref / beam
             ));
         }
+    }
+    if let Some(q) = &results.uri3_spindle_torque {
+        md.paragraph(&format!(
+            "Spindle torque (I3.4.4.6): the largest of the cases' torques about the spindle \
+             axis is {:.1} kNm, the rule's minimum 0.25 F c0.7 {:.1} kNm: Qsmax {:.1} kNm.",
+            q.from_load_cases_knm.unwrap_or(f64::NAN),
+            q.minimum_knm,
+            q.qsmax_knm
+        ));
     }
     if let Some(m) = &results.uri3_mesh {
         rule_mesh_check(&mut md, &results.uri3, m);
@@ -1025,11 +1045,16 @@ fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
             ]
         })
         .collect();
+    let trailing = if edges.trailing.is_empty() {
+        "The trailing edge is not checked (a ducted propeller)"
+    } else {
+        "The trailing edge is checked as for a propeller whose rotation reverses, as load \
+         case 5 assumes"
+    };
     md.paragraph(&format!(
         "Edge and tip thickness (I3.6.5, t >= x S Sice sqrt(3 p_ice / sigma_ref), x = 2.5 % \
          of the chord, at most 45 mm): each edge at its thinnest station of {} from the root \
-         to 0.975R, the tip at its thickest point above 0.975R. The trailing edge is checked \
-         as for a propeller whose rotation reverses, as load case 5 assumes; the tip's S = 5 \
+         to 0.975R, the tip at its thickest point above 0.975R. {trailing}; the tip's S = 5 \
          is not confirmed against the rule text.",
         crate::rules::EDGE_STATIONS
     ));
@@ -1240,6 +1265,7 @@ mod tests {
                 r_over_r: 0.22,
             }),
             uri3_mesh: None,
+            uri3_spindle_torque: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };
@@ -1329,6 +1355,7 @@ mod tests {
             uri3_edges: None,
             uri3_fatigue: None,
             uri3_mesh: None,
+            uri3_spindle_torque: None,
             missing: Vec::new(),
             wall_time_s: 1.0,
         };

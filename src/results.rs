@@ -195,6 +195,8 @@ pub struct RunResults {
     pub uri3_fatigue: Option<crate::rules::FatigueAmplitude>,
     /// The UR I3 load cases on the run's blade mesh and on a finer one.
     pub uri3_mesh: Option<crate::rules::RuleMeshCheck>,
+    /// Qsmax of a controllable-pitch propeller (I3.4.4.6).
+    pub uri3_spindle_torque: Option<uri3_rules::SpindleTorque>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.

@@ -47,6 +47,9 @@ pub struct RuleCheck {
     pub fatigue: Option<FatigueAmplitude>,
     /// The same cases on a finer blade mesh.
     pub mesh_check: RuleMeshCheck,
+    /// Qsmax of a controllable-pitch propeller (I3.4.4.6), from the cases' torques about
+    /// the spindle axis, at least 0.25 F c0.7.
+    pub spindle_torque: Option<uri3_rules::SpindleTorque>,
 }
 
 /// Inputs of the rule check.
@@ -60,6 +63,10 @@ pub struct RuleInputs<'a> {
     pub diameter_m: f64,
     /// Full-scale shaft speed, rps.
     pub rps: f64,
+    /// Fixed or controllable pitch.
+    pub pitch: uri3_rules::PitchType,
+    /// Open or ducted.
+    pub arrangement: uri3_rules::Arrangement,
     /// Blade material strength (sigma_ref).
     pub strength: &'a uri3_rules::Material,
     /// The FEM blade.
@@ -86,7 +93,9 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         r07.pitch_m / inputs.diameter_m,
         r07.thickness_max_m / inputs.diameter_m,
     )
-    .with_chord_07_m(r07.chord_m);
+    .with_chord_07_m(r07.chord_m)
+    .with_pitch_type(inputs.pitch)
+    .with_arrangement(inputs.arrangement);
     let loads = IceLoads::compute(&data, edition)?;
     let sigma_ref = inputs.strength.sigma_ref_mpa(edition);
     let run = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
@@ -104,6 +113,13 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         root_area_peak_mpa: run.root_area_von_mises_mpa.clone(),
         finer_root_area_peak_mpa: finer.root_area_von_mises_mpa,
     };
+    let spindle_torque = match inputs.pitch {
+        uri3_rules::PitchType::Controllable => Some(
+            loads.spindle_torque(r07.chord_m, &spindle_arms(&loads, &run.spindle_torque_knm))?,
+        ),
+        uri3_rules::PitchType::Fixed => None,
+    };
+    let open = inputs.arrangement == uri3_rules::Arrangement::Open;
     let RuleCases {
         cases,
         patch_pressure_mpa,
@@ -123,8 +139,9 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         fatigue,
         required_safety_factor: edition.tables().strength.required_sf,
         beam_root_stress_mpa: beam_root_stress_mpa(&full, &loads)?,
-        edges: edge_check(&full, class, sigma_ref, true)?,
+        edges: edge_check(&full, class, sigma_ref, open)?,
         mesh_check,
+        spindle_torque,
     })
 }
 
@@ -366,6 +383,17 @@ pub fn spindle_torque_knm(
     torque_nm / 1e3
 }
 
+/// Each case's lever arm about the spindle axis, torque over force (m), the input of
+/// [`IceLoads::spindle_torque`].
+pub fn spindle_arms(loads: &IceLoads, torques_knm: &[f64]) -> Vec<(u8, f64)> {
+    loads
+        .load_cases
+        .iter()
+        .zip(torques_knm)
+        .map(|(c, q)| (c.id, q / c.force_kn))
+        .collect()
+}
+
 /// The name of the case with the lowest safety factor.
 pub fn governing(cases: &[StrengthCase]) -> String {
     cases
@@ -572,6 +600,46 @@ mod tests {
             change < 0.08 * fine.sigma_ice_max_mpa,
             "{medium:?} {fine:?}"
         );
+    }
+
+    /// The scenario's pitch and arrangement reach the rule: a CP propeller's design speed is
+    /// the nominal one (an FP's 85 % of it), so its Fb is 0.85^-0.7 times larger, and it has
+    /// a spindle torque; a ducted one has cases 1, 3 and 5 and no trailing-edge check.
+    #[test]
+    fn pitch_and_arrangement_reach_the_rule_check() {
+        let model = b4_60(0.22);
+        let strength = uri3_rules::Material::from_library("nab").unwrap();
+        let check = |pitch, arrangement| {
+            check(&RuleInputs {
+                propeller: &model,
+                class: "PC5",
+                diameter_m: 3.19,
+                rps: 2.63,
+                pitch,
+                arrangement,
+                strength: &strength,
+                fem: FemBlade {
+                    elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
+                    grid: [12, 10, 2],
+                    order: ElementOrder::Quadratic,
+                },
+                vtu: None,
+            })
+            .unwrap()
+        };
+        use uri3_rules::{Arrangement, PitchType};
+        let fp = check(PitchType::Fixed, Arrangement::Open);
+        let cp = check(PitchType::Controllable, Arrangement::Open);
+        assert!((cp.fb_kn / fp.fb_kn - 0.85_f64.powf(-0.7)).abs() < 1e-9);
+        assert!(fp.spindle_torque.is_none());
+        let q = cp.spindle_torque.unwrap();
+        assert!(q.qsmax_knm >= q.minimum_knm && q.from_load_cases_knm.is_some());
+        assert_eq!(fp.cases.len(), 5);
+        assert_eq!(fp.edges.trailing.len(), EDGE_STATIONS);
+        let ducted = check(PitchType::Fixed, Arrangement::Ducted);
+        let names: Vec<&str> = ducted.cases.iter().map(|c| c.case.as_str()).collect();
+        assert_eq!(names, ["UR I3 case 1", "UR I3 case 3", "UR I3 case 5"]);
+        assert!(ducted.edges.trailing.is_empty());
     }
 
     #[test]

@@ -486,6 +486,14 @@ pub struct RuleSettings {
     /// Full-scale shaft speed, rev/s; `None` scales the model speed by Froude similarity.
     #[serde(default)]
     pub full_scale_rps: Option<f64>,
+    /// `"fixed"` (default) or `"controllable"` pitch: the rule's design speed (FP 85 % of
+    /// the nominal, CP the nominal) and, for CP, the spindle torque (I3.4.4.1, I3.4.4.6).
+    #[serde(default)]
+    pub pitch: uri3_rules::PitchType,
+    /// `"open"` (default) or `"ducted"`: the rule's loads and load cases (I3.4.4.1-3), and
+    /// whether the trailing edge is checked (I3.6.5).
+    #[serde(default)]
+    pub arrangement: uri3_rules::Arrangement,
 }
 
 impl Default for RuleSettings {
@@ -494,6 +502,8 @@ impl Default for RuleSettings {
             class: "PC5".into(),
             full_scale_diameter: 3.19,
             full_scale_rps: None,
+            pitch: uri3_rules::PitchType::Fixed,
+            arrangement: uri3_rules::Arrangement::Open,
         }
     }
 }

@@ -313,6 +313,7 @@ pub fn run(
         uri3_edges: None,
         uri3_fatigue: None,
         uri3_mesh: None,
+        uri3_spindle_torque: None,
         missing: Vec::new(),
         wall_time_s: 0.0,
     };
@@ -473,6 +474,7 @@ fn finish(
             results.uri3_edges = Some(check.edges.clone());
             results.uri3_fatigue = check.fatigue;
             results.uri3_mesh = Some(check.mesh_check.clone());
+            results.uri3_spindle_torque = check.spindle_torque;
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }
@@ -590,6 +592,8 @@ fn rule_check(
         class: &scenario.rules.class,
         diameter_m: d_full,
         rps,
+        pitch: scenario.rules.pitch,
+        arrangement: scenario.rules.arrangement,
         strength: &strength,
         fem: rules::FemBlade {
             elastic: elastic_material(scenario)?,

@@ -330,3 +330,28 @@ fn ice_realisations_outside_1_to_8_are_refused_by_name() {
     let ice = Scenario::from_toml_str(&text).unwrap().ice.unwrap();
     assert_eq!(ice.realisations, 1);
 }
+
+#[test]
+fn rules_pitch_and_arrangement_parse_and_refuse_unknown_words_by_name() {
+    let pitch = |word: &str| seed_replaced("pitch = \"fixed\"", &format!("pitch = \"{word}\""));
+    let arrangement = |word: &str| {
+        seed_replaced(
+            "arrangement = \"open\"",
+            &format!("arrangement = \"{word}\""),
+        )
+    };
+    let cp = Scenario::from_toml_str(&pitch("controllable")).unwrap();
+    assert_eq!(cp.rules.pitch, uri3_rules::PitchType::Controllable);
+    let ducted = Scenario::from_toml_str(&arrangement("ducted")).unwrap();
+    assert_eq!(ducted.rules.arrangement, uri3_rules::Arrangement::Ducted);
+    let default = Scenario::seed_default();
+    assert_eq!(default.rules.pitch, uri3_rules::PitchType::Fixed);
+    assert_eq!(default.rules.arrangement, uri3_rules::Arrangement::Open);
+    let err = refused(&pitch("variable"));
+    assert!(err.contains("pitch") && err.contains("variable"), "{err}");
+    let err = refused(&arrangement("nozzle"));
+    assert!(
+        err.contains("arrangement") && err.contains("nozzle"),
+        "{err}"
+    );
+}

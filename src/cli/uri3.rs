@@ -725,13 +725,7 @@ fn fem_cases(
         }
         _ => None,
     };
-    let arms: Vec<(u8, f64)> = a
-        .loads
-        .load_cases
-        .iter()
-        .zip(&rule.spindle_torque_knm)
-        .map(|(c, q)| (c.id, q / c.force_kn))
-        .collect();
+    let arms = crate::rules::spindle_arms(&a.loads, &rule.spindle_torque_knm);
     let spindle_torque = a.loads.spindle_torque(blade.chord(0.7), &arms)?;
     Ok(FemCases {
         spindle_torque,
