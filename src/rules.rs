@@ -504,6 +504,20 @@ mod tests {
         scaled(&model, diameter_m).unwrap()
     }
 
+    /// The PC5 loads of `blade` (open, FP) at the seed's full-scale 2.63 rps.
+    fn pc5_loads(blade: &Propeller) -> IceLoads {
+        let data = PropellerData::new(
+            IceClass::PC5,
+            blade.diameter(),
+            blade.hub_ratio(),
+            blade.expanded_area_ratio(),
+            4,
+            2.63,
+        )
+        .unwrap();
+        IceLoads::compute(&data, Edition::Ur2007Corr1).unwrap()
+    }
+
     fn ratios(check: &EdgeCheck) -> Vec<f64> {
         check.stations().map(|s| s.ratio).collect()
     }
@@ -569,16 +583,7 @@ mod tests {
     #[test]
     fn the_fatigue_amplitude_of_the_root_area_settles_with_the_mesh() {
         let blade = b4_60(3.19);
-        let data = PropellerData::new(
-            IceClass::PC5,
-            3.19,
-            blade.hub_ratio(),
-            blade.expanded_area_ratio(),
-            4,
-            2.63,
-        )
-        .unwrap();
-        let loads = IceLoads::compute(&data, Edition::Ur2007Corr1).unwrap();
+        let loads = pc5_loads(&blade);
         let amplitude = |grid: [usize; 3]| {
             let fem = FemBlade {
                 elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
@@ -660,16 +665,7 @@ mod tests {
     #[test]
     fn the_spindle_torque_is_balanced_by_the_root_reactions() {
         let blade = b4_60(3.19);
-        let data = PropellerData::new(
-            IceClass::PC5,
-            3.19,
-            0.2,
-            blade.expanded_area_ratio(),
-            4,
-            2.63,
-        )
-        .unwrap();
-        let loads = IceLoads::compute(&data, Edition::Ur2007Corr1).unwrap();
+        let loads = pc5_loads(&blade);
         let model = BladeFem::new(&blade, [12, 10, 2], ElementOrder::Quadratic).unwrap();
         let analysis = model
             .analysis(Material::new(117.6e9, 0.34, 0.0).unwrap())
