@@ -987,28 +987,34 @@ fn rule_mesh_check(md: &mut Markdown, cases: &[StrengthCase], m: &crate::rules::
         .map(|(i, c)| {
             let (p, pf) = (m.peak_mpa[i], m.finer_peak_mpa[i]);
             let (r, rf) = (m.root_area_peak_mpa[i], m.finer_root_area_peak_mpa[i]);
+            let root = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.1}"));
+            let root_change = match (r, rf) {
+                (Some(r), Some(rf)) => format!("{:+.0} %", change(r, rf)),
+                _ => "-".to_owned(),
+            };
             vec![
                 c.case.clone(),
                 format!("{p:.1}"),
                 format!("{pf:.1}"),
                 format!("{:+.0} %", change(p, pf)),
-                format!("{r:.1}"),
-                format!("{rf:.1}"),
-                format!("{:+.0} %", change(r, rf)),
+                root(r),
+                root(rf),
+                root_change,
             ]
         })
         .collect();
-    let largest = |a: &[f64], b: &[f64]| {
+    let largest = |a: &[Option<f64>], b: &[Option<f64>]| {
         a.iter()
             .zip(b)
-            .map(|(x, y)| change(*x, *y).abs())
+            .filter_map(|(x, y)| Some(change((*x)?, (*y)?).abs()))
             .fold(0.0, f64::max)
     };
+    let some = |v: &[f64]| v.iter().copied().map(Some).collect::<Vec<_>>();
     md.paragraph(&format!(
         "Mesh check: the same cases on a finer blade. The peaks move by up to {:.0} %, the \
          root-area (r/R < 0.5) peaks by up to {:.0} %. A peak that moves with the mesh is not \
          converged: on the thin B-series tip and edges it does not settle (docs/workflow.md).",
-        largest(&m.peak_mpa, &m.finer_peak_mpa),
+        largest(&some(&m.peak_mpa), &some(&m.finer_peak_mpa)),
         largest(&m.root_area_peak_mpa, &m.finer_root_area_peak_mpa)
     ));
     md.table(
@@ -1173,8 +1179,8 @@ mod tests {
             finer_grid: [20, 16, 3],
             peak_mpa: vec![100.0, 200.0],
             finer_peak_mpa: vec![150.0, 180.0],
-            root_area_peak_mpa: vec![50.0, 40.0],
-            finer_root_area_peak_mpa: vec![52.0, 40.0],
+            root_area_peak_mpa: vec![Some(50.0), Some(40.0)],
+            finer_root_area_peak_mpa: vec![Some(52.0), None],
         };
         let mut md = Markdown::new("t");
         rule_mesh_check(&mut md, &[case("UR I3 case 1"), case("UR I3 case 2")], &m);
@@ -1184,7 +1190,7 @@ mod tests {
             "{text}"
         );
         assert!(
-            text.contains("| UR I3 case 2 | 200.0 | 180.0 | -10 % | 40.0 | 40.0 | +0 % |"),
+            text.contains("| UR I3 case 2 | 200.0 | 180.0 | -10 % | 40.0 | - | - |"),
             "{text}"
         );
         assert!(text.contains("peak, 20×16×3 (MPa)"), "{text}");

@@ -168,8 +168,9 @@ pub struct RuleCases {
     pub fatigue: Option<FatigueAmplitude>,
     /// Each case's torque about the spindle axis, kNm (see [`spindle_torque_knm`]).
     pub spindle_torque_knm: Vec<f64>,
-    /// Each case's peak von Mises stress in the root area (r/R < 0.5), MPa.
-    pub root_area_von_mises_mpa: Vec<f64>,
+    /// Each case's peak von Mises stress in the root area (r/R < 0.5), MPa; `None` for a
+    /// blade with no element there (a hub above 0.5 R).
+    pub root_area_von_mises_mpa: Vec<Option<f64>>,
 }
 
 /// The rule's load cases on the run's blade mesh and on a finer one: how far the peaks
@@ -186,9 +187,9 @@ pub struct RuleMeshCheck {
     /// The same on the finer grid, MPa.
     pub finer_peak_mpa: Vec<f64>,
     /// Each case's peak in the root area (r/R < 0.5) on the run's grid, MPa.
-    pub root_area_peak_mpa: Vec<f64>,
+    pub root_area_peak_mpa: Vec<Option<f64>>,
     /// The same on the finer grid, MPa.
-    pub finer_root_area_peak_mpa: Vec<f64>,
+    pub finer_root_area_peak_mpa: Vec<Option<f64>>,
 }
 
 /// The finer blade grid of the mesh check: the mesh study's finest scale, 1.5 times the
@@ -284,7 +285,7 @@ pub fn load_cases(
 }
 
 /// The largest fatigue amplitude of the [`FATIGUE_PAIRS`] among `solutions` (by case
-/// number), if the arrangement has a pair.
+/// number), if the arrangement has a pair and the blade a root area.
 fn largest_fatigue_amplitude(
     model: &BladeFem,
     solutions: &[(u8, fem_tet::StaticSolution)],
@@ -298,7 +299,7 @@ fn largest_fatigue_amplitude(
     FATIGUE_PAIRS
         .iter()
         .filter_map(|&[b, f]| {
-            let (amplitude, r) = fatigue_amplitude(model, stress_of(b)?, stress_of(f)?);
+            let (amplitude, r) = fatigue_amplitude(model, stress_of(b)?, stress_of(f)?)?;
             Some(FatigueAmplitude {
                 backward_case: b,
                 forward_case: f,
@@ -310,7 +311,7 @@ fn largest_fatigue_amplitude(
 }
 
 /// The largest half range of the principal stress between two load cases over the
-/// elements of the root area, MPa, and that element's r/R. At each element centroid the
+/// elements of the root area, MPa, and that element's r/R (`None` without such elements). At each element centroid the
 /// range is the principal value of largest magnitude of the difference of the two stress
 /// tensors: the difference of the principal stresses when the two loads share principal
 /// axes, as the forward and backward bending of a blade does.
@@ -319,20 +320,22 @@ fn largest_fatigue_amplitude(
 /// (I3.6.3). Beyond it the thin edge and tip cells of the mapped mesh carry a spurious
 /// triaxial stress that von Mises hides and a principal stress does not: over the whole
 /// blade the amplitude grows with the mesh without bound (docs/workflow.md).
-fn fatigue_amplitude(model: &BladeFem, backward: &[[f64; 6]], forward: &[[f64; 6]]) -> (f64, f64) {
+fn fatigue_amplitude(
+    model: &BladeFem,
+    backward: &[[f64; 6]],
+    forward: &[[f64; 6]],
+) -> Option<(f64, f64)> {
     let centroid_r_over_r = |e: usize| {
         let c = model.mesh.cell_centroid(e);
         c[1].hypot(c[2]) / model.radius
     };
-    let (range, r_over_r) = backward
+    backward
         .iter()
         .zip(forward)
         .enumerate()
         .filter(|&(e, _)| in_root_area(model, e))
-        .map(|(e, (b, f))| (principal_half_range(b, f), centroid_r_over_r(e)))
+        .map(|(e, (b, f))| (principal_half_range(b, f) / 1e6, centroid_r_over_r(e)))
         .max_by(|a, b| a.0.total_cmp(&b.0))
-        .unwrap_or((f64::NAN, f64::NAN));
-    (range / 1e6, r_over_r)
 }
 
 /// Whether element `e`'s centroid lies in the root area, r/R below 0.5, where the rule's
@@ -342,15 +345,15 @@ fn in_root_area(model: &BladeFem, e: usize) -> bool {
     c[1].hypot(c[2]) / model.radius < Edition::Ur2007Corr1.tables().strength.root_r_over_r_max
 }
 
-/// The peak element von Mises stress of `sol` in the root area, MPa.
-fn root_area_von_mises_mpa(model: &BladeFem, sol: &fem_tet::StaticSolution) -> f64 {
+/// The peak element von Mises stress of `sol` in the root area, MPa, if any element lies
+/// there.
+fn root_area_von_mises_mpa(model: &BladeFem, sol: &fem_tet::StaticSolution) -> Option<f64> {
     sol.element_stress
         .iter()
         .enumerate()
         .filter(|&(e, _)| in_root_area(model, e))
-        .map(|(_, s)| fem_tet::material::von_mises(s))
-        .fold(0.0, f64::max)
-        / 1e6
+        .map(|(_, s)| fem_tet::material::von_mises(s) / 1e6)
+        .max_by(f64::total_cmp)
 }
 
 /// Half the principal stress range between two stress states (Voigt): half the principal

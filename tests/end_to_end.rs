@@ -117,7 +117,8 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         .iter()
         .zip(&mesh.finer_root_area_peak_mpa)
     {
-        assert!(root.is_finite() && root <= peak, "{root} > {peak}");
+        let root = root.expect("a root area");
+        assert!(root.is_finite() && root <= *peak, "{root} > {peak}");
     }
     let edges = results.uri3_edges.as_ref().expect("edge check");
     assert_eq!(edges.leading.len(), brash::rules::EDGE_STATIONS);
