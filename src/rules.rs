@@ -99,20 +99,7 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
     let loads = IceLoads::compute(&data, edition)?;
     let sigma_ref = inputs.strength.sigma_ref_mpa(edition);
     let run = load_cases(&full, &loads, sigma_ref, &inputs.fem, inputs.vtu)?;
-    let finer_fem = FemBlade {
-        grid: finer_grid(inputs.fem.grid),
-        ..inputs.fem
-    };
-    let finer = load_cases(&full, &loads, sigma_ref, &finer_fem, None)?;
-    let peaks = |c: &RuleCases| c.cases.iter().map(|c| c.max_von_mises_mpa).collect();
-    let mesh_check = RuleMeshCheck {
-        grid: inputs.fem.grid,
-        finer_grid: finer_fem.grid,
-        peak_mpa: peaks(&run),
-        finer_peak_mpa: peaks(&finer),
-        root_area_peak_mpa: run.root_area_von_mises_mpa.clone(),
-        finer_root_area_peak_mpa: finer.root_area_von_mises_mpa,
-    };
+    let mesh_check = mesh_check(&full, &loads, sigma_ref, &inputs.fem, &run)?;
     let spindle_torque = match inputs.pitch {
         uri3_rules::PitchType::Controllable => Some(
             loads.spindle_torque(r07.chord_m, &spindle_arms(&loads, &run.spindle_torque_knm))?,
@@ -190,6 +177,31 @@ pub struct RuleMeshCheck {
     pub root_area_peak_mpa: Vec<Option<f64>>,
     /// The same on the finer grid, MPa.
     pub finer_root_area_peak_mpa: Vec<Option<f64>>,
+}
+
+/// Solves `loads`' cases on `blade` again on the [`finer_grid`] of `fem` and sets the peaks
+/// of both meshes side by side; `run` is the solve on `fem` itself.
+pub fn mesh_check(
+    blade: &Propeller,
+    loads: &IceLoads,
+    sigma_ref_mpa: f64,
+    fem: &FemBlade,
+    run: &RuleCases,
+) -> Result<RuleMeshCheck, BrashError> {
+    let finer_fem = FemBlade {
+        grid: finer_grid(fem.grid),
+        ..*fem
+    };
+    let finer = load_cases(blade, loads, sigma_ref_mpa, &finer_fem, None)?;
+    let peaks = |c: &RuleCases| c.cases.iter().map(|c| c.max_von_mises_mpa).collect();
+    Ok(RuleMeshCheck {
+        grid: fem.grid,
+        finer_grid: finer_fem.grid,
+        peak_mpa: peaks(run),
+        finer_peak_mpa: peaks(&finer),
+        root_area_peak_mpa: run.root_area_von_mises_mpa.clone(),
+        finer_root_area_peak_mpa: finer.root_area_von_mises_mpa,
+    })
 }
 
 /// The finer blade grid of the mesh check: the mesh study's finest scale, 1.5 times the

@@ -559,6 +559,17 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     assert_eq!(q["from_load_cases_knm"].as_f64(), Some(largest));
     let minimum = q["minimum_knm"].as_f64().unwrap();
     assert_eq!(q["qsmax_knm"].as_f64(), Some(largest.max(minimum)));
+    // The mesh check: the same five cases on the 1.5 times finer blade, unless skipped.
+    assert_eq!(
+        fem["mesh_check"]["finer_grid"],
+        serde_json::json!([18, 15, 3])
+    );
+    assert_eq!(
+        fem["mesh_check"]["finer_peak_mpa"].as_array().map(Vec::len),
+        Some(5)
+    );
+    let skipped = fem_of(&thin, &["--no-mesh-check"]);
+    assert!(skipped["fem"]["mesh_check"].is_null());
     // The fatigue amplitude of cases 1 and 3 in the root area, and the full check on it
     // when its four inputs are given: sigma_fat / sigma_eq against the required factor.
     let amplitude = &fem["fatigue"];

@@ -126,6 +126,10 @@ pub struct Args {
     /// Mapped FEM grid of the blade with --fem: cells span,chord,thickness.
     #[arg(long, value_delimiter = ',', default_values_t = [12, 10, 2])]
     pub fem_grid: Vec<usize>,
+    /// With --fem, skip solving the cases again on a 1.5 times finer blade (the mesh check
+    /// that shows how far each peak moves with the mesh).
+    #[arg(long)]
+    pub no_mesh_check: bool,
     /// Element order with --fem: 1 (TET4) or 2 (TET10).
     #[arg(long, default_value_t = 2)]
     pub fem_order: u8,
@@ -670,6 +674,8 @@ struct FemCases {
     /// Qsmax from the load cases' torques about the spindle axis, at least 0.25 F c0.7
     /// (I3.4.4.6).
     spindle_torque: uri3_rules::SpindleTorque,
+    /// The same cases on a finer blade, unless --no-mesh-check.
+    mesh_check: Option<crate::rules::RuleMeshCheck>,
     /// The case with the lowest safety factor.
     governing_case: String,
     /// The rule's simplified root stress on the same root section (I3.6.3, C1 1.6), MPa.
@@ -725,10 +731,22 @@ fn fem_cases(
         }
         _ => None,
     };
+    let mesh_check = if args.no_mesh_check {
+        None
+    } else {
+        Some(crate::rules::mesh_check(
+            blade,
+            &a.loads,
+            a.sigma_ref_mpa,
+            &fem,
+            &rule,
+        )?)
+    };
     let arms = crate::rules::spindle_arms(&a.loads, &rule.spindle_torque_knm);
     let spindle_torque = a.loads.spindle_torque(blade.chord(0.7), &arms)?;
     Ok(FemCases {
         spindle_torque,
+        mesh_check,
         grid,
         nodes_per_element: if args.fem_order == 1 { 4 } else { 10 },
         governing_case: crate::rules::governing(&rule.cases),
@@ -803,6 +821,23 @@ fn fem_table(fem: &FemCases) -> String {
          The peaks under the tip cases grow with the mesh on a thin tip: compare at equal grids.",
         fem.governing_case, fem.beam_root_stress_mpa
     );
+    if let Some(m) = &fem.mesh_check {
+        let [s, c, t] = m.finer_grid;
+        let _ = writeln!(out, "mesh check, the same cases on {s}x{c}x{t}:");
+        for (i, case) in fem.rule.cases.iter().enumerate() {
+            let root = |v: Option<f64>| v.map_or("-".to_owned(), |v| format!("{v:.1}"));
+            let _ = writeln!(
+                out,
+                "  {:<14} peak {:.1} -> {:.1} MPa ({:+.0} %), root area {} -> {} MPa",
+                case.case,
+                m.peak_mpa[i],
+                m.finer_peak_mpa[i],
+                100.0 * (m.finer_peak_mpa[i] / m.peak_mpa[i] - 1.0),
+                root(m.root_area_peak_mpa[i]),
+                root(m.finer_root_area_peak_mpa[i])
+            );
+        }
+    }
     let q = &fem.spindle_torque;
     let _ = writeln!(
         out,
