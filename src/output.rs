@@ -1031,6 +1031,44 @@ fn rule_mesh_check(md: &mut Markdown, cases: &[StrengthCase], m: &crate::rules::
     );
 }
 
+/// The UR I3 edge thickness along the blade (I3.6.5): the blade's thickness at x from each
+/// edge and the rule's requirement there, mm against r/R, as `uri3_edges.svg`.
+pub fn write_edge_thickness(
+    folder: &RunFolder,
+    edges: &uri3_rules::EdgeCheck,
+) -> Result<(), BrashError> {
+    let mm = |stations: &[uri3_rules::EdgeStation], f: fn(&uri3_rules::EdgeStation) -> f64| {
+        stations.iter().map(|s| (s.r_over_r, 1e3 * f(s))).collect()
+    };
+    let mut series = vec![
+        Series::line("leading edge, blade", mm(&edges.leading, |s| s.actual_m)),
+        Series::line(
+            "leading edge, required",
+            mm(&edges.leading, |s| s.requirement.t_min_m),
+        ),
+    ];
+    if !edges.trailing.is_empty() {
+        series.push(Series::line(
+            "trailing edge, blade",
+            mm(&edges.trailing, |s| s.actual_m),
+        ));
+        series.push(Series::line(
+            "trailing edge, required",
+            mm(&edges.trailing, |s| s.requirement.t_min_m),
+        ));
+    }
+    folder.line_plot(
+        "uri3_edges.svg",
+        &PlotLabels {
+            title: "UR I3 edge thickness at x = 2.5 % of the chord (I3.6.5)",
+            x: "r/R",
+            y: "thickness (mm)",
+        },
+        &series,
+    )?;
+    Ok(())
+}
+
 /// The UR I3 edge and tip thickness table: each edge at its thinnest station against the
 /// requirement there (I3.6.5), and the verdict.
 fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
@@ -1092,6 +1130,7 @@ fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
         )
     };
     md.paragraph(&format!("The full-scale blade {verdict}."));
+    md.paragraph("![edge thickness](uri3_edges.svg)");
 }
 
 #[cfg(test)]

@@ -471,6 +471,7 @@ fn finish(
             results.uri3 = check.cases.clone();
             results.uri3_governing =
                 Some((check.governing_case.clone(), check.beam_root_stress_mpa));
+            crate::output::write_edge_thickness(folder, &check.edges)?;
             results.uri3_edges = Some(check.edges.clone());
             results.uri3_fatigue = check.fatigue;
             results.uri3_mesh = Some(check.mesh_check.clone());

@@ -134,6 +134,7 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         "history_j0_50.csv",
         "blade_stress.vtu",
         "uri3_cases.vtu",
+        "uri3_edges.svg",
     ] {
         assert!(
             out.join(file).is_file(),
