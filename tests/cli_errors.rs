@@ -471,6 +471,12 @@ fn uri3_of_a_propeller_checks_its_edge_and_tip_thickness() {
         text.contains("leading edge") && text.contains("FAILS"),
         "{text}"
     );
+    assert!(
+        text.contains("edge and tip thickness (I3.6.5)   FAILS: 65 of 65 stations"),
+        "{text}"
+    );
+    let plain = stdout(&brash(&uri3(&["--rps", "2.5"])));
+    assert!(plain.contains("verdict: no blade check"), "{plain}");
     // A ducted propeller's trailing edge is not asked for.
     let ducted = json_of(&of_blade(&["--ducted", "--json"]));
     let trailing = ducted["edge_thickness"]["trailing"].as_array();

@@ -223,8 +223,64 @@ pub fn run(args: Args) -> CliResult {
         if let Some(fem) = &report.fem {
             print!("{}", fem_table(fem));
         }
+        print!("{}", verdict(&report));
         Ok(())
     }
+}
+
+/// One line per check the command made: whether the blade meets it.
+fn verdict(report: &Report) -> String {
+    use std::fmt::Write;
+    let word = |ok: bool| if ok { "passes" } else { "FAILS" };
+    if report.assessment.root.is_none() && report.edges.is_none() {
+        return "\nverdict: no blade check; give --propeller, or the root section \
+                (--root-r-over-r, --root-chord, --root-thickness)\n"
+            .into();
+    }
+    let mut s = String::from("\nverdict:\n");
+    if let Some(root) = &report.assessment.root {
+        let c = &root.stress_check;
+        let _ = writeln!(
+            s,
+            "  simplified root stress (I3.6.3)   {}: SF {:.2} against {}",
+            word(c.passes),
+            c.safety_factor,
+            c.required_sf
+        );
+    }
+    if let Some(fem) = &report.fem {
+        let lowest = fem
+            .rule
+            .cases
+            .iter()
+            .map(|c| c.safety_factor)
+            .fold(f64::INFINITY, f64::min);
+        let _ = writeln!(
+            s,
+            "  FEM load cases (I3.6.3)           {}: {} SF {lowest:.2} against {}",
+            word(fem.passes),
+            fem.governing_case,
+            report.assessment.required_sf
+        );
+        if let Some(c) = &fem.fatigue_check {
+            let _ = writeln!(
+                s,
+                "  fatigue (I3.6.4)                  {}: SF {:.2}",
+                word(c.passes),
+                c.safety_factor
+            );
+        }
+    }
+    if let Some(edges) = &report.edges {
+        let failing = edges.stations().filter(|st| !st.passes()).count();
+        let _ = writeln!(
+            s,
+            "  edge and tip thickness (I3.6.5)   {}: {failing} of {} stations below the requirement",
+            word(edges.passes()),
+            edges.stations().count()
+        );
+    }
+    s
 }
 
 /// Root section radius used with --propeller when --root-r-over-r is not given.
