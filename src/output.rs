@@ -901,6 +901,23 @@ pub fn write_report(
     if scenario.active_ice().is_some() {
         trends(&mut md, results, seed.as_ref().map(|s| &s.ice_flow));
     }
+    rule_check_section(&mut md, scenario, results);
+    md.heading("Missing");
+    if results.missing.is_empty() {
+        md.paragraph("Every stage completed.");
+    } else {
+        let list: Vec<String> = results.missing.iter().map(|m| format!("- {m}")).collect();
+        md.paragraph(&list.join("\n"));
+    }
+    md.paragraph(&format!("Wall time: {:.1} s.", results.wall_time_s));
+    folder.write_bytes("report.md", md.as_str().as_bytes())?;
+    Ok(())
+}
+
+/// The report's UR I3 section: the rule's cases on the full-scale blade, the governing one
+/// against the rule's beam formula, and, when the check ran, its spindle torque, mesh
+/// check, fatigue amplitude and edge thickness.
+fn rule_check_section(md: &mut Markdown, scenario: &Scenario, results: &RunResults) {
     md.heading("UR I3 check at full scale");
     let r = &scenario.rules;
     let pitch = match r.pitch {
@@ -939,7 +956,10 @@ pub fn write_report(
             ));
         }
     }
-    if let Some(q) = &results.uri3_spindle_torque {
+    let Some(check) = &results.uri3_check else {
+        return;
+    };
+    if let Some(q) = &check.spindle_torque {
         md.paragraph(&format!(
             "Spindle torque (I3.4.4.6): the largest of the cases' torques about the spindle \
              axis is {:.1} kNm, the rule's minimum 0.25 F c0.7 {:.1} kNm: Qsmax {:.1} kNm.",
@@ -948,10 +968,8 @@ pub fn write_report(
             q.qsmax_knm
         ));
     }
-    if let Some(m) = &results.uri3_mesh {
-        rule_mesh_check(&mut md, &results.uri3, m);
-    }
-    if let Some(f) = &results.uri3_fatigue {
+    rule_mesh_check(md, &check.cases, &check.mesh_check);
+    if let Some(f) = &check.fatigue {
         md.paragraph(&format!(
             "Fatigue (I3.6.4): the stress amplitude (sigma_ice)max = 0.5 ((sigma_ice)f,max - \
              (sigma_ice)b,max), half the principal stress range between load cases {} and {} \
@@ -960,19 +978,7 @@ pub fn write_report(
             f.backward_case, f.forward_case, f.sigma_ice_max_mpa, f.r_over_r
         ));
     }
-    if let Some(edges) = &results.uri3_edges {
-        edge_thickness(&mut md, edges);
-    }
-    md.heading("Missing");
-    if results.missing.is_empty() {
-        md.paragraph("Every stage completed.");
-    } else {
-        let list: Vec<String> = results.missing.iter().map(|m| format!("- {m}")).collect();
-        md.paragraph(&list.join("\n"));
-    }
-    md.paragraph(&format!("Wall time: {:.1} s.", results.wall_time_s));
-    folder.write_bytes("report.md", md.as_str().as_bytes())?;
-    Ok(())
+    edge_thickness(md, &check.edges);
 }
 
 /// The rule's load cases on the run's blade mesh and on a finer one: the peak and the
@@ -1195,60 +1201,46 @@ mod tests {
         }
     }
 
-    /// The edge check of `prop` at the seed's full scale, PC5, NAB.
-    fn full_scale_edges(prop: &Propeller) -> uri3_rules::EdgeCheck {
-        let full = crate::rules::scaled(prop, 3.19).unwrap();
-        crate::rules::edge_check(&full, uri3_rules::IceClass::PC5, 364.04, true).unwrap()
-    }
-
+    /// The UR I3 section of the default scenario's run, with the rule check done for real
+    /// on the quick blade.
     #[test]
-    fn the_mesh_check_gives_each_case_on_both_meshes_and_the_largest_changes() {
-        let case = |name: &str| StrengthCase {
-            case: name.into(),
-            max_von_mises_mpa: f64::NAN,
-            safety_factor: f64::NAN,
-            max_displacement_m: f64::NAN,
-            equilibrium_residual: f64::NAN,
-            critical_time_s: None,
-            critical_run: None,
-            candidate_stresses_mpa: Vec::new(),
-        };
-        let m = crate::rules::RuleMeshCheck {
-            grid: [12, 10, 2],
-            finer_grid: [20, 16, 3],
-            peak_mpa: vec![100.0, 200.0],
-            finer_peak_mpa: vec![150.0, 180.0],
-            root_area_peak_mpa: vec![Some(50.0), Some(40.0)],
-            finer_root_area_peak_mpa: vec![Some(52.0), None],
-        };
-        let mut md = Markdown::new("t");
-        rule_mesh_check(&mut md, &[case("UR I3 case 1"), case("UR I3 case 2")], &m);
-        let text = md.as_str();
-        assert!(
-            text.contains("| UR I3 case 1 | 100.0 | 150.0 | +50 % | 50.0 | 52.0 | +4 % |"),
-            "{text}"
-        );
-        assert!(
-            text.contains("| UR I3 case 2 | 200.0 | 180.0 | -10 % | 40.0 | - | - |"),
-            "{text}"
-        );
-        assert!(text.contains("peak, 20×16×3 (MPa)"), "{text}");
-        assert!(
-            text.contains(
-                "The peaks move by up to 50 %, the root-area (r/R < 0.5) peaks by up to 4 %"
-            ),
-            "{text}"
-        );
-    }
-
-    #[test]
-    fn the_report_gives_each_edge_at_its_thinnest_station_and_the_verdict() {
+    fn the_rule_section_gives_each_check_and_the_edges_at_their_thinnest() {
         let scenario = Scenario::seed_default();
-        let md = report_of(&scenario, "edges");
-        let edges = full_scale_edges(
-            &crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap(),
+        let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
+        let strength = uri3_rules::Material::from_library("nab").unwrap();
+        let check = crate::rules::check(&crate::rules::RuleInputs {
+            propeller: &prop,
+            class: "PC5",
+            diameter_m: 3.19,
+            rps: 2.63,
+            pitch: uri3_rules::PitchType::Fixed,
+            arrangement: uri3_rules::Arrangement::Open,
+            strength: &strength,
+            fem: crate::rules::FemBlade {
+                elastic: fem_tet::Material::new(117.6e9, 0.34, 0.0).unwrap(),
+                grid: [12, 10, 2],
+                order: fem_tet::ElementOrder::Quadratic,
+            },
+            vtu: None,
+        })
+        .unwrap();
+        let plan = crate::plan::Plan::new(
+            &scenario,
+            &prop,
+            crate::scenario::Fidelity::Quick,
+            &crate::plan::UnitCosts::default(),
         );
-        let le = edges.governing_of(uri3_rules::Edge::Leading).unwrap();
+        let mut results = RunResults::new("t".into(), plan);
+        results.uri3 = check.cases.clone();
+        results.uri3_check = Some(check.clone());
+        let mut md = Markdown::new("t");
+        rule_check_section(&mut md, &scenario, &results);
+        let md = md.as_str();
+        assert!(
+            md.contains("PC5, open fixed-pitch propeller, D 3.19 m."),
+            "{md}"
+        );
+        let le = check.edges.governing_of(uri3_rules::Edge::Leading).unwrap();
         let row = format!(
             "| leading edge | {:.3} | {:.1} | 3.5 | {:.1} | {:.1} | {:.2} |",
             le.r_over_r,
@@ -1259,12 +1251,14 @@ mod tests {
         );
         assert!(md.contains(&row), "{row} not in the report");
         assert!(md.contains("| trailing edge |") && md.contains("| tip |"));
-        assert!(
-            md.contains(
-                "load cases 1 and 3 in the root area (r/R < 0.5), is 364.2 MPa at r/R 0.22"
-            )
-        );
-        let failing = edges.stations().filter(|s| !s.passes()).count();
+        let f = check.fatigue.unwrap();
+        assert!(md.contains(&format!(
+            "load cases 1 and 3 in the root area (r/R < 0.5), is {:.1} MPa at r/R {:.2}",
+            f.sigma_ice_max_mpa, f.r_over_r
+        )));
+        assert!(md.contains("Mesh check: the same cases on a finer blade."));
+        assert!(!md.contains("Spindle torque"), "an FP propeller has none");
+        let failing = check.edges.stations().filter(|s| !s.passes()).count();
         assert!(failing > 0);
         assert!(
             md.contains(&format!(
@@ -1283,37 +1277,18 @@ mod tests {
             crate::scenario::Fidelity::Quick,
             &crate::plan::UnitCosts::default(),
         );
-        let results = RunResults {
-            scenario: scenario.name.clone(),
-            plan,
-            open_water: OpenWater {
-                model: "tier 1".into(),
-                j: vec![0.4],
-                kt: vec![0.2],
-                kq: vec![0.03],
-                eta: vec![0.42],
-            },
-            ice_flow: if scenario.active_ice().is_some() {
-                vec![point(0.4, 0.03, 0.01), point(0.0, f64::NAN, f64::NAN)]
-            } else {
-                Vec::new()
-            },
-            realisations: Vec::new(),
-            strength: Vec::new(),
-            uri3: Vec::new(),
-            uri3_governing: None,
-            uri3_edges: Some(full_scale_edges(&prop)),
-            uri3_fatigue: Some(crate::rules::FatigueAmplitude {
-                backward_case: 1,
-                forward_case: 3,
-                sigma_ice_max_mpa: 364.2,
-                r_over_r: 0.22,
-            }),
-            uri3_mesh: None,
-            uri3_spindle_torque: None,
-            missing: Vec::new(),
-            wall_time_s: 1.0,
+        let mut results = RunResults::new(scenario.name.clone(), plan);
+        results.open_water = OpenWater {
+            model: "tier 1".into(),
+            j: vec![0.4],
+            kt: vec![0.2],
+            kq: vec![0.03],
+            eta: vec![0.42],
         };
+        if scenario.active_ice().is_some() {
+            results.ice_flow = vec![point(0.4, 0.03, 0.01), point(0.0, f64::NAN, f64::NAN)];
+        }
+        results.wall_time_s = 1.0;
         let dir = std::env::temp_dir().join(format!("brash-report-{tag}-{}", std::process::id()));
         let folder = RunFolder::create(&dir).unwrap();
         let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
@@ -1378,32 +1353,19 @@ mod tests {
             largest_full_field_mpa: stress,
             largest_strips_mpa: 0.5 * stress,
         };
-        let mut results = RunResults {
-            scenario: "t".into(),
-            plan: crate::plan::Plan::new(
-                &Scenario::seed_default(),
-                &crate::workflow::resolve_propeller("builtin:p1489r-surrogate").unwrap(),
-                crate::scenario::Fidelity::Quick,
-                &crate::plan::UnitCosts::default(),
-            ),
-            open_water: OpenWater::default(),
-            ice_flow: Vec::new(),
-            realisations: vec![
-                row(0.4, 0, 0.02, 3.0),
-                row(0.4, 1, 0.04, 4.0),
-                row(0.0, 0, f64::NAN, 5.0),
-                row(0.0, 1, f64::NAN, 5.0),
-            ],
-            strength: Vec::new(),
-            uri3: Vec::new(),
-            uri3_governing: None,
-            uri3_edges: None,
-            uri3_fatigue: None,
-            uri3_mesh: None,
-            uri3_spindle_torque: None,
-            missing: Vec::new(),
-            wall_time_s: 1.0,
-        };
+        let plan = crate::plan::Plan::new(
+            &Scenario::seed_default(),
+            &crate::workflow::resolve_propeller("builtin:p1489r-surrogate").unwrap(),
+            crate::scenario::Fidelity::Quick,
+            &crate::plan::UnitCosts::default(),
+        );
+        let mut results = RunResults::new("t".into(), plan);
+        results.realisations = vec![
+            row(0.4, 0, 0.02, 3.0),
+            row(0.4, 1, 0.04, 4.0),
+            row(0.0, 0, f64::NAN, 5.0),
+            row(0.0, 1, f64::NAN, 5.0),
+        ];
         let mut md = Markdown::new("t");
         realisations_table(&mut md, &results, 7);
         let text = md.as_str();

@@ -189,16 +189,30 @@ pub struct RunResults {
     /// The UR I3 check's governing case and the rule's own beam estimate of the root
     /// stress on the same blade, MPa.
     pub uri3_governing: Option<(String, f64)>,
-    /// The UR I3 edge and tip thickness check of the full-scale blade (I3.6.5).
-    pub uri3_edges: Option<uri3_rules::EdgeCheck>,
-    /// The fatigue stress amplitude of the UR I3 load-case pairs in the root area (I3.6.4).
-    pub uri3_fatigue: Option<crate::rules::FatigueAmplitude>,
-    /// The UR I3 load cases on the run's blade mesh and on a finer one.
-    pub uri3_mesh: Option<crate::rules::RuleMeshCheck>,
-    /// Qsmax of a controllable-pitch propeller (I3.4.4.6).
-    pub uri3_spindle_torque: Option<uri3_rules::SpindleTorque>,
+    /// The whole UR I3 check (`uri3.json`): besides the cases above, the fatigue amplitude,
+    /// the spindle torque, the mesh check and the edge and tip thickness.
+    pub uri3_check: Option<crate::rules::RuleCheck>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
     /// Total wall time, s.
     pub wall_time_s: f64,
+}
+
+impl RunResults {
+    /// The results of a run of `scenario` by `plan` before any stage: empty tables.
+    pub fn new(scenario: String, plan: Plan) -> Self {
+        Self {
+            scenario,
+            plan,
+            open_water: OpenWater::default(),
+            ice_flow: Vec::new(),
+            realisations: Vec::new(),
+            strength: Vec::new(),
+            uri3: Vec::new(),
+            uri3_governing: None,
+            uri3_check: None,
+            missing: Vec::new(),
+            wall_time_s: 0.0,
+        }
+    }
 }

@@ -301,22 +301,7 @@ pub fn run(
     let plan = Plan::new(scenario, &prop, level, &UnitCosts::default());
     let folder = RunFolder::create(out)?;
     folder.write_json("plan.json", &plan)?;
-    let mut results = RunResults {
-        scenario: scenario.name.clone(),
-        plan: plan.clone(),
-        open_water: OpenWater::default(),
-        ice_flow: Vec::new(),
-        realisations: Vec::new(),
-        strength: Vec::new(),
-        uri3: Vec::new(),
-        uri3_governing: None,
-        uri3_edges: None,
-        uri3_fatigue: None,
-        uri3_mesh: None,
-        uri3_spindle_torque: None,
-        missing: Vec::new(),
-        wall_time_s: 0.0,
-    };
+    let mut results = RunResults::new(scenario.name.clone(), plan.clone());
     let blade = match scenario.hydro_blade(&prop) {
         Ok(blade) => blade,
         Err(e) => {
@@ -472,10 +457,7 @@ fn finish(
             results.uri3_governing =
                 Some((check.governing_case.clone(), check.beam_root_stress_mpa));
             crate::output::write_edge_thickness(folder, &check.edges)?;
-            results.uri3_edges = Some(check.edges.clone());
-            results.uri3_fatigue = check.fatigue;
-            results.uri3_mesh = Some(check.mesh_check.clone());
-            results.uri3_spindle_torque = check.spindle_torque;
+            results.uri3_check = Some(check);
         }
         Err(e) => results.missing.push(format!("UR I3 check: {e}")),
     }

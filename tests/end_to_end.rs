@@ -104,12 +104,11 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
             "{c:?}"
         );
     }
-    let fatigue = results.uri3_fatigue.expect("fatigue amplitude");
+    let check = results.uri3_check.as_ref().expect("the whole rule check");
+    assert_eq!(check.cases.len(), results.uri3.len());
+    let fatigue = check.fatigue.expect("fatigue amplitude");
     assert!(fatigue.sigma_ice_max_mpa > 0.0 && fatigue.r_over_r < 0.5);
-    let mesh = results
-        .uri3_mesh
-        .as_ref()
-        .expect("mesh check of the rule cases");
+    let mesh = &check.mesh_check;
     assert_eq!(mesh.finer_grid, brash::rules::finer_grid(mesh.grid));
     assert_eq!(mesh.finer_peak_mpa.len(), 5);
     for (peak, root) in mesh
@@ -120,7 +119,7 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
         let root = root.expect("a root area");
         assert!(root.is_finite() && root <= *peak, "{root} > {peak}");
     }
-    let edges = results.uri3_edges.as_ref().expect("edge check");
+    let edges = &check.edges;
     assert_eq!(edges.leading.len(), brash::rules::EDGE_STATIONS);
     assert_eq!(edges.trailing.len(), brash::rules::EDGE_STATIONS);
 
