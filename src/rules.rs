@@ -23,6 +23,10 @@ pub struct RuleCheck {
     pub diameter_m: f64,
     /// Shaft speed used for the loads, rps.
     pub rps: f64,
+    /// Fixed or controllable pitch.
+    pub pitch: uri3_rules::PitchType,
+    /// Open or ducted.
+    pub arrangement: uri3_rules::Arrangement,
     /// Fb, kN.
     pub fb_kn: f64,
     /// Ff, kN.
@@ -117,6 +121,8 @@ pub fn check(inputs: &RuleInputs<'_>) -> Result<RuleCheck, BrashError> {
         class: inputs.class.to_uppercase(),
         diameter_m: inputs.diameter_m,
         rps: inputs.rps,
+        pitch: inputs.pitch,
+        arrangement: inputs.arrangement,
         fb_kn: loads.fb_kn,
         ff_kn: loads.ff_kn,
         sigma_ref_mpa: sigma_ref,
