@@ -1,5 +1,7 @@
 //! `brash uri3`: the IACS UR I3 (2007 Corr.1) ice loads, load cases and blade checks of one
-//! propeller, from plain numbers, as a table or JSON.
+//! propeller, from plain numbers or from its geometry (`--propeller`: patch pressures and
+//! edge thickness; with `--fem` the load cases on the FEM blade, the fatigue amplitude, the
+//! spindle torque and the mesh check), as a table ending in a verdict, or JSON.
 
 use serde::Serialize;
 use std::error::Error;
