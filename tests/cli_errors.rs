@@ -482,7 +482,11 @@ fn uri3_of_a_propeller_checks_its_edge_and_tip_thickness() {
     let trailing = ducted["edge_thickness"]["trailing"].as_array();
     assert_eq!(trailing.map(Vec::len), Some(0));
     // Without a geometry there is nothing to measure.
-    assert!(json_of(&uri3(&["--rps", "2.5", "--json"]))["edge_thickness"].is_null());
+    let plain = json_of(&uri3(&["--rps", "2.5", "--json"]));
+    assert!(plain["edge_thickness"].is_null());
+    // No blade check was made, so nothing passes.
+    assert!(plain["verdict"]["root_stress"].is_null());
+    assert_eq!(plain["verdict"]["passes"], false);
 }
 
 /// The surrogate propeller file at full scale (D 3.19 m), its thickness times `factor`.
@@ -543,6 +547,8 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     // factor keeps, still fail I3.6.5.
     let thick = fem_of(&surrogate_at_full_scale(2.0), &[]);
     assert_eq!(thick["fem"]["passes"], true);
+    assert_eq!(thick["verdict"]["fem_load_cases"], true);
+    assert_eq!(thick["verdict"]["passes"], false, "its edges fail");
     let ratios = thick["edge_thickness"]["leading"]
         .as_array()
         .unwrap()
@@ -552,6 +558,12 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
             .map(|s| s["ratio"].as_f64().unwrap())
             .any(|r| r < 1.0)
     );
+    // The verdict: every check made, and whether all pass.
+    let verdict = &out["verdict"];
+    assert_eq!(verdict["fem_load_cases"], false);
+    assert_eq!(verdict["edge_thickness"], false);
+    assert!(verdict["fatigue"].is_null());
+    assert_eq!(verdict["passes"], false);
     // A ducted propeller has load cases 1, 3 and 5 only.
     let ducted = fem_of(&thin, &["--ducted"]);
     assert_eq!(ducted["fem"]["cases"].as_array().map(Vec::len), Some(3));

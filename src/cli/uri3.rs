@@ -182,6 +182,8 @@ struct Output<'a> {
     edge_thickness: Option<&'a EdgeCheck>,
     /// The load cases on the FEM blade, with --fem.
     fem: Option<&'a FemCases>,
+    /// Whether the blade meets each check the command made (`null` for one not made).
+    verdict: Verdict,
     geometry: Option<&'a str>,
     propeller: &'a PropellerData,
     /// Wall time of the command, s.
@@ -200,6 +202,7 @@ impl<'a> Output<'a> {
             n_ice: a.n_ice,
             fatigue_exemption: &a.fatigue_exemption,
             load_case_pressures: r.pressures.as_deref(),
+            verdict: Verdict::of(r),
             edge_thickness: r.edges.as_ref(),
             fem: r.fem.as_ref(),
             geometry: r.geometry.as_deref(),
@@ -227,6 +230,42 @@ pub fn run(args: Args) -> CliResult {
         }
         print!("{}", verdict(&report));
         Ok(())
+    }
+}
+
+/// Whether the blade meets each check the command made; `None` for a check not made.
+#[derive(Serialize, Debug, Clone, Copy)]
+struct Verdict {
+    /// The simplified root stress against the required SF (I3.6.3).
+    root_stress: Option<bool>,
+    /// Every FEM load case against the required SF (I3.6.3).
+    fem_load_cases: Option<bool>,
+    /// The full fatigue check (I3.6.4).
+    fatigue: Option<bool>,
+    /// Every edge and tip station (I3.6.5).
+    edge_thickness: Option<bool>,
+    /// Every check made passes (and at least one was made).
+    passes: bool,
+}
+
+impl Verdict {
+    fn of(r: &Report) -> Self {
+        let root_stress = r.assessment.root.as_ref().map(|c| c.stress_check.passes);
+        let fem_load_cases = r.fem.as_ref().map(|f| f.passes);
+        let fatigue = r
+            .fem
+            .as_ref()
+            .and_then(|f| f.fatigue_check.as_ref())
+            .map(|c| c.passes);
+        let edge_thickness = r.edges.as_ref().map(EdgeCheck::passes);
+        let made = [root_stress, fem_load_cases, fatigue, edge_thickness];
+        Self {
+            root_stress,
+            fem_load_cases,
+            fatigue,
+            edge_thickness,
+            passes: made.iter().any(Option::is_some) && made.iter().flatten().all(|&ok| ok),
+        }
     }
 }
 
