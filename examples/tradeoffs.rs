@@ -12,7 +12,7 @@
 use std::process::Command;
 
 /// (crate, example) of every chart.
-const CHARTS: [(&str, &str); 7] = [
+const CHARTS: [(&str, &str); 8] = [
     ("propeller-geom", "mesh_accuracy_chart"),
     ("uri3-rules", "miner_sum_chart"),
     ("fem-tet", "chart_convergence"),
@@ -20,6 +20,7 @@ const CHARTS: [(&str, &str); 7] = [
     ("cfd-core", "cavity_chart"),
     ("cfd-core", "openwater_accuracy"),
     ("fsi-coupling", "coupling_interval_chart"),
+    ("brash", "uri3_mesh_chart"),
 ];
 
 fn main() {
