@@ -26,6 +26,8 @@ pub struct WettedFace {
     pub r_over_r: f64,
     /// Chord fraction from the leading edge of its centroid.
     pub chord_fraction: f64,
+    /// (r/R, chord fraction from the LE) of its three corners.
+    pub corner_params: [[f64; 2]; 3],
     /// Area, m².
     pub area: f64,
     /// Centroid in blade-0 coordinates, m.
@@ -77,6 +79,7 @@ impl BladeFem {
                         tag,
                         r_over_r: face.params[0],
                         chord_fraction: face.params[1],
+                        corner_params: face.corner_params,
                         area: solid.face_area(f),
                         centroid: solid.face_centroid(f),
                         normal: solid.face_normal(f),
@@ -98,9 +101,9 @@ impl BladeFem {
         self.mesh.num_cells()
     }
 
-    /// Total area of the wetted faces for which `keep` holds, m².
-    pub fn area_where(&self, keep: impl Fn(&WettedFace) -> bool) -> f64 {
-        self.wetted.iter().filter(|f| keep(f)).map(|f| f.area).sum()
+    /// The wetted area weighted by each face's `share` (1 whole, 0 none), m².
+    pub fn weighted_area(&self, share: impl Fn(&WettedFace) -> f64) -> f64 {
+        self.wetted.iter().map(|f| share(f) * f.area).sum()
     }
 
     /// The clamped-root static analysis (factorised once, reused for every load set).

@@ -8,7 +8,7 @@ use crate::blade::{BladeFem, WettedFace};
 use crate::error::BrashError;
 use crate::results::StrengthCase;
 use fem_tet::{ElementOrder, Material};
-use propeller_geom::{BoundaryTag, Propeller};
+use propeller_geom::{ChordFrom, Patch, Propeller};
 use serde::Serialize;
 use uri3_rules::{
     Edge, EdgeCheck, Edition, FromEdge, IceClass, IceLoads, PropellerData, Side, TipThickness,
@@ -334,12 +334,12 @@ pub fn load_cases(
     let mut forces = Vec::new();
     let mut root_peaks = Vec::new();
     for case in &loads.load_cases {
-        let inside = |f: &WettedFace| covers(case, f);
-        let p_mpa = case.uniform_pressure_mpa(model.area_where(inside))?;
+        let inside = |f: &WettedFace| share(case, f);
+        let p_mpa = case.uniform_pressure_mpa(model.weighted_area(inside))?;
         let field = model
             .wetted
             .iter()
-            .map(|f| if inside(f) { p_mpa * 1e6 } else { 0.0 })
+            .map(|f| inside(f) * p_mpa * 1e6)
             .collect();
         let sol = analysis.solve(&[model.face_pressures(field)])?;
         let s_max = BladeFem::peak_von_mises_mpa(&sol);
@@ -461,45 +461,42 @@ fn principal_half_range(backward: &[f64; 6], forward: &[f64; 6]) -> f64 {
     0.5 * p[0].abs().max(p[2].abs())
 }
 
-/// The torque about the spindle axis of a uniform pressure `p_mpa` on the wetted faces
-/// `inside` keeps, kNm (UR I3 2007, I3.4.4.6: the spindle torque of a load case on its
+/// The torque about the spindle axis of a uniform pressure `p_mpa` on the wetted faces,
+/// each with its `share` of the patch (1 inside, 0 outside), kNm (UR I3 2007, I3.4.4.6: the spindle torque of a load case on its
 /// area). The spindle axis is blade 0's reference line, the z axis through the shaft
 /// centre; positive turns the blade from +x toward +y. A face carries -p A n, n its unit
 /// outward normal.
-pub fn spindle_torque_knm(
-    model: &BladeFem,
-    p_mpa: f64,
-    inside: impl Fn(&WettedFace) -> bool,
-) -> f64 {
-    let torque_nm: f64 = face_forces_n(model, p_mpa, inside)
+pub fn spindle_torque_knm(model: &BladeFem, p_mpa: f64, share: impl Fn(&WettedFace) -> f64) -> f64 {
+    let torque_nm: f64 = face_forces_n(model, p_mpa, share)
         .map(|(x, force)| x[0] * force[1] - x[1] * force[0])
         .sum();
     torque_nm / 1e3
 }
 
-/// The resultant of a uniform pressure `p_mpa` on the wetted faces `inside` keeps, kN, in
+/// The resultant of a uniform pressure `p_mpa` on each wetted face's `share` of it, kN, in
 /// blade 0's frame; each face carries -p A n as in [`spindle_torque_knm`].
 pub fn patch_force_kn(
     model: &BladeFem,
     p_mpa: f64,
-    inside: impl Fn(&WettedFace) -> bool,
+    share: impl Fn(&WettedFace) -> f64,
 ) -> [f64; 3] {
-    face_forces_n(model, p_mpa, inside).fold([0.0; 3], |sum, (_, force)| {
+    face_forces_n(model, p_mpa, share).fold([0.0; 3], |sum, (_, force)| {
         std::array::from_fn(|k| sum[k] + force[k] / 1e3)
     })
 }
 
-/// Each kept face's centroid and its force -p A n, N.
+/// Each loaded face's centroid and its force -p s A n (s its share), N.
 fn face_forces_n(
     model: &BladeFem,
     p_mpa: f64,
-    inside: impl Fn(&WettedFace) -> bool,
+    share: impl Fn(&WettedFace) -> f64,
 ) -> impl Iterator<Item = ([f64; 3], [f64; 3])> {
     model
         .wetted
         .iter()
-        .filter(move |f| inside(f))
-        .map(move |f| (f.centroid, f.normal.map(|n| -p_mpa * 1e6 * f.area * n)))
+        .map(move |f| (f, share(f)))
+        .filter(|&(_, s)| s > 0.0)
+        .map(move |(f, s)| (f.centroid, f.normal.map(|n| -p_mpa * 1e6 * s * f.area * n)))
 }
 
 /// Each case's lever arm about the spindle axis, torque over force (m), the input of
@@ -590,19 +587,28 @@ pub fn edge_check(
     )
 }
 
-/// Whether a wetted face lies in a load case's patch (side, r/R range, chord fraction
-/// from the named edge).
-fn covers(case: &uri3_rules::LoadCase, f: &WettedFace) -> bool {
-    let side = match case.side {
-        Side::Back => BoundaryTag::Back,
-        Side::Face => BoundaryTag::Face,
-    };
-    let from_edge = match case.from_edge {
-        FromEdge::Leading => f.chord_fraction,
-        FromEdge::Trailing => 1.0 - f.chord_fraction,
-    };
-    let [r0, r1] = case.r_over_r;
-    f.tag == side && (r0..=r1).contains(&f.r_over_r) && from_edge <= case.chord_fraction
+/// The share of a wetted face inside a load case's patch (side, r/R range, chord fraction
+/// from the named edge), from its corners ([`propeller_geom::Patch::area_fraction`]): the
+/// rule's patch outline (0.6 R, 0.9 R, 0.2 c) is loaded where it lies, not where the face
+/// centroids of one mesh happen to fall.
+fn share(case: &uri3_rules::LoadCase, f: &WettedFace) -> f64 {
+    patch_of(case).area_fraction(f.tag, f.corner_params)
+}
+
+/// A load case's patch in the blade's (r/R, chord fraction) parameters.
+fn patch_of(case: &uri3_rules::LoadCase) -> Patch {
+    Patch {
+        r_over_r: case.r_over_r,
+        chord_from: match case.from_edge {
+            FromEdge::Leading => ChordFrom::LeadingEdge,
+            FromEdge::Trailing => ChordFrom::TrailingEdge,
+        },
+        chord_fraction: [0.0, case.chord_fraction],
+        side: match case.side {
+            Side::Back => propeller_geom::Side::Back,
+            Side::Face => propeller_geom::Side::Face,
+        },
+    }
 }
 
 /// The same blade geometry at another diameter (every length scales with D).
@@ -843,15 +849,13 @@ mod tests {
         // A spindle axis off the reference line, through x 0.4 m (downstream), y -0.25 m.
         let axis = [0.4, -0.25];
         for case in &loads.load_cases {
-            let inside = |f: &WettedFace| covers(case, f);
-            let p = case.uniform_pressure_mpa(model.area_where(inside)).unwrap();
+            let inside = |f: &WettedFace| share(case, f);
+            let p = case
+                .uniform_pressure_mpa(model.weighted_area(inside))
+                .unwrap();
             let torque = spindle_torque_knm(&model, p, inside);
             let force = patch_force_kn(&model, p, inside);
-            let field = model
-                .wetted
-                .iter()
-                .map(|f| if inside(f) { p * 1e6 } else { 0.0 })
-                .collect();
+            let field = model.wetted.iter().map(|f| inside(f) * p * 1e6).collect();
             let sol = analysis.solve(&[model.face_pressures(field)]).unwrap();
             let points = model.mesh.points();
             let reaction: f64 = sol

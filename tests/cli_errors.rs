@@ -540,16 +540,24 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     }
     let lowest = cases.iter().min_by(|a, b| sf(a).total_cmp(&sf(b))).unwrap();
     assert_eq!(fem["governing_case"], lowest["case"]);
-    // The open-water B-series thickness fails the rule at full scale (SF 0.38, case 2) ...
+    // The open-water B-series thickness fails the rule at full scale (SF 0.60, case 5) ...
     assert_eq!(fem["passes"], false);
-    assert!(sf(lowest) < 0.5, "{}", sf(lowest));
-    // ... and twice that thickness passes it (SF 1.9), while the edges, whose shape the
+    assert!(sf(lowest) < 0.8, "{}", sf(lowest));
+    // ... where the FEM peak of the governing root case is the rule's own beam estimate
+    // at the root section (604 against 597 MPa; 1.16 times it on the finer blade), ...
+    let beam = fem["beam_root_stress_mpa"].as_f64().unwrap();
+    let peak = lowest["max_von_mises_mpa"].as_f64().unwrap();
+    assert!(
+        (0.85..1.3).contains(&(peak / beam)),
+        "{peak} against {beam}"
+    );
+    // ... and twice that thickness passes it (SF 2.49), while the edges, whose shape the
     // factor keeps, still fail I3.6.5.
     let thick = fem_of(&surrogate_at_full_scale(2.0), &[]);
     assert_eq!(thick["fem"]["passes"], true);
     assert_eq!(thick["verdict"]["fem_load_cases"], true);
-    // It passes on the 1.5 times finer blade too (SF 1.73 against 1.90), where the thin
-    // blade fails further (0.24 against 0.38): both verdicts hold with the mesh.
+    // It passes on the 1.5 times finer blade too (SF 2.29 against 2.49), where the thin
+    // blade fails further (0.53 against 0.60): both verdicts hold with the mesh.
     assert_eq!(thick["verdict"]["fem_load_cases_finer_mesh"], true);
     assert_eq!(thick["verdict"]["passes"], false, "its edges fail");
     let ratios = thick["edge_thickness"]["leading"]

@@ -83,6 +83,78 @@ fn uri3_case1_patch_area() {
     );
 }
 
+/// The clipped share of a triangle: whole inside, none outside or on the other side,
+/// and the exact area fraction where an edge of the patch crosses it (in the parameter
+/// plane), from the trailing edge too.
+#[test]
+fn area_fraction_clips_the_triangle_to_the_patch() {
+    let patch = Patch::new([0.9, 1.0], ChordFrom::LeadingEdge, [0.0, 0.2], Side::Back).unwrap();
+    let tri = |r0: f64, u0: f64, d: f64| [[r0, u0], [r0 + d, u0], [r0, u0 + d]];
+    assert_eq!(
+        patch.area_fraction(BoundaryTag::Back, tri(0.92, 0.05, 0.02)),
+        1.0
+    );
+    assert_eq!(
+        patch.area_fraction(BoundaryTag::Face, tri(0.92, 0.05, 0.02)),
+        0.0
+    );
+    assert_eq!(
+        patch.area_fraction(BoundaryTag::Back, tri(0.5, 0.05, 0.02)),
+        0.0
+    );
+    // The line r = 0.9 cuts the right triangle (0.88, 0.1) + legs 0.04 at half its r
+    // extent: the part beyond it is a similar triangle of a quarter of the area.
+    let share = patch.area_fraction(BoundaryTag::Back, tri(0.88, 0.1, 0.04));
+    assert!((share - 0.25).abs() < 1e-12, "{share}");
+    // The chord bound: u = 0.2 halves the legs of (0.95, 0.18) + 0.04, so 3/4 is inside.
+    let share = patch.area_fraction(BoundaryTag::Back, tri(0.95, 0.18, 0.04));
+    assert!((share - 0.75).abs() < 1e-12, "{share}");
+    // From the trailing edge, chord fraction 0.8 from the LE is 0.2 from the TE: of the
+    // same triangle at 0.78 from the LE, the quarter beyond 0.8 is inside.
+    let te = Patch::new([0.9, 1.0], ChordFrom::TrailingEdge, [0.0, 0.2], Side::Face).unwrap();
+    let share = te.area_fraction(BoundaryTag::Face, tri(0.95, 0.78, 0.04));
+    assert!((share - 0.25).abs() < 1e-12, "{share}");
+}
+
+/// Loaded by their shares, the faces of the solid mesh carry the patch's area whatever
+/// the mesh: the UR I3 tip patch (back, outside 0.9 R) on four grids. By face centroids
+/// the area jumps with the grid, as the patch's inner edge falls between face rows.
+#[test]
+fn patch_shares_give_a_mesh_independent_area() {
+    let p = b4_60();
+    let patch = Patch::new([0.9, 1.0], ChordFrom::LeadingEdge, [0.0, 1.0], Side::Back).unwrap();
+    let strip = back_area(&p, [0.9, TIP_CUT_R_OVER_R], [0.0, 1.0]);
+    let mut by_centroid = Vec::new();
+    for (span, chord, thickness) in [(12, 10, 2), (18, 15, 3), (24, 20, 4), (30, 24, 5)] {
+        let s = p
+            .blade_solid_mesh(&SolidMeshOptions {
+                span,
+                chord,
+                thickness,
+                order: TetOrder::Linear,
+            })
+            .unwrap();
+        let shared: f64 = s
+            .patch_shares(&patch)
+            .iter()
+            .enumerate()
+            .map(|(f, share)| share * s.face_area(f))
+            .sum();
+        // The mesh reaches the tip, the reference stops at the tip cut: the tip
+        // sliver adds well under 1 %.
+        assert!(
+            (shared / strip - 1.0).abs() < 0.02,
+            "{span}: {shared} vs {strip}"
+        );
+        let faces = s.select_boundary(&patch);
+        by_centroid.push(faces.iter().map(|&f| s.face_area(f)).sum::<f64>() / strip);
+    }
+    let spread = by_centroid
+        .iter()
+        .fold(0.0_f64, |a, &b| a.max((b - 1.0).abs()));
+    assert!(spread > 0.05, "centroid rule within {spread}");
+}
+
 #[test]
 fn bad_patch_ranges_name_the_field() {
     let e = Patch::new([0.8, 0.6], ChordFrom::LeadingEdge, [0.0, 0.2], Side::Face).unwrap_err();

@@ -3,8 +3,8 @@
 use crate::common::{assert_closed_oriented, b4_60, naca_left, volume_to};
 use propeller_geom::mesh::TIP_CUT_R_OVER_R;
 use propeller_geom::{
-    BoundaryTag, MIN_JACOBIAN_RATIO, SolidMesh, SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions,
-    TET10_EDGES, TetOrder,
+    BoundaryTag, MIN_JACOBIAN_RATIO, Propeller, SolidMesh, SolidMeshOptions, SurfaceMesh,
+    SurfaceMeshOptions, TET10_EDGES, TetOrder,
 };
 use std::collections::HashSet;
 
@@ -46,6 +46,13 @@ fn jacobians_positive_everywhere() {
             }
         }
     }
+}
+
+/// The geometry-following TET10 mesh, midside nodes pulled in only as far as
+/// [`MIN_JACOBIAN_RATIO`] asks.
+fn curved(p: &Propeller, o: &SolidMeshOptions) -> SolidMesh {
+    p.blade_solid_mesh_with_ratio(o, MIN_JACOBIAN_RATIO)
+        .unwrap()
 }
 
 /// Independent corner-to-centre Jacobian ratio of TET10 element `t`: det J from the
@@ -104,7 +111,7 @@ fn ratio_of(points: &[[f64; 3]], t: &[usize]) -> f64 {
 /// Regression of the fem-tet blade study, which found TET10 corners of the thin leading-,
 /// trailing-edge and tip cells with det J down to 2e-6 of the centre value (nodal
 /// stresses of GPa, growing under refinement). With the straightening rule of
-/// `blade_solid_mesh`, every element of the B4-60 (D 0.22 m) and of the skewed
+/// `blade_solid_mesh_with_ratio` at [`MIN_JACOBIAN_RATIO`], every element of the B4-60 (D 0.22 m) and of the skewed
 /// left-handed NACA blade keeps a corner-to-centre ratio of at least
 /// [`MIN_JACOBIAN_RATIO`] on 4 x 8 x 1, 12 x 10 x 2 and 20 x 16 x 3 grids, checked by an
 /// independent evaluation of det J at the corners, midside nodes and the 4- and 5-point
@@ -118,9 +125,7 @@ fn tet10_corner_to_centre_jacobian_ratio_bounded() {
         let reference = volume_to(&p, TIP_CUT_R_OVER_R);
         let mut last_share = 1.0;
         for ((s, c, t), tol) in [((4, 8, 1), 1.0), ((12, 10, 2), 5e-3), ((20, 16, 3), 5e-3)] {
-            let m = p
-                .blade_solid_mesh(&opts(s, c, t, TetOrder::Quadratic))
-                .unwrap();
+            let m = curved(&p, &opts(s, c, t, TetOrder::Quadratic));
             let worst = m
                 .tets
                 .iter()
@@ -154,14 +159,14 @@ fn tet10_corner_to_centre_jacobian_ratio_bounded() {
     }
 }
 
-/// With the bound at 1 every midside node is straightened, so the TET10 mesh has the
-/// TET4 mesh's straight facets: its exact volume equals the TET4 volume to rounding and
-/// det J is constant in every element.
+/// The default TET10 mesh is the bound 1: every midside node is straightened, so the
+/// TET10 mesh has the TET4 mesh's straight facets, its exact volume equals the TET4
+/// volume to rounding and det J is constant in every element.
 #[test]
-fn ratio_bound_one_gives_straight_tet10() {
+fn default_tet10_is_straight_sided() {
     let p = b4_60();
     let o = opts(6, 8, 2, TetOrder::Quadratic);
-    let m = p.blade_solid_mesh_with_ratio(&o, 1.0).unwrap();
+    let m = p.blade_solid_mesh(&o).unwrap();
     let m4 = p
         .blade_solid_mesh(&opts(6, 8, 2, TetOrder::Linear))
         .unwrap();
@@ -180,7 +185,7 @@ fn volume_converges_under_refinement() {
     let p = b4_60();
     let reference = volume_to(&p, TIP_CUT_R_OVER_R);
     let err = |n: usize, order| {
-        let m = p.blade_solid_mesh(&opts(n, 2 * n, 2, order)).unwrap();
+        let m = curved(&p, &opts(n, 2 * n, 2, order));
         (m.volume() / reference - 1.0).abs()
     };
     let e4: Vec<f64> = [4, 8, 16]
@@ -225,9 +230,7 @@ fn surface_volume_matches_tet_volume() {
             edge: 1,
         })
         .unwrap();
-    let tet = p
-        .blade_solid_mesh(&opts(12, 24, 2, TetOrder::Quadratic))
-        .unwrap();
+    let tet = curved(&p, &opts(12, 24, 2, TetOrder::Quadratic));
     let (vs, vt) = (surf.volume(), tet.volume());
     assert!((vs / vt - 1.0).abs() < 5e-3, "surface {vs} vs tets {vt}");
 }
@@ -288,9 +291,7 @@ fn boundary_faces_are_closed_and_outward() {
 #[test]
 fn tet10_midside_nodes_on_true_surface() {
     let p = b4_60();
-    let m = p
-        .blade_solid_mesh(&opts(4, 6, 1, TetOrder::Quadratic))
-        .unwrap();
+    let m = curved(&p, &opts(4, 6, 1, TetOrder::Quadratic));
     let mut curved = 0;
     for f in m.boundary.iter().filter(|f| f.tag == BoundaryTag::Back) {
         for e in 0..3 {

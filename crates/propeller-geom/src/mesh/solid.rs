@@ -66,6 +66,9 @@ pub struct BoundaryFace {
     pub tag: BoundaryTag,
     /// (r/R, chord fraction from the LE) of the face's parametric centroid.
     pub params: [f64; 2],
+    /// (r/R, chord fraction from the LE) of the face's three corners, in the order of
+    /// `nodes`.
+    pub corner_params: [[f64; 2]; 3],
 }
 
 /// A tetrahedral mesh of blade 0 as plain arrays, the input of a FEM solver.
@@ -263,6 +266,15 @@ impl SolidMesh {
             .sum()
     }
 
+    /// Each boundary face's share of its area inside `patch` ([`Patch::area_fraction`]):
+    /// 1 inside, 0 outside, the clipped share where the patch's outline crosses it.
+    pub fn patch_shares(&self, patch: &Patch) -> Vec<f64> {
+        self.boundary
+            .iter()
+            .map(|b| patch.area_fraction(b.tag, b.corner_params))
+            .collect()
+    }
+
     /// Indices of the boundary faces inside `patch`.
     pub fn select_boundary(&self, patch: &Patch) -> Vec<usize> {
         (0..self.boundary.len())
@@ -274,8 +286,8 @@ impl SolidMesh {
     }
 }
 
-/// Smallest corner-to-centre Jacobian ratio ([`SolidMesh::jacobian_ratio`]) that
-/// [`Propeller::blade_solid_mesh`] lets a TET10 element keep.
+/// The corner-to-centre Jacobian ratio ([`SolidMesh::jacobian_ratio`]) studied as the
+/// bound for curved TET10 meshes ([`Propeller::blade_solid_mesh_with_ratio`]).
 ///
 /// Why a bound. The strain of an isoparametric element is B u = (dN/dxi) J⁻¹ u. A midside
 /// node moved by d from its straight edge midpoint adds a rank-one term to the Jacobian,
@@ -302,6 +314,9 @@ impl SolidMesh {
 /// stays 4-80 times below TET4's on the same grid (4 x 8 x 1 to 32 x 24 x 4). It is much stricter than the Jacobian-ratio warning limits
 /// of commercial preprocessors (max/min 30-40), which guard against a failing solve, not
 /// against the stress at a node.
+///
+/// Under the UR I3 patch loads at the thin leading edge it is not enough (see
+/// [`Propeller::blade_solid_mesh`]), so the default mesh is straight-sided.
 pub const MIN_JACOBIAN_RATIO: f64 = 0.5;
 
 /// Curvature factors tried, from the geometry-following midside node (1) to the straight
@@ -418,28 +433,43 @@ impl Propeller {
     /// uniform through the thickness. Edges keep the description's minimum edge
     /// thickness ([`crate::MIN_EDGE_THICKNESS_RATIO`]), so no element degenerates.
     ///
-    /// TET10 midside nodes are placed on the true geometry (the grid's parametric
-    /// midpoints), except where that would distort an element: every element is checked
-    /// at its corners, midside nodes and the 4- and 5-point rules
-    /// ([`JACOBIAN_RATIO_POINTS`]), and if its smallest det J there is below
-    /// [`MIN_JACOBIAN_RATIO`] (0.5) times det J at its centroid, its midside nodes are moved
-    /// towards the straight edge midpoints, interior nodes first, by the fewest eighths of
-    /// their offset that restore the bound; see [`MIN_JACOBIAN_RATIO`] for
-    /// why 0.5. Such elements sit in the leading- and trailing-edge strips, whose thickness
-    /// grows like the square root of the distance from the edge so the cell there does
-    /// not become straighter under refinement, and at the tip. The number of moved nodes is
-    /// [`SolidMesh::straightened_edges`].
+    /// TET10 elements are straight-sided (subparametric): the midside nodes sit at the
+    /// midpoints of the straight edges, the bound 1 of
+    /// [`Propeller::blade_solid_mesh_with_ratio`]. The geometry is then the TET4 mesh's
+    /// (volume error 1.9 % on 12 × 10 × 2, 0.9 % on 18 × 15 × 3 on the seed's surrogate,
+    /// against 0.2 % and 0.05 % with curved sides), and the stress converges. Why, measured
+    /// on that blade at D 3.19 m under the UR I3 patch loads (load case 2: 50 % of Fb on
+    /// the back outside 0.9 R), clamped at the root, on 12 × 10 × 2 to 36 × 30 × 5 grids:
+    /// with the midside nodes on the true geometry as far as [`MIN_JACOBIAN_RATIO`]
+    /// allows, the peak element stress sits in the leading-edge row of cells at the
+    /// patch's inner edge and jumps with the mesh (1030 / 1455 / 1341 / 2784 / 1624 MPa),
+    /// and bounds of 0.8 and 0.95, or curving only the boundary edges, do no better;
+    /// straight-sided, the same grids give 603 / 692 / 735 / 775 / 798 MPa, rising
+    /// monotonically (docs/propeller-geom.md). A positive Jacobian is not enough: the
+    /// thin, strongly curved leading-edge cells spoil the element's field long before
+    /// they invert.
     ///
     /// Errors if the counts are out of range or any Jacobian at
     /// [`JACOBIAN_CHECK_POINTS`] is not positive.
     pub fn blade_solid_mesh(&self, o: &SolidMeshOptions) -> Result<SolidMesh, GeomError> {
-        self.blade_solid_mesh_with_ratio(o, MIN_JACOBIAN_RATIO)
+        self.blade_solid_mesh_with_ratio(o, 1.0)
     }
 
-    /// [`Propeller::blade_solid_mesh`] with another corner-to-centre Jacobian ratio bound
-    /// `min_ratio` in \[0, 1\] for the TET10 midside nodes: 0 only removes elements with a
-    /// negative det J, 1 straightens every curved element. For studies of the bound; the
-    /// default is [`MIN_JACOBIAN_RATIO`]. Ignored for TET4.
+    /// Blade 0 with curved TET10 sides: midside nodes placed on the true geometry (the
+    /// grid's parametric midpoints), except where that would distort an element. Every
+    /// element is checked at its corners, midside nodes and the 4- and 5-point rules
+    /// ([`JACOBIAN_RATIO_POINTS`]); if its smallest det J there is below `min_ratio`
+    /// times det J at its centroid, its midside nodes are moved towards the straight edge
+    /// midpoints, interior nodes first, by the fewest eighths of their offset that restore
+    /// the bound. Such elements sit in the leading- and trailing-edge strips, whose
+    /// thickness grows like the square root of the distance from the edge so the cell
+    /// there does not become straighter under refinement, and at the tip. The number of
+    /// moved nodes is [`SolidMesh::straightened_edges`].
+    ///
+    /// `min_ratio` in \[0, 1\]: 0 only removes elements with a negative det J,
+    /// [`MIN_JACOBIAN_RATIO`] (0.5) is the bound studied for curved meshes, 1 straightens
+    /// every element (the default of [`Propeller::blade_solid_mesh`]). For geometric
+    /// fidelity (volume, mass) and for studies of the bound. Ignored for TET4.
     ///
     /// Errors as [`Propeller::blade_solid_mesh`], and names `min_ratio` if it is outside
     /// \[0, 1\].
@@ -505,13 +535,21 @@ impl Propeller {
             }
         }
         let mut mids: HashMap<(usize, usize), usize> = HashMap::new();
+        // At the bound 1 every midside node ends on its straight edge: place it there.
+        let straight_sided = min_ratio >= 1.0;
         if o.order == TetOrder::Quadratic {
             for (t, g) in tets.iter_mut().zip(&grid_of) {
                 for [a, b] in TET10_EDGES {
                     let key = (t[a].min(t[b]), t[a].max(t[b]));
                     let id = *mids.entry(key).or_insert_with(|| {
                         let (ga, gb) = (g[a], g[b]);
-                        points.push(grid_point([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2]));
+                        let mid = if straight_sided {
+                            let (pa, pb) = (points[key.0], points[key.1]);
+                            [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))
+                        } else {
+                            grid_point([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2])
+                        };
+                        points.push(mid);
                         points.len() - 1
                     });
                     t.push(id);
@@ -538,7 +576,13 @@ impl Propeller {
                     (ps[0][0] + ps[1][0] + ps[2][0]) / 3.0,
                     (ps[0][1] + ps[1][1] + ps[2][1]) / 3.0,
                 ];
-                boundary.push(BoundaryFace { nodes, tag, params });
+                let corner_params = ps.map(|p| [p[0], p[1]]);
+                boundary.push(BoundaryFace {
+                    nodes,
+                    tag,
+                    params,
+                    corner_params,
+                });
             }
         }
         let mesh = SolidMesh {
@@ -551,8 +595,11 @@ impl Propeller {
         };
         let mut mesh = mesh;
         if o.order == TetOrder::Quadratic {
-            (mesh.straightened_edges, mesh.partly_straightened_edges) =
-                straighten_distorted(&mut mesh, min_ratio);
+            (mesh.straightened_edges, mesh.partly_straightened_edges) = if straight_sided {
+                (mids.len(), 0)
+            } else {
+                straighten_distorted(&mut mesh, min_ratio)
+            };
         }
         let jmin = mesh.min_jacobian();
         if jmin.is_nan() || jmin <= 0.0 {
