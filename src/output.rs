@@ -956,7 +956,8 @@ fn verdict_section(md: &mut Markdown, rows: &[VerdictRow]) {
     };
     md.paragraph(&format!(
         "{ice_text}{rule_text}. The ice stresses are one sample of a chaotic flow, and the \
-         full-field peaks at the thin edges are not converged with the mesh (docs/workflow.md)."
+         full-field peaks where contacts land on the thin leading edge still rise with the \
+         mesh (docs/workflow.md)."
     ));
 }
 
@@ -1283,8 +1284,9 @@ fn rule_mesh_check(
     let some = |v: &[f64]| v.iter().copied().map(Some).collect::<Vec<_>>();
     md.paragraph(&format!(
         "Mesh check: the same cases on a finer blade. The peaks move by up to {:.0} %, the \
-         root-area (r/R < 0.5) peaks by up to {:.0} %. A peak that moves with the mesh is not \
-         converged: on the thin B-series tip and edges it does not settle (docs/workflow.md).",
+         root-area (r/R < 0.5) peaks by up to {:.0} %. On the straight-sided TET10 blade the \
+         peaks rise toward their limit from below, so the finer blade's are the closer ones \
+         (docs/workflow.md).",
         largest(&some(&m.peak_mpa), &some(&m.finer_peak_mpa)),
         largest(&m.root_area_peak_mpa, &m.finer_root_area_peak_mpa)
     ));

@@ -231,8 +231,8 @@ impl RuleCases {
 }
 
 /// The rule's load cases on the run's blade mesh and on a finer one: how far the peaks
-/// move with the mesh. On the thin B-series tip they do not settle; in the root area they
-/// do (docs/workflow.md).
+/// move with the mesh. On the straight-sided TET10 blade they rise toward their limit from
+/// below, so the finer blade's are the closer (docs/workflow.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RuleMeshCheck {
     /// The run's grid, span × chord × thickness.
@@ -414,9 +414,9 @@ fn largest_fatigue_amplitude(
 /// axes, as the forward and backward bending of a blade does.
 ///
 /// The root area is where the rule's simplified root stress applies, r/R below 0.5
-/// (I3.6.3). Beyond it the thin edge and tip cells of the mapped mesh carry a spurious
-/// triaxial stress that von Mises hides and a principal stress does not: over the whole
-/// blade the amplitude grows with the mesh without bound (docs/workflow.md).
+/// (I3.6.3). Over the whole blade the largest amplitude lies at the tip under the tip
+/// cases (about 0.92 R), away from the root the rule's fatigue check is written for
+/// (docs/workflow.md).
 fn fatigue_amplitude(
     model: &BladeFem,
     backward: &[[f64; 6]],
@@ -703,8 +703,9 @@ mod tests {
         assert!((principal_half_range(&[0.0; 6], &h) - 25.0).abs() < 1e-9);
     }
 
-    /// In the root area the amplitude settles with the mesh: 398 and 417 MPa on 20×16×3
-    /// and 24×20×4 TET10 (364 on 12×10×2).
+    /// In the root area the amplitude settles with the mesh, within 8 % from 20×16×3 to
+    /// 24×20×4 TET10 (on the seed's surrogate, a B4-60 of this form: 377 / 396 / 422 MPa
+    /// on 12×10×2 / 20×16×3 / 24×20×4).
     #[test]
     fn the_fatigue_amplitude_of_the_root_area_settles_with_the_mesh() {
         let blade = b4_60(3.19);
@@ -835,9 +836,9 @@ mod tests {
     }
 
     /// Each case's spindle torque, summed over its faces, is the moment about the spindle
-    /// axis that the FEM's root reactions balance. The FEM spreads the pressure over the
-    /// curved TET10 faces, the torque over their flat corner triangles: they agree to 1 %
-    /// (measured 0.12 to 0.47 %).
+    /// axis that the FEM's root reactions balance. On the straight-sided TET10 faces the
+    /// resultant of a uniform pressure is p A n at the centroid, so the two agree to the
+    /// solve's residual (measured 5e-10 to 1.6e-9; on curved faces it was 0.12 to 0.47 %).
     #[test]
     fn the_spindle_torque_is_balanced_by_the_root_reactions() {
         let blade = b4_60(3.19);
@@ -866,7 +867,7 @@ mod tests {
                 .sum();
             let balance = (torque + reaction / 1e3).abs() / torque.abs();
             assert!(
-                balance < 0.01,
+                balance < 1e-6,
                 "case {}: {torque} kNm against {} kNm",
                 case.id,
                 -reaction / 1e3
@@ -876,7 +877,7 @@ mod tests {
             let reaction_kn: [f64; 3] =
                 std::array::from_fn(|k| sol.reactions.iter().map(|r| r[k]).sum::<f64>() / 1e3);
             let norm = force.iter().map(|f| f * f).sum::<f64>().sqrt();
-            assert!((0..3).all(|k| (force[k] + reaction_kn[k]).abs() < 0.01 * norm));
+            assert!((0..3).all(|k| (force[k] + reaction_kn[k]).abs() < 1e-6 * norm));
             let moved = RuleCases {
                 spindle_torque_knm: vec![torque],
                 patch_force_kn: vec![force],
@@ -890,7 +891,7 @@ mod tests {
                 .map(|(r, x)| (x[0] - axis[0]) * r[1] - (x[1] - axis[1]) * r[0])
                 .sum();
             assert!(
-                (moved + moved_reaction / 1e3).abs() < 0.01 * moved.abs(),
+                (moved + moved_reaction / 1e3).abs() < 1e-6 * moved.abs(),
                 "case {}: {moved} kNm about the moved axis against {} kNm",
                 case.id,
                 -moved_reaction / 1e3

@@ -11,20 +11,21 @@
 //! pressure is the area-weighted mean of p over the strip's faces, so every strip count
 //! applies the same ∫ p dA.
 //!
-//! The TET10 midside nodes are put at the straight edge midpoints. propeller-geom places
-//! them on the curved surfaces; on the thin, strongly curved edge and tip cells that leaves
-//! det J at some element vertices near zero (measured below), and the nodal stresses, which
-//! are each element's field evaluated at its vertices, then blow up (hundreds of MPa to GPa
-//! at a few trailing-edge and tip nodes, growing under refinement). Straight-sided TET10
-//! have a constant Jacobian; the geometric error of the flat facets is O(h²) and vanishes
-//! with refinement.
+//! The TET10 midside nodes sit at the straight edge midpoints, as propeller-geom's
+//! `blade_solid_mesh` places them. Placed on the curved surfaces, on the thin, strongly
+//! curved edge and tip cells they leave det J at some element vertices near zero (measured
+//! below on `blade_solid_mesh_with_ratio(.., 0)`), and the nodal stresses, which are each
+//! element's field evaluated at its vertices, then blow up (hundreds of MPa to GPa at a few
+//! trailing-edge and tip nodes, growing under refinement). Straight-sided TET10 have a
+//! constant Jacobian; the geometric error of the flat facets is O(h²) and vanishes with
+//! refinement.
 
 #![allow(clippy::needless_range_loop)]
 
 use fem_tet::element::{TET_NODE_COORDS, physical_gradients, tet_shape_gradients};
 use fem_tet::material::von_mises;
 use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis, TetMesh};
-use propeller_geom::{BoundaryTag, Propeller, SolidMesh, SolidMeshOptions, TET10_EDGES, TetOrder};
+use propeller_geom::{BoundaryTag, Propeller, SolidMesh, SolidMeshOptions, TetOrder};
 
 /// Nickel-aluminium bronze (NAB): Young's modulus \[Pa\] and Poisson ratio.
 const E_NAB: f64 = 117.6e9;
@@ -73,13 +74,7 @@ fn min_jacobian_ratio(points: &[[f64; 3]], tets: &[Vec<usize>]) -> f64 {
 
 fn blade(prop: &Propeller, grid: [usize; 3]) -> Blade {
     let solid = solid(prop, grid);
-    let mut points = solid.points.clone();
-    for t in &solid.tets {
-        for (m, [i, j]) in TET10_EDGES.iter().enumerate() {
-            let (a, b) = (solid.points[t[*i]], solid.points[t[*j]]);
-            points[t[4 + m]] = [0, 1, 2].map(|q| 0.5 * (a[q] + b[q]));
-        }
-    }
+    let points = solid.points.clone();
     let cells: Vec<usize> = solid.tets.iter().flatten().copied().collect();
     let mut mesh = TetMesh::new(points, ElementOrder::Quadratic, cells).unwrap();
     let (mut root, mut face_nodes, mut faces) = (Vec::new(), Vec::new(), Vec::new());
@@ -202,7 +197,17 @@ fn blade_mesh_and_strip_study() {
     let prop = Propeller::wageningen_b(4, 0.6, 0.9, 0.22).unwrap();
     let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
     let grids = [[8, 6, 1], [16, 12, 2], [24, 18, 3]];
-    let curved = solid(&prop, grids[1]);
+    let curved = prop
+        .blade_solid_mesh_with_ratio(
+            &SolidMeshOptions {
+                span: grids[1][0],
+                chord: grids[1][1],
+                thickness: grids[1][2],
+                order: TetOrder::Quadratic,
+            },
+            0.0,
+        )
+        .unwrap();
     let ratio = min_jacobian_ratio(&curved.points, &curved.tets);
     eprintln!(
         "curved-edge TET10 of the {:?} grid: min det J(node) / det J(centroid) = {ratio:.2e}",

@@ -1,13 +1,17 @@
 //! Accuracy against cost of the blade meshes: relative volume error (against the
 //! quadrature of the section areas to the tip cut) versus wall time of mesh generation,
-//! for the surface triangulation, TET4 and TET10. Writes
+//! for the surface triangulation, TET4, the default straight-sided TET10 (TET4's
+//! geometry) and the curved TET10 of `blade_solid_mesh_with_ratio` at
+//! `MIN_JACOBIAN_RATIO`. Writes
 //! `docs/propeller-geom-accuracy.svg` and `.csv`.
 //!
 //! `cargo run --release -p propeller-geom --example mesh_accuracy_chart`
 
 use plotters::prelude::*;
 use propeller_geom::mesh::TIP_CUT_R_OVER_R;
-use propeller_geom::{Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder};
+use propeller_geom::{
+    MIN_JACOBIAN_RATIO, Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder,
+};
 use std::time::Instant;
 
 /// Blade volume from the hub to `tip` by Simpson's rule on 2000 intervals.
@@ -52,7 +56,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             (m.volume() / v_ref - 1.0).abs(),
         ));
     }
-    for (order, name) in [(TetOrder::Linear, "TET4"), (TetOrder::Quadratic, "TET10")] {
+    let solids = [
+        (TetOrder::Linear, "TET4", 1.0),
+        (TetOrder::Quadratic, "TET10 straight", 1.0),
+        (TetOrder::Quadratic, "TET10 curved", MIN_JACOBIAN_RATIO),
+    ];
+    for (order, name, ratio) in solids {
         for n in [2, 4, 8, 16, 32] {
             let o = SolidMeshOptions {
                 span: n,
@@ -60,7 +69,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 thickness: (n / 4).max(1),
                 order,
             };
-            let (t, m) = timed(|| p.blade_solid_mesh(&o).unwrap());
+            let (t, m) = timed(|| p.blade_solid_mesh_with_ratio(&o, ratio).unwrap());
             rows.push((
                 name.into(),
                 m.tets.len(),
@@ -104,7 +113,13 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         .x_desc("wall time [s]")
         .y_desc("|V / V_ref - 1|")
         .draw()?;
-    for (name, colour) in [("surface", BLUE), ("TET4", RED), ("TET10", GREEN)] {
+    let series = [
+        ("surface", BLUE),
+        ("TET4", RED),
+        ("TET10 straight", MAGENTA),
+        ("TET10 curved", GREEN),
+    ];
+    for (name, colour) in series {
         let pts: Vec<(f64, f64)> = rows
             .iter()
             .filter(|r| r.0 == name)
