@@ -1,6 +1,6 @@
 //! Accuracy against cost of the UR I3 FEM check (`brash::rules::load_cases`): the seed's
-//! surrogate at full scale (D 3.19 m, PC5, open FP, 2.63 rps, NAB) on mapped TET10 blades
-//! from 8×6×1 to 30×24×5. Each grid's whole-blade peak of the governing case and largest
+//! surrogate at full scale (D 3.19 m, PC5, open FP, 2.63 rps, NAB) on mapped,
+//! straight-sided TET10 blades from 8×6×1 to 40×32×6. Each grid's whole-blade peak of the governing case and largest
 //! root-area (r/R < 0.5) peak, against those of the finest grid, over the wall time of the
 //! check (mesh, factorisation, five cases). The finest grid is the reference, so its own
 //! point is left out; the chart shows which of the two converges.
@@ -13,12 +13,13 @@ use fem_tet::{ElementOrder, Material};
 use std::time::Instant;
 use uri3_rules::{Edition, IceClass, IceLoads, PropellerData};
 
-const GRIDS: [[usize; 3]; 5] = [
+const GRIDS: [[usize; 3]; 6] = [
     [8, 6, 1],
     [12, 10, 2],
     [18, 15, 3],
     [24, 20, 4],
     [30, 24, 5],
+    [40, 32, 6],
 ];
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {

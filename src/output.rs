@@ -1285,7 +1285,8 @@ fn rule_mesh_check(
     md.paragraph(&format!(
         "Mesh check: the same cases on a finer blade. The peaks move by up to {:.0} %, the \
          root-area (r/R < 0.5) peaks by up to {:.0} %. On the straight-sided TET10 blade the \
-         peaks rise toward their limit from below, so the finer blade's are the closer ones \
+         peaks rise with the mesh from below, so the finer blade's are the closer ones; the \
+         root-area peaks settle first, the tip's keep gaining a few per cent per refinement \
          (docs/workflow.md).",
         largest(&some(&m.peak_mpa), &some(&m.finer_peak_mpa)),
         largest(&m.root_area_peak_mpa, &m.finer_root_area_peak_mpa)

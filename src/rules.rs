@@ -231,8 +231,9 @@ impl RuleCases {
 }
 
 /// The rule's load cases on the run's blade mesh and on a finer one: how far the peaks
-/// move with the mesh. On the straight-sided TET10 blade they rise toward their limit from
-/// below, so the finer blade's are the closer (docs/workflow.md).
+/// move with the mesh. On the straight-sided TET10 blade they rise with the mesh from
+/// below, so the finer blade's are the closer; the root area's settle first
+/// (docs/workflow.md).
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RuleMeshCheck {
     /// The run's grid, span × chord × thickness.

@@ -1,15 +1,15 @@
-//! Assembly and factorisation of the TET10 cantilever stiffness at about 20k, 100k and
-//! 300k DOF (box meshes [11n, n, n], n = 4, 7, 10), with the size and memory of the
+//! Assembly and factorisation of the TET10 cantilever stiffness, and one solve with its
+//! stress recovery on the factored system, at about 20k, 100k and 300k DOF (box meshes [11n, n, n], n = 4, 7, 10), with the size and memory of the
 //! Cholesky factor and the peak RSS of each set-up printed for every size a run benchmarks,
 //! for the default solver options (nested dissection, precision by factor size) and for AMD
-//! with a double-precision factor. Criterion then times the default set-up; at 300k DOF only the full set-up (each
+//! with a double-precision factor. Criterion then times the default set-up and the solve; at 300k DOF only the full set-up (each
 //! sample takes several seconds on 2 cores). `FEM_BENCH_QUICK=1` skips the 300k point.
 //!
 //! `cargo bench -p fem-tet --bench assembly -- --warm-up-time 1 --measurement-time 3`
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use fem_tet::{
-    Dirichlet, ElementOrder, FactorPrecision, Material, OrderingMethod, SolverOptions,
+    Dirichlet, ElementOrder, FactorPrecision, Load, Material, OrderingMethod, SolverOptions,
     StaticAnalysis, TetMesh, generate,
 };
 
@@ -93,7 +93,18 @@ fn bench(c: &mut Criterion) {
             },
         );
         if n < 10 {
-            let mut analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
+            // One load set on the factored system: the load vector, the two triangular
+            // solves, the reactions and the stress recovery (what each UR I3 case and each
+            // critical instant costs once the blade is factored).
+            let analysis = StaticAnalysis::new(&mesh, nab, &bcs).unwrap();
+            let tip = [Load::Traction {
+                group: "x1".into(),
+                traction: [0.0, 0.0, -1e5],
+            }];
+            group.bench_with_input(BenchmarkId::new("solve_and_recover", dofs), &(), |b, _| {
+                b.iter(|| analysis.solve(&tip).unwrap().max_displacement().0)
+            });
+            let mut analysis = analysis;
             group.bench_with_input(
                 BenchmarkId::new("reassemble_and_refactor_reusing_symbolic", dofs),
                 &(),

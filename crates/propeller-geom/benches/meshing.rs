@@ -1,7 +1,10 @@
-//! Surface and solid mesh generation of the B4-60 surrogate at three sizes.
+//! Surface and solid mesh generation of the B4-60 surrogate at three sizes; the solid
+//! mesh straight-sided (the default) and curved.
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use propeller_geom::{Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder};
+use propeller_geom::{
+    MIN_JACOBIAN_RATIO, Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder,
+};
 use std::hint::black_box;
 
 fn surface(c: &mut Criterion) {
@@ -32,6 +35,16 @@ fn solid(c: &mut Criterion) {
         };
         g.bench_function(format!("{s}x{ch}x{t}"), |b| {
             b.iter(|| black_box(p.blade_solid_mesh(black_box(&o)).unwrap()))
+        });
+        // The curved mesh: midside nodes on the true geometry, pulled in where the
+        // Jacobian bound asks.
+        g.bench_function(format!("{s}x{ch}x{t}_curved"), |b| {
+            b.iter(|| {
+                black_box(
+                    p.blade_solid_mesh_with_ratio(black_box(&o), MIN_JACOBIAN_RATIO)
+                        .unwrap(),
+                )
+            })
         });
     }
     g.finish();

@@ -85,11 +85,12 @@ pub struct SolidMesh {
     pub tets: Vec<Vec<usize>>,
     /// Tagged boundary faces (face, back, root, tip, leading and trailing edge).
     pub boundary: Vec<BoundaryFace>,
-    /// TET10 edges whose midside node was moved from the true geometry towards the
-    /// straight edge midpoint, fully or partly, because an adjacent element's
-    /// corner-to-centre Jacobian ratio was below [`MIN_JACOBIAN_RATIO`] (the thin
-    /// leading- and trailing-edge strips, whose thickness grows like the square root of
-    /// the distance from the edge, and the tip cells).
+    /// TET10 edges whose midside node is not on the true geometry but at, or on the way
+    /// to, the straight edge midpoint: every edge of the default straight-sided mesh; on a
+    /// curved one ([`Propeller::blade_solid_mesh_with_ratio`]) those of elements whose
+    /// corner-to-centre Jacobian ratio was below the bound (the thin leading- and
+    /// trailing-edge strips, whose thickness grows like the square root of the distance
+    /// from the edge, and the tip cells).
     pub straightened_edges: usize,
     /// Of [`SolidMesh::straightened_edges`], those moved only part of the way (kept
     /// between the true geometry and the straight midpoint).
