@@ -483,7 +483,9 @@ fn ice_flow_figures(
         if frames > 0 {
             text.push_str(&format!(
                 " The same files at {frames} evenly spaced instants of each run are in \
-                 `frames_{tag}/`; open `frames_{tag}.pvd` for the animation."
+                 `frames_{tag}/`; open `frames_{tag}.pvd` for the animation. There the \
+                 propeller also carries each triangle's mean contact force since the frame \
+                 before (`mean_force`, N)."
             ));
         }
         md.paragraph(&text);

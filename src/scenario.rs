@@ -546,7 +546,8 @@ pub struct OutputSettings {
     /// Write SVG plots.
     pub plots: bool,
     /// ParaView frames per ice-flow run (0..=[`MAX_FRAMES`], default 0): evenly spaced over
-    /// the run, each the spheres, the propeller at its pose and the two flow planes in
+    /// the run, each the spheres, the propeller at its pose (with each triangle's impulse
+    /// and its mean contact force since the frame before) and the two flow planes in
     /// `frames_{tag}/`, collected in `frames_{tag}.pvd` for ParaView's animation.
     #[serde(default)]
     pub frames: usize,

@@ -870,13 +870,21 @@ pub fn simulate(
     let mut tracker = ContactTracker::new(surface, prop, passage, scenario.fem.critical_candidates);
     let tier1_thrust = tier1.point.kt * scenario.water.density * n * n * d.powi(4);
     let mut frames = FrameSeries::new(folder, &tag, scenario.output.frames, end)?;
+    // The blades' impulses at the last frame, for each frame's mean contact force.
+    let mut last_frame = (
+        vec![[0.0; 3]; sim.particles().sim().walls()[wall_id].triangle_count()],
+        0.0,
+    );
     let mut time = 0.0;
     while time < end {
         let info = sim.step().map_err(coupling)?;
         time = info.time;
         if let Some(series) = frames.as_mut() {
             series.record(folder, time, |dir, name| {
-                write_scene_files(dir, &sim, wall_id, name)
+                let files = write_scene_files(dir, &sim, wall_id, name, Some(&last_frame));
+                let loads = sim.particles().sim().walls()[wall_id].loads();
+                last_frame = (loads.triangle_impulse.clone(), time);
+                files
             })?;
         }
         let rotor = sim.flow().rotor_forces().cloned();
@@ -889,14 +897,14 @@ pub fn simulate(
             info.time > run_in,
         );
         if tracker.peak_time() != peak_before {
-            write_scene_files(folder, &sim, wall_id, &tag)?;
+            write_scene_files(folder, &sim, wall_id, &tag, None)?;
         }
         let (thrust, torque) = rotor.as_ref().map_or((0.0, 0.0), |r| (r.thrust, r.torque));
         if let Err(unstable) = check_rotor_thrust(thrust, tier1_thrust, info.time, run_in) {
             // What the run saw up to the instability stays in the folder for diagnosis.
             let name = format!("history_{tag}_unstable.csv");
             crate::figures::write_history_csv(folder, &history, &name)?;
-            write_scene_files(folder, &sim, wall_id, &tag)?;
+            write_scene_files(folder, &sim, wall_id, &tag, None)?;
             return Err(unstable);
         }
         history.push(HistorySample {
@@ -922,7 +930,7 @@ pub fn simulate(
         b.finish_and_clear();
     }
     if tracker.peak_time().is_none() {
-        write_scene_files(folder, &sim, wall_id, &tag)?;
+        write_scene_files(folder, &sim, wall_id, &tag, None)?;
     }
     let wall = &sim.particles().sim().walls()[wall_id];
     let impacts = wall
@@ -1493,12 +1501,15 @@ fn most_thrust_step(s: &Summary<'_>) -> (usize, usize) {
 /// and on the propeller plane (y-z) (`flow_{name}_xz.vtr`, `flow_{name}_yz.vtr`). Returns the
 /// files' names in that order. The snapshot at the most loaded instant (the blades' largest
 /// contact load so far, or the end without contact) and every frame of `output.frames`
-/// write these.
+/// write these; a frame passes `since`, the blades' impulses and the time of the frame
+/// before, and its propeller carries each triangle's mean contact force since then
+/// (`mean_force`, [`dem_hertz::write_wall_vtp_since`]).
 fn write_scene_files(
     folder: &RunFolder,
     sim: &Simulation<RotorFlow, DemParticles>,
     wall_id: usize,
     name: &str,
+    since: Option<&(Vec<[f64; 3]>, f64)>,
 ) -> Result<Vec<String>, BrashError> {
     let dem = sim.particles().sim();
     let particles = format!("particles_{name}.vtp");
@@ -1506,8 +1517,12 @@ fn write_scene_files(
         dem_hertz::write_particles_vtp(dem.particles(), p)
     })?;
     let propeller = format!("propeller_{name}.vtp");
-    folder.write_via(&propeller, |p| {
-        dem_hertz::write_wall_vtp(&dem.walls()[wall_id], p)
+    let wall = &dem.walls()[wall_id];
+    folder.write_via(&propeller, |p| match since {
+        Some((impulses, t0)) if sim.time() > *t0 => {
+            dem_hertz::write_wall_vtp_since(wall, impulses, sim.time() - t0, p)
+        }
+        _ => dem_hertz::write_wall_vtp(wall, p),
     })?;
     let mut files = vec![particles, propeller];
     let solver = sim.flow().solver();

@@ -355,7 +355,7 @@ fn a_point_run_twice_takes_its_critical_instant_from_both_runs() {
     }
     // Each run's ParaView series: 3 frames of 4 parts (spheres, propeller, two flow planes),
     // the last at the run's last step, every file there, and the propeller turned between
-    // frames.
+    // frames, with each triangle's mean contact force since the frame before.
     for tag in ["j0_50", "j0_50_r1"] {
         let pvd = std::fs::read_to_string(out.join(format!("frames_{tag}.pvd"))).unwrap();
         let attribute = |line: &str, key: &str| -> String {
@@ -388,6 +388,12 @@ fn a_point_run_twice_takes_its_critical_instant_from_both_runs() {
             std::fs::read(out.join(format!("frames_{tag}/propeller_{frame}.vtp"))).unwrap()
         };
         assert_ne!(propeller("0001"), propeller("0003"));
+        // Each frame's propeller carries the mean contact force since the frame before.
+        let text = String::from_utf8_lossy(&propeller("0002")).into_owned();
+        assert!(
+            text.contains("Name=\"mean_force\""),
+            "no mean_force in frame 2"
+        );
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("Independent runs"), "{report}");

@@ -125,7 +125,9 @@ pub use material::{
     ContactParams, DampingModel, Material, MaterialRole, MaterialTable, seed_damping_ratio,
     thornton_damping_ratio,
 };
-pub use output::{WallLoadLog, WallLoadSample, write_particles_vtp, write_wall_vtp};
+pub use output::{
+    WallLoadLog, WallLoadSample, write_particles_vtp, write_wall_vtp, write_wall_vtp_since,
+};
 pub use particles::{Particles, SphereSpec};
 pub use sim::{Domain, ExternalForces, NoExternalForces, SimConfig, Simulation, TimeStepReport};
 pub use wall::{Impact, Wall, WallLoads, WallMotion};

@@ -62,19 +62,75 @@ pub fn write_particles_vtp(particles: &Particles, path: impl AsRef<Path>) -> Res
 /// (the magnitude of each triangle's force during the last step, N). Written at the same
 /// instant as [`write_particles_vtp`], the two files show the spheres against the wall.
 pub fn write_wall_vtp(wall: &Wall, path: impl AsRef<Path>) -> Result<()> {
-    let path = path.as_ref();
+    write_wall_piece(wall, Vec::new(), path.as_ref())
+}
+
+/// [`write_wall_vtp`] with a third cell array, `mean_force`: the magnitude of each
+/// triangle's impulse since `earlier` (a copy of the wall's
+/// [`crate::wall::WallLoads::triangle_impulse`] taken `interval_s` seconds before) over
+/// `interval_s`, N. That is the mean contact force over the interval, which a time series
+/// of frames can show: the last step's `force` is zero between contacts, and a contact
+/// lasts a few microseconds.
+///
+/// Errors if `earlier` does not have one impulse per triangle or `interval_s` is not a
+/// positive finite number.
+pub fn write_wall_vtp_since(
+    wall: &Wall,
+    earlier: &[[f64; 3]],
+    interval_s: f64,
+    path: impl AsRef<Path>,
+) -> Result<()> {
+    let now = &wall.loads().triangle_impulse;
+    if earlier.len() != now.len() {
+        return Err(DemError::IndexOutOfRange {
+            field: "earlier impulses",
+            index: earlier.len(),
+            len: now.len(),
+        });
+    }
+    if !(interval_s.is_finite() && interval_s > 0.0) {
+        return Err(DemError::InvalidInput {
+            field: "interval_s",
+            value: interval_s,
+            limit: "a positive finite time",
+        });
+    }
+    let mean_force: Vec<[f64; 3]> = now
+        .iter()
+        .zip(earlier)
+        .map(|(j, j0)| [0, 1, 2].map(|k| (j[k] - j0[k]) / interval_s))
+        .collect();
+    let extra = vec![Attribute::DataArray(
+        DataArray::scalars("mean_force", 1).with_data(magnitudes(&mean_force)),
+    )];
+    write_wall_piece(wall, extra, path.as_ref())
+}
+
+/// The Euclidean length of each vector.
+fn magnitudes(v: &[[f64; 3]]) -> Vec<f64> {
+    v.iter()
+        .map(|f| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt())
+        .collect()
+}
+
+/// The wall's triangles at its pose with `impulse`, `force` and the `extra` cell data.
+fn write_wall_piece(wall: &Wall, extra: Vec<Attribute>, path: &Path) -> Result<()> {
     let points: Vec<f64> = wall
         .vertices()
         .into_iter()
         .flat_map(|v| wall.to_world(v))
         .collect();
     let triangles = wall.triangles();
-    let magnitude = |v: &[[f64; 3]]| -> Vec<f64> {
-        v.iter()
-            .map(|f| (f[0] * f[0] + f[1] * f[1] + f[2] * f[2]).sqrt())
-            .collect()
-    };
     let loads = wall.loads();
+    let mut cell = vec![
+        Attribute::DataArray(
+            DataArray::scalars("impulse", 1).with_data(magnitudes(&loads.triangle_impulse)),
+        ),
+        Attribute::DataArray(
+            DataArray::scalars("force", 1).with_data(magnitudes(&loads.triangle_force)),
+        ),
+    ];
+    cell.extend(extra);
     let piece = PolyDataPiece {
         points: points.into(),
         verts: None,
@@ -86,14 +142,7 @@ pub fn write_wall_vtp(wall: &Wall, path: impl AsRef<Path>) -> Result<()> {
         strips: None,
         data: Attributes {
             point: Vec::new(),
-            cell: vec![
-                Attribute::DataArray(
-                    DataArray::scalars("impulse", 1).with_data(magnitude(&loads.triangle_impulse)),
-                ),
-                Attribute::DataArray(
-                    DataArray::scalars("force", 1).with_data(magnitude(&loads.triangle_force)),
-                ),
-            ],
+            cell,
         },
     };
     export(piece, "dem-hertz wall", path)

@@ -171,3 +171,56 @@ fn a_turned_plate_is_written_at_its_pose_with_its_loads() {
     // The sphere was struck: some triangle carries impulse.
     assert!(impulse.iter().any(|&j| j > 0.0));
 }
+
+/// `mean_force` is each triangle's impulse since the earlier copy over the interval: from a
+/// copy taken during the run, the impulse since then over that time; from zeros at the
+/// start, the whole impulse over the whole run. Bad marks are refused.
+#[test]
+fn the_mean_force_since_a_mark_is_the_impulse_since_it_over_the_interval() {
+    let (mut sim, id) = spinning_plate(50.0, 4, 10, 0.6);
+    sim.run(300).unwrap();
+    let (mark, t0) = (sim.walls()[id].loads().triangle_impulse.clone(), sim.time());
+    sim.run(1200).unwrap();
+    let wall = &sim.walls()[id];
+    let interval = sim.time() - t0;
+    let dir = std::env::temp_dir().join(format!("dem-hertz-mean-force-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let path = dir.join("plate.vtp");
+    dem_hertz::write_wall_vtp_since(wall, &mark, interval, &path).unwrap();
+    let zeros = vec![[0.0; 3]; wall.triangle_count()];
+    let from_start = dir.join("from_start.vtp");
+    dem_hertz::write_wall_vtp_since(wall, &zeros, sim.time(), &from_start).unwrap();
+    let read = |p: &std::path::Path, name: &str| -> Vec<f64> {
+        let vtk = vtkio::Vtk::import(p).unwrap();
+        let vtkio::model::DataSet::PolyData { pieces, .. } = vtk.data else {
+            panic!("not PolyData");
+        };
+        let piece = pieces[0].load_piece_data(None).unwrap();
+        piece
+            .data
+            .cell
+            .iter()
+            .find_map(|a| match a {
+                vtkio::model::Attribute::DataArray(d) if d.name == name => {
+                    d.data.clone().into_vec()
+                }
+                _ => None,
+            })
+            .unwrap()
+    };
+    let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
+    let since = read(&path, "mean_force");
+    let whole = read(&from_start, "mean_force");
+    std::fs::remove_dir_all(&dir).ok();
+    let loads = &wall.loads().triangle_impulse;
+    for k in 0..wall.triangle_count() {
+        let d = [0, 1, 2].map(|a| loads[k][a] - mark[k][a]);
+        assert!((since[k] - norm(d) / interval).abs() <= 1e-9 * (norm(d) / interval).max(1e-30));
+        assert!((whole[k] - norm(loads[k]) / sim.time()).abs() <= 1e-9 * whole[k].max(1e-30));
+    }
+    assert!(whole.iter().any(|&f| f > 0.0), "the sphere was struck");
+    let short = dem_hertz::write_wall_vtp_since(wall, &mark[1..], interval, &path).unwrap_err();
+    assert!(short.to_string().contains("earlier impulses"), "{short}");
+    let zero = dem_hertz::write_wall_vtp_since(wall, &mark, 0.0, &path).unwrap_err();
+    assert!(zero.to_string().contains("interval_s"), "{zero}");
+}
