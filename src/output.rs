@@ -1080,8 +1080,16 @@ pub fn write_report(
         }
     }
     realisations_table(&mut md, results, scenario.fem.strips);
-    if let Some(p) = results.ice_flow.iter().find(|p| p.j == 0.0) {
+    // With several runs the bollard table is their mean, as Table 7's bollard row.
+    if let Some(p) = results.ice_flow_table().iter().find(|p| p.j == 0.0) {
         bollard_table(&mut md, p, seed.as_ref().map(|s| &s.bollard));
+        if let Some(runs) = runs_per_point(results) {
+            md.paragraph(&format!(
+                "The thrust and torque are the means of the point's {runs} runs; each change's \
+                 error is the larger of the runs' standard error and their batch-means errors \
+                 combined."
+            ));
+        }
     }
     if !results.ice_flow.is_empty() {
         let planned = scenario.active_ice().map_or(1, |ice| ice.realisations);
@@ -1514,6 +1522,12 @@ mod tests {
             eta: 0.5,
             kt_contact_change: 0.0,
             kq_contact_change: 0.0,
+            thrust_open_water_n: 40.0,
+            thrust_n: 40.0,
+            torque_open_water_nm: 1.0,
+            torque_nm: 1.0,
+            thrust_change_error: 0.01,
+            torque_change_error: 0.01,
             largest_full_field_mpa: f64::NAN,
             largest_strips_mpa: f64::NAN,
         }
@@ -1910,18 +1924,21 @@ mod tests {
                 kt: 0.19,
                 impacts: 10,
                 face_share: 1.0,
+                thrust_n: 38.0,
                 ..run(0.4, 0, 0.02, 0.003)
             },
             RealisationRow {
                 kt: 0.20,
                 impacts: 20,
                 face_share: 0.5,
+                thrust_n: 40.0,
                 ..run(0.4, 1, 0.03, 0.003)
             },
             RealisationRow {
                 kt: 0.24,
                 impacts: 30,
                 face_share: 0.0,
+                thrust_n: 45.0,
                 ..run(0.4, 2, 0.04, 0.003)
             },
         ];
@@ -1931,8 +1948,16 @@ mod tests {
         assert!((p.kt - 0.21).abs() < 1e-12);
         assert_eq!(p.impacts, 20);
         assert!((p.face_share - 1.0 / 3.0).abs() < 1e-12);
+        // The thrust too (the bollard table's), with the error of the mean ratio: the
+        // ratios 0.95 / 1.0 / 1.125 have a standard error of 0.052, above the batch means'
+        // combined 0.01 / sqrt(3).
+        assert!((p.thrust_n - 41.0).abs() < 1e-12);
+        let ratios = [0.95, 1.0, 1.125];
+        let (_, sd) = crate::results::mean_and_sd(&ratios);
+        assert!((p.thrust_change_error - sd / 3f64.sqrt()).abs() < 1e-12);
         assert_eq!(
-            p.thrust_n, 39.0,
+            p.ice_at_end,
+            point(0.4, 0.02, 0.003).ice_at_end,
             "fields the runs do not carry stay the first run's"
         );
         let mut scenario = Scenario::seed_default();

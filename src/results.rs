@@ -126,6 +126,13 @@ impl IceFlowPoint {
             .sum::<f64>()
             .sqrt()
             / n;
+        // A ratio's error as the eta drop's: the larger of the runs' standard error and
+        // their batch-means errors combined for a mean.
+        let ratio_error = |ratio: fn(&RealisationRow) -> f64, error: fn(&RealisationRow) -> f64| {
+            let ratios: Vec<f64> = own.iter().map(|r| ratio(r)).collect();
+            let batch = own.iter().map(|r| error(r).powi(2)).sum::<f64>().sqrt() / n;
+            (mean_and_sd(&ratios).1 / n.sqrt()).max(batch)
+        };
         let impacts: usize = own.iter().map(|r| r.impacts).sum();
         let share = |f: fn(&RealisationRow) -> f64| {
             own.iter().map(|r| f(r) * r.impacts as f64).sum::<f64>() / impacts.max(1) as f64
@@ -145,6 +152,18 @@ impl IceFlowPoint {
             face_share: share(|r| r.face_share),
             leading_edge_share: share(|r| r.leading_edge_share),
             particles_released: mean(|r| r.particles_released as f64).round() as usize,
+            thrust_open_water_n: mean(|r| r.thrust_open_water_n),
+            thrust_n: mean(|r| r.thrust_n),
+            torque_open_water_nm: mean(|r| r.torque_open_water_nm),
+            torque_nm: mean(|r| r.torque_nm),
+            thrust_change_error: ratio_error(
+                |r| r.thrust_n / r.thrust_open_water_n,
+                |r| r.thrust_change_error,
+            ),
+            torque_change_error: ratio_error(
+                |r| r.torque_nm / r.torque_open_water_nm,
+                |r| r.torque_change_error,
+            ),
             ..self.clone()
         }
     }
@@ -222,6 +241,18 @@ pub struct RealisationRow {
     pub kt_contact_change: f64,
     /// The contact's share of this run's torque change.
     pub kq_contact_change: f64,
+    /// Mean thrust over this run's open-water window, N.
+    pub thrust_open_water_n: f64,
+    /// Mean thrust in ice, N.
+    pub thrust_n: f64,
+    /// Mean torque over this run's open-water window, N m.
+    pub torque_open_water_nm: f64,
+    /// Mean torque in ice, N m.
+    pub torque_nm: f64,
+    /// Standard error of this run's thrust ratio (batch means).
+    pub thrust_change_error: f64,
+    /// Standard error of this run's torque ratio (batch means).
+    pub torque_change_error: f64,
     /// The largest full-field von Mises stress over this run's candidate instants, MPa
     /// (NaN until the strength stage has run).
     pub largest_full_field_mpa: f64,
@@ -251,6 +282,12 @@ impl RealisationRow {
             eta: o.point.eta,
             kt_contact_change: o.point.kt_contact_change,
             kq_contact_change: o.point.kq_contact_change,
+            thrust_open_water_n: o.point.thrust_open_water_n,
+            thrust_n: o.point.thrust_n,
+            torque_open_water_nm: o.point.torque_open_water_nm,
+            torque_nm: o.point.torque_nm,
+            thrust_change_error: o.point.thrust_change_error,
+            torque_change_error: o.point.torque_change_error,
             largest_full_field_mpa: f64::NAN,
             largest_strips_mpa: f64::NAN,
         }
