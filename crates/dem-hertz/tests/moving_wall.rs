@@ -117,6 +117,28 @@ fn rotating_plate_strikes_sphere_like_a_moving_plane() {
     assert!((impact.normal_speed / u - 1.0).abs() < 0.02, "{impact:?}");
 }
 
+/// A cell-data array of a PolyData piece by name.
+fn cell_array(piece: &vtkio::model::PolyDataPiece, name: &str) -> Vec<f64> {
+    piece
+        .data
+        .cell
+        .iter()
+        .find_map(|a| match a {
+            vtkio::model::Attribute::DataArray(d) if d.name == name => d.data.clone().into_vec(),
+            _ => None,
+        })
+        .unwrap()
+}
+
+/// The first piece of a VTK PolyData file.
+fn poly_piece(path: &std::path::Path) -> vtkio::model::PolyDataPiece {
+    let vtk = vtkio::Vtk::import(path).unwrap();
+    let vtkio::model::DataSet::PolyData { pieces, .. } = vtk.data else {
+        panic!("not PolyData");
+    };
+    pieces[0].load_piece_data(None).unwrap()
+}
+
 /// The wall's VTP holds the plate at its current pose, the rotation R(omega t) about +x of
 /// its body-frame vertices, and each triangle's impulse and force magnitudes as cell data.
 #[test]
@@ -129,13 +151,9 @@ fn a_turned_plate_is_written_at_its_pose_with_its_loads() {
     let path = dir.join("plate.vtp");
     let wall = &sim.walls()[id];
     dem_hertz::write_wall_vtp(wall, &path).unwrap();
-    let vtk = vtkio::Vtk::import(&path).unwrap();
+    let piece = poly_piece(&path);
     std::fs::remove_dir_all(&dir).ok();
-    let vtkio::model::DataSet::PolyData { pieces, .. } = vtk.data else {
-        panic!("not PolyData");
-    };
-    let piece = pieces[0].load_piece_data(None).unwrap();
-    let points: Vec<f64> = piece.points.into_vec().unwrap();
+    let points: Vec<f64> = piece.points.clone().into_vec().unwrap();
     let angle = omega * sim.time();
     let (sin, cos) = angle.sin_cos();
     for (k, v) in wall.vertices().iter().enumerate() {
@@ -148,19 +166,7 @@ fn a_turned_plate_is_written_at_its_pose_with_its_loads() {
             );
         }
     }
-    let cells = |name: &str| -> Vec<f64> {
-        piece
-            .data
-            .cell
-            .iter()
-            .find_map(|a| match a {
-                vtkio::model::Attribute::DataArray(d) if d.name == name => {
-                    d.data.clone().into_vec()
-                }
-                _ => None,
-            })
-            .unwrap()
-    };
+    let cells = |name: &str| cell_array(&piece, name);
     let impulse = cells("impulse");
     assert_eq!(impulse.len(), wall.triangle_count());
     assert_eq!(cells("force").len(), wall.triangle_count());
@@ -190,24 +196,7 @@ fn the_mean_force_since_a_mark_is_the_impulse_since_it_over_the_interval() {
     let zeros = vec![[0.0; 3]; wall.triangle_count()];
     let from_start = dir.join("from_start.vtp");
     dem_hertz::write_wall_vtp_since(wall, &zeros, sim.time(), &from_start).unwrap();
-    let read = |p: &std::path::Path, name: &str| -> Vec<f64> {
-        let vtk = vtkio::Vtk::import(p).unwrap();
-        let vtkio::model::DataSet::PolyData { pieces, .. } = vtk.data else {
-            panic!("not PolyData");
-        };
-        let piece = pieces[0].load_piece_data(None).unwrap();
-        piece
-            .data
-            .cell
-            .iter()
-            .find_map(|a| match a {
-                vtkio::model::Attribute::DataArray(d) if d.name == name => {
-                    d.data.clone().into_vec()
-                }
-                _ => None,
-            })
-            .unwrap()
-    };
+    let read = |p: &std::path::Path, name: &str| cell_array(&poly_piece(p), name);
     let norm = |v: [f64; 3]| (v[0] * v[0] + v[1] * v[1] + v[2] * v[2]).sqrt();
     let since = read(&path, "mean_force");
     let whole = read(&from_start, "mean_force");
