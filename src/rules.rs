@@ -335,12 +335,12 @@ pub fn load_cases(
     let mut forces = Vec::new();
     let mut root_peaks = Vec::new();
     for case in &loads.load_cases {
-        let inside = |f: &WettedFace| share(case, f);
-        let p_mpa = case.uniform_pressure_mpa(model.weighted_area(inside))?;
+        let share_of = |f: &WettedFace| share(case, f);
+        let p_mpa = case.uniform_pressure_mpa(model.weighted_area(share_of))?;
         let field = model
             .wetted
             .iter()
-            .map(|f| inside(f) * p_mpa * 1e6)
+            .map(|f| share_of(f) * p_mpa * 1e6)
             .collect();
         let sol = analysis.solve(&[model.face_pressures(field)])?;
         let s_max = BladeFem::peak_von_mises_mpa(&sol);
@@ -355,8 +355,8 @@ pub fn load_cases(
             candidate_stresses_mpa: Vec::new(),
         });
         pressures.push(p_mpa);
-        spindle.push(spindle_torque_knm(&model, p_mpa, inside));
-        forces.push(patch_force_kn(&model, p_mpa, inside));
+        spindle.push(spindle_torque_knm(&model, p_mpa, share_of));
+        forces.push(patch_force_kn(&model, p_mpa, share_of));
         root_peaks.push(root_area_von_mises_mpa(&model, &sol));
         solutions.push((case.id, sol));
     }
@@ -463,8 +463,8 @@ fn principal_half_range(backward: &[f64; 6], forward: &[f64; 6]) -> f64 {
 }
 
 /// The torque about the spindle axis of a uniform pressure `p_mpa` on the wetted faces,
-/// each with its `share` of the patch (1 inside, 0 outside), kNm (UR I3 2007, I3.4.4.6: the spindle torque of a load case on its
-/// area). The spindle axis is blade 0's reference line, the z axis through the shaft
+/// each with its `share` of the patch (1 inside, 0 outside), kNm (UR I3 2007, I3.4.4.6:
+/// the spindle torque of a load case on its area). The spindle axis is blade 0's reference line, the z axis through the shaft
 /// centre; positive turns the blade from +x toward +y. A face carries -p A n, n its unit
 /// outward normal.
 pub fn spindle_torque_knm(model: &BladeFem, p_mpa: f64, share: impl Fn(&WettedFace) -> f64) -> f64 {
@@ -851,13 +851,13 @@ mod tests {
         // A spindle axis off the reference line, through x 0.4 m (downstream), y -0.25 m.
         let axis = [0.4, -0.25];
         for case in &loads.load_cases {
-            let inside = |f: &WettedFace| share(case, f);
+            let share_of = |f: &WettedFace| share(case, f);
             let p = case
-                .uniform_pressure_mpa(model.weighted_area(inside))
+                .uniform_pressure_mpa(model.weighted_area(share_of))
                 .unwrap();
-            let torque = spindle_torque_knm(&model, p, inside);
-            let force = patch_force_kn(&model, p, inside);
-            let field = model.wetted.iter().map(|f| inside(f) * p * 1e6).collect();
+            let torque = spindle_torque_knm(&model, p, share_of);
+            let force = patch_force_kn(&model, p, share_of);
+            let field = model.wetted.iter().map(|f| share_of(f) * p * 1e6).collect();
             let sol = analysis.solve(&[model.face_pressures(field)]).unwrap();
             let points = model.mesh.points();
             let reaction: f64 = sol

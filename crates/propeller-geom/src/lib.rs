@@ -37,9 +37,10 @@
 //! - [`Propeller::blade_solid_mesh`]: TET4 or straight-sided TET10 ([`SolidMesh`]), node
 //!   order [`TET10_EDGES`], tagged boundary faces (face, back, root, tip, leading and
 //!   trailing edge); [`Propeller::blade_solid_mesh_with_ratio`] curves the TET10 sides
-//!   onto the true geometry where the elements allow it. Edges stay [`MIN_EDGE_THICKNESS_RATIO`] or more of the local maximum
-//!   thickness thick (default [`DEFAULT_EDGE_THICKNESS_RATIO`]), so edge elements do not
-//!   degenerate; every Jacobian at [`mesh::JACOBIAN_CHECK_POINTS`] is positive.
+//!   onto the true geometry where the elements allow it. Edges stay
+//!   [`MIN_EDGE_THICKNESS_RATIO`] or more of the local maximum thickness thick (default
+//!   [`DEFAULT_EDGE_THICKNESS_RATIO`]), so edge elements do not degenerate; every Jacobian
+//!   at [`mesh::JACOBIAN_CHECK_POINTS`] is positive.
 //! - [`Patch`] selects triangles or boundary faces by (r/R, chord fraction from LE or TE,
 //!   side), as the URI3 load cases define their areas, and gives each face's clipped
 //!   share of it ([`Patch::area_fraction`], [`SolidMesh::patch_shares`]).

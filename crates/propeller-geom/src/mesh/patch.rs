@@ -61,9 +61,7 @@ impl Patch {
             && (self.r_over_r[0]..=self.r_over_r[1]).contains(&r_over_r)
             && (self.chord_fraction[0]..=self.chord_fraction[1]).contains(&u)
     }
-}
 
-impl Patch {
     /// The share of a triangle on side `tag` that lies in the patch, from its corners'
     /// (r/R, chord fraction from the LE): the area of the triangle clipped to the patch's
     /// rectangle in that parameter plane (Sutherland & Hodgman 1974, Comm. ACM 17, 32-42)
