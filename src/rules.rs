@@ -704,6 +704,46 @@ mod tests {
         assert!((principal_half_range(&[0.0; 6], &h) - 25.0).abs() < 1e-9);
     }
 
+    /// On the straight-sided TET10 blade, with each patch loaded by its faces' shares, the
+    /// governing peak rises with the mesh, step by step, and the root-area peak settles
+    /// (surrogate: 604 / 690 / 732 and 523 / 566 / 572 MPa on 12×10×2 / 18×15×3 / 24×20×4).
+    /// The curved mesh put spurious leading-edge peaks of 962 / 1517 / 1365 MPa on the
+    /// same grids, which the monotone rise would catch.
+    #[test]
+    fn the_rule_peaks_rise_with_the_mesh_and_the_root_area_settles() {
+        let blade = b4_60(3.19);
+        let loads = pc5_loads(&blade);
+        let peaks = |grid: [usize; 3]| {
+            let fem = FemBlade {
+                elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
+                grid,
+                order: ElementOrder::Quadratic,
+            };
+            let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &fem, None).unwrap();
+            let peak = cases
+                .cases
+                .iter()
+                .map(|c| c.max_von_mises_mpa)
+                .fold(0.0, f64::max);
+            let root = cases
+                .root_area_von_mises_mpa
+                .iter()
+                .flatten()
+                .copied()
+                .fold(0.0, f64::max);
+            (peak, root)
+        };
+        let runs: Vec<(f64, f64)> = [[12, 10, 2], [18, 15, 3], [24, 20, 4]]
+            .into_iter()
+            .map(peaks)
+            .collect();
+        assert!(runs.windows(2).all(|w| w[1].0 > w[0].0), "{runs:?}");
+        // Each step gains less than the one before, and the root area's last under 5 %.
+        let gains: Vec<f64> = runs.windows(2).map(|w| w[1].0 / w[0].0 - 1.0).collect();
+        assert!(gains[1] < gains[0], "{gains:?}");
+        assert!((runs[2].1 / runs[1].1 - 1.0).abs() < 0.05, "{runs:?}");
+    }
+
     /// In the root area the amplitude settles with the mesh, within 8 % from 20×16×3 to
     /// 24×20×4 TET10 (on the seed's surrogate, a B4-60 of this form: 377 / 396 / 422 MPa
     /// on 12×10×2 / 20×16×3 / 24×20×4).
