@@ -453,7 +453,13 @@ fn the_froude_image_of_a_scene_scales_its_blade_stresses_with_the_diameter() {
     };
     let (small, large) = (run(&model, "model"), run(&full, "full"));
     std::fs::remove_file(&spec).ok();
-    for case in ["J=0.5 open water, 3 strips", "J=0.5 ice, 3 strips"] {
+    // The full field too (0.9991 lambda here; in the seed's case at quick fidelity it
+    // scales to 1 %, docs/workflow.md).
+    for case in [
+        "J=0.5 open water, 3 strips",
+        "J=0.5 ice, 3 strips",
+        "J=0.5 ice, full field",
+    ] {
         let stress = |r: &brash::results::RunResults| {
             r.strength
                 .iter()
