@@ -48,19 +48,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         eprintln!("{grid:?}: {seconds:.2} s");
         runs.push((grid, seconds, cases));
     }
-    let peak = |c: &RuleCases| {
-        c.cases
-            .iter()
-            .map(|c| c.max_von_mises_mpa)
-            .fold(0.0, f64::max)
-    };
-    let root = |c: &RuleCases| {
-        c.root_area_von_mises_mpa
-            .iter()
-            .flatten()
-            .copied()
-            .fold(0.0, f64::max)
-    };
+    let peak = RuleCases::peak_von_mises_mpa;
+    let root = RuleCases::root_area_peak_mpa;
     let (_, _, finest) = runs.last().ok_or("no grid")?;
     let (peak_ref, root_ref) = (peak(finest), root(finest));
     let mut rows = Vec::new();

@@ -215,6 +215,24 @@ pub struct RuleCases {
 }
 
 impl RuleCases {
+    /// The largest peak von Mises stress over the cases, MPa (the governing case's).
+    pub fn peak_von_mises_mpa(&self) -> f64 {
+        self.cases
+            .iter()
+            .map(|c| c.max_von_mises_mpa)
+            .fold(0.0, f64::max)
+    }
+
+    /// The largest root-area (r/R < 0.5) peak over the cases, MPa; 0 without root-area
+    /// elements.
+    pub fn root_area_peak_mpa(&self) -> f64 {
+        self.root_area_von_mises_mpa
+            .iter()
+            .flatten()
+            .copied()
+            .fold(0.0, f64::max)
+    }
+
     /// Each case's torque about a spindle axis parallel to z (blade 0's reference line)
     /// through (x, y) = `axis_m`, m, at the blade's scale: M = M0 - x F_y + y F_x, with M0
     /// the torque about the z axis through the shaft centre and F the case's resultant. An
@@ -630,6 +648,15 @@ mod tests {
         scaled(&model, diameter_m).unwrap()
     }
 
+    /// A massless NAB TET10 blade on `grid`, as the rule's static cases need it.
+    fn nab_fem(grid: [usize; 3]) -> FemBlade {
+        FemBlade {
+            elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
+            grid,
+            order: ElementOrder::Quadratic,
+        }
+    }
+
     /// The PC5 loads of `blade` (open, FP) at the seed's full-scale 2.63 rps.
     fn pc5_loads(blade: &Propeller) -> IceLoads {
         let data = PropellerData::new(
@@ -714,24 +741,8 @@ mod tests {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
         let peaks = |grid: [usize; 3]| {
-            let fem = FemBlade {
-                elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
-                grid,
-                order: ElementOrder::Quadratic,
-            };
-            let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &fem, None).unwrap();
-            let peak = cases
-                .cases
-                .iter()
-                .map(|c| c.max_von_mises_mpa)
-                .fold(0.0, f64::max);
-            let root = cases
-                .root_area_von_mises_mpa
-                .iter()
-                .flatten()
-                .copied()
-                .fold(0.0, f64::max);
-            (peak, root)
+            let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None).unwrap();
+            (cases.peak_von_mises_mpa(), cases.root_area_peak_mpa())
         };
         let runs: Vec<(f64, f64)> = [[12, 10, 2], [18, 15, 3], [24, 20, 4]]
             .into_iter()
@@ -752,12 +763,7 @@ mod tests {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
         let amplitude = |grid: [usize; 3]| {
-            let fem = FemBlade {
-                elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
-                grid,
-                order: ElementOrder::Quadratic,
-            };
-            load_cases(&blade, &loads, SIGMA_REF_NAB, &fem, None)
+            load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None)
                 .unwrap()
                 .fatigue
                 .unwrap()
@@ -790,11 +796,7 @@ mod tests {
                 pitch,
                 arrangement,
                 strength: &strength,
-                fem: FemBlade {
-                    elastic: Material::new(117.6e9, 0.34, 0.0).unwrap(),
-                    grid: [12, 10, 2],
-                    order: ElementOrder::Quadratic,
-                },
+                fem: nab_fem([12, 10, 2]),
                 vtu: None,
                 spindle_axis_m: [0.0, 0.0],
                 location,
