@@ -7,7 +7,7 @@
 
 use brash::blade::BladeFem;
 use brash::ice::ContactSample;
-use brash::plan::{Plan, UnitCosts};
+use brash::plan::{Plan, Resolution, UnitCosts};
 use brash::scenario::{Fidelity, Scenario};
 use criterion::{Criterion, criterion_group, criterion_main};
 use fem_tet::{ElementOrder, Material};
@@ -28,7 +28,9 @@ fn bench(c: &mut Criterion) {
         })
     });
 
-    let fem = BladeFem::new(&prop, [12, 10, 2], ElementOrder::Quadratic).expect("quick blade");
+    // The quick fidelity's blade, 36×10×2.
+    let quick_grid = Resolution::of(Fidelity::Quick).fem_grid;
+    let fem = BladeFem::new(&prop, quick_grid, ElementOrder::Quadratic).expect("quick blade");
     // 100 contacts over the leading 30 % of the outer blade, as an ice run leaves them.
     let samples: Vec<ContactSample> = (0..100)
         .map(|k| {
@@ -75,7 +77,7 @@ fn bench(c: &mut Criterion) {
         uri3_rules::IceLoads::compute(&data, uri3_rules::Edition::Ur2007Corr1).expect("rule loads");
     let blade = brash::rules::FemBlade {
         elastic: material,
-        grid: [12, 10, 2],
+        grid: quick_grid,
         order: ElementOrder::Quadratic,
     };
     c.bench_function("uri3_load_cases_quick_blade_full_scale", |b| {

@@ -68,7 +68,12 @@ pub struct Resolution {
     pub cells_per_diameter: usize,
     /// Open-water run-in before the ice is released, s.
     pub run_in_s: f64,
-    /// FEM structured-grid counts: span × chord × thickness.
+    /// FEM structured-grid counts: span × chord × thickness. The levels put three to
+    /// 3.6 times as many cells along the span as along the chord: on the UR I3 check the
+    /// peak at the thin edges converges with the span cells, so at equal wall time such a
+    /// blade halves the error of one refined alike along every axis
+    /// (docs/uri3-fem-mesh-cost.svg: 11 % against 27 % low on 36×10×2 and 12×10×2, about
+    /// 0.5 s and 0.13 s).
     pub fem_grid: [usize; 3],
     /// Run the FEM mesh study (seed Table 8).
     pub mesh_study: bool,
@@ -91,21 +96,21 @@ impl Resolution {
                 panels: [12, 10],
                 cells_per_diameter: 18,
                 run_in_s: 0.2,
-                fem_grid: [12, 10, 2],
+                fem_grid: [36, 10, 2],
                 mesh_study: false,
             },
             Fidelity::Standard => Self {
                 panels: [20, 16],
                 cells_per_diameter: 28,
                 run_in_s: 0.3,
-                fem_grid: [20, 16, 3],
+                fem_grid: [48, 16, 3],
                 mesh_study: true,
             },
             Fidelity::Fine => Self {
                 panels: [30, 24],
                 cells_per_diameter: 40,
                 run_in_s: 0.4,
-                fem_grid: [30, 24, 4],
+                fem_grid: [72, 24, 4],
                 mesh_study: true,
             },
         }

@@ -540,24 +540,24 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     }
     let lowest = cases.iter().min_by(|a, b| sf(a).total_cmp(&sf(b))).unwrap();
     assert_eq!(fem["governing_case"], lowest["case"]);
-    // The open-water B-series thickness fails the rule at full scale (SF 0.60, case 5) ...
+    // The open-water B-series thickness fails the rule at full scale (SF 0.49, case 2) ...
     assert_eq!(fem["passes"], false);
     assert!(sf(lowest) < 0.8, "{}", sf(lowest));
-    // ... where the FEM peak of the governing root case is the rule's own beam estimate
-    // at the root section (604 against 597 MPa; 1.16 times it on the finer blade), ...
+    // ... where the FEM peak is near the rule's own beam estimate at the root section
+    // (case 2 at the tip 737 MPa, the root case 5 677 MPa, against 597 MPa), ...
     let beam = fem["beam_root_stress_mpa"].as_f64().unwrap();
     let peak = lowest["max_von_mises_mpa"].as_f64().unwrap();
     assert!(
         (0.85..1.3).contains(&(peak / beam)),
         "{peak} against {beam}"
     );
-    // ... and twice that thickness passes it (SF 2.49), while the edges, whose shape the
+    // ... and twice that thickness passes it (SF 2.18), while the edges, whose shape the
     // factor keeps, still fail I3.6.5.
     let thick = fem_of(&surrogate_at_full_scale(2.0), &[]);
     assert_eq!(thick["fem"]["passes"], true);
     assert_eq!(thick["verdict"]["fem_load_cases"], true);
-    // It passes on the 1.5 times finer blade too (SF 2.29 against 2.49), where the thin
-    // blade fails further (0.53 against 0.60): both verdicts hold with the mesh.
+    // It passes on the 1.5 times finer blade too (SF 2.06 against 2.18), where the thin
+    // blade fails further (0.46 against 0.49): both verdicts hold with the mesh.
     assert_eq!(thick["verdict"]["fem_load_cases_finer_mesh"], true);
     assert_eq!(thick["verdict"]["passes"], false, "its edges fail");
     let ratios = thick["edge_thickness"]["leading"]
@@ -621,7 +621,7 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     // The mesh check: the same five cases on the 1.5 times finer blade, unless skipped.
     assert_eq!(
         fem["mesh_check"]["finer_grid"],
-        serde_json::json!([18, 15, 3])
+        serde_json::json!([54, 15, 3])
     );
     assert_eq!(
         fem["mesh_check"]["finer_peak_mpa"].as_array().map(Vec::len),

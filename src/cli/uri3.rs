@@ -126,7 +126,7 @@ pub struct Args {
     #[arg(long)]
     pub fem: bool,
     /// Mapped FEM grid of the blade with --fem: cells span,chord,thickness.
-    #[arg(long, value_delimiter = ',', default_values_t = [12, 10, 2])]
+    #[arg(long, value_delimiter = ',', default_values_t = [36, 10, 2])]
     pub fem_grid: Vec<usize>,
     /// With --fem, skip solving the cases again on a 1.5 times finer blade (the mesh check
     /// that shows how far each peak moves with the mesh).
