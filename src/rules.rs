@@ -755,6 +755,30 @@ mod tests {
         assert!((runs[2].1 / runs[1].1 - 1.0).abs() < 0.05, "{runs:?}");
     }
 
+    /// The peaks converge with the span cells more than with the chord cells, which is why
+    /// the fidelity levels' blades are span-heavy: twice the span cells of 12×10×2 gain
+    /// more than twice its chord cells, and the quick 36×10×2 blade comes closer (from
+    /// below) than 18×15×3 at about its cost (709 against 666 MPa from 604, then 737
+    /// against 690; a 96×40×4 blade gives 828).
+    #[test]
+    fn span_cells_converge_the_rule_peak_and_the_quick_blade_has_them() {
+        let blade = b4_60(3.19);
+        let loads = pc5_loads(&blade);
+        let peak = |grid: [usize; 3]| {
+            load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None)
+                .unwrap()
+                .peak_von_mises_mpa()
+        };
+        let (span, chord) = (peak([24, 10, 2]), peak([12, 20, 2]));
+        assert!(span > 1.04 * chord, "span {span} against chord {chord}");
+        let quick = crate::plan::Resolution::of(crate::scenario::Fidelity::Quick).fem_grid;
+        let (quick, alike) = (peak(quick), peak([18, 15, 3]));
+        assert!(
+            quick > 1.03 * alike,
+            "quick {quick} against 18x15x3 {alike}"
+        );
+    }
+
     /// In the root area the amplitude settles with the mesh, within 8 % from 20×16×3 to
     /// 24×20×4 TET10 (on the seed's surrogate, a B4-60 of this form: 377 / 396 / 422 MPa
     /// on 12×10×2 / 20×16×3 / 24×20×4).
