@@ -7,7 +7,10 @@
 
 use crate::error::BrashError;
 use crate::ice::ContactSample;
-use fem_tet::{Dirichlet, ElementOrder, Load, Material, StaticAnalysis, TetMesh};
+use fem_tet::{
+    Dirichlet, ElementOrder, FactorPrecision, Load, Material, SolverOptions, StaticAnalysis,
+    TetMesh,
+};
 use propeller_geom::{BoundaryTag, Propeller, SolidMeshOptions, TetOrder};
 use serde::Serialize;
 
@@ -16,6 +19,15 @@ pub const ROOT: &str = "root";
 /// Name of the group of every wetted face (face, back, edges, tip), in [`BladeFem::wetted`]
 /// order.
 pub const WETTED: &str = "wetted";
+
+/// Largest stiffness factor, in stored values, that [`BladeFem::analysis`] keeps in double
+/// precision (1.5 GiB); larger ones are factored in single precision and refined
+/// ([`FactorPrecision::Mixed`]). Every blade analysis solves several cases (the UR I3
+/// rule's five, the ice candidates, the strips and studies), and on the blade each mixed
+/// solve costs more CG iterations than on fem-tet's default threshold of 50 M values was
+/// measured for: the quick mesh check's 54×15×3 blade (52 M values) takes 2.5 s for five
+/// cases in double precision against 6.7 s mixed (see [`FactorPrecision::DoubleUpTo`]).
+pub const DOUBLE_FACTOR_MAX_VALUES: usize = 200_000_000;
 
 /// A wetted boundary face of the blade.
 #[derive(Debug, Clone, Copy, Serialize)]
@@ -108,10 +120,15 @@ impl BladeFem {
 
     /// The clamped-root static analysis (factorised once, reused for every load set).
     pub fn analysis(&self, material: Material) -> Result<StaticAnalysis<'_>, BrashError> {
-        Ok(StaticAnalysis::new(
+        let options = SolverOptions {
+            precision: FactorPrecision::DoubleUpTo(DOUBLE_FACTOR_MAX_VALUES),
+            ..SolverOptions::default()
+        };
+        Ok(StaticAnalysis::with_options(
             &self.mesh,
             material,
             &[Dirichlet::fixed(ROOT)],
+            options,
         )?)
     }
 

@@ -73,7 +73,7 @@ pub struct Resolution {
     /// peak at the thin edges converges with the span cells, so at equal wall time such a
     /// blade halves the error of one refined alike along every axis
     /// (docs/uri3-fem-mesh-cost.svg: 11 % against 27 % low on 36×10×2 and 12×10×2, about
-    /// 0.5 s and 0.13 s).
+    /// 0.43 s and 0.11 s).
     pub fem_grid: [usize; 3],
     /// Run the FEM mesh study (seed Table 8).
     pub mesh_study: bool,

@@ -306,7 +306,7 @@ pub fn mesh_check(
 }
 
 /// The finer blade grid of the mesh check: the mesh study's finest scale, 1.5 times the
-/// cells along each axis (12×10×2 becomes 18×15×3), which the scenario's grid limits keep
+/// cells along each axis (36×10×2 becomes 54×15×3), which the scenario's grid limits keep
 /// within the mesher's.
 pub fn finer_grid(grid: [usize; 3]) -> [usize; 3] {
     crate::studies::scaled_grid(grid, crate::studies::finest_mesh_scale())

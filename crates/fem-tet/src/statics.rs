@@ -66,7 +66,7 @@ pub struct SetupStats {
     /// Fill-reducing ordering used for the factorisation.
     pub ordering: OrderingMethod,
     /// Precision of the factor held: [`FactorPrecision::Double`] or
-    /// [`FactorPrecision::Mixed`] (never `Auto`; `Double` after a fallback).
+    /// [`FactorPrecision::Mixed`] (never `Auto` or `DoubleUpTo`; `Double` after a fallback).
     pub precision: FactorPrecision,
     /// Dof numbering, nested-dissection ordering (if used) and pattern construction \[s\].
     pub pattern_s: f64,
@@ -109,6 +109,7 @@ fn factor_stiffness(
         FactorPrecision::Double => false,
         FactorPrecision::Mixed => true,
         FactorPrecision::Auto => symbolic.factor_len() >= AUTO_MIXED_MIN_VALUES,
+        FactorPrecision::DoubleUpTo(max_values) => symbolic.factor_len() > max_values,
     };
     if mixed {
         Cholesky::new_single(symbolic, pattern, values, dofs)
@@ -149,6 +150,14 @@ pub enum FactorPrecision {
     /// If the single-precision factorisation fails or CG does not converge within
     /// [`MIXED_MAX_ITERATIONS`], the analysis falls back to the double-precision factor.
     Mixed,
+    /// [`FactorPrecision::Double`] while the factor has at most this many values,
+    /// [`FactorPrecision::Mixed`] above: for an analysis that solves several load cases,
+    /// where the CG iterations of the mixed solves soon cost more than the single-precision
+    /// factorisation saves. Measured on a propeller blade (TET10, clamped root, thin edges)
+    /// with five load cases: at 52 M values the f32 factor took 1.37 s and each mixed solve
+    /// 1.06 s (6.7 s in all), against 1.92 s and 0.12 s (2.5 s) in double precision; at
+    /// 314 M values 10.1 s and 6.8 s per solve (44 s) against 21.1 s and 0.61 s (24 s).
+    DoubleUpTo(usize),
 }
 
 /// Factor size (stored values) from which [`FactorPrecision::Auto`] chooses mixed

@@ -67,6 +67,31 @@ fn auto_precision_is_double_for_small_factors() {
     assert_eq!(a.stats().precision, FactorPrecision::Double);
 }
 
+/// `DoubleUpTo(n)` holds the f64 factor up to n values and the f32 one above, with the
+/// same answer either way.
+#[test]
+fn double_up_to_switches_at_its_factor_size() {
+    let mesh = cantilever_mesh([8, 2, 2], ElementOrder::Quadratic);
+    let nab = Material::new(E_NAB, NU_NAB, 7600.0).unwrap();
+    let analysis = |precision| {
+        let options = SolverOptions {
+            precision,
+            ..Default::default()
+        };
+        StaticAnalysis::with_options(&mesh, nab, &[Dirichlet::fixed("x0")], options).unwrap()
+    };
+    let size = analysis(FactorPrecision::Double).stats().factor_nnz;
+    let at = analysis(FactorPrecision::DoubleUpTo(size));
+    let below = analysis(FactorPrecision::DoubleUpTo(size - 1));
+    assert_eq!(at.stats().precision, FactorPrecision::Double);
+    assert_eq!(below.stats().precision, FactorPrecision::Mixed);
+    let (w_at, w_below) = (
+        tip_w(&mesh, &at.solve(&[tip_load()]).unwrap()),
+        tip_w(&mesh, &below.solve(&[tip_load()]).unwrap()),
+    );
+    assert!(rel(w_below, w_at).abs() < 1e-9, "{w_below} vs {w_at}");
+}
+
 /// Re-factoring for twice the Young's modulus (same ν) halves every displacement exactly
 /// (K scales with E): the mixed-precision path reuses the symbolic analysis and still
 /// solves to 1e-9.
