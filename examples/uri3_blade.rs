@@ -7,7 +7,9 @@
 //! fixed pitch, NAB; n 2.63 rps nominal (Froude scaling of the seed's 10 rps at 0.22 m).
 //!
 //! Run: `cargo run --release --example uri3_blade`.
+use brash::plan::Resolution;
 use brash::rules::{self, FemBlade};
+use brash::scenario::Fidelity;
 use fem_tet::{ElementOrder, Material};
 use uri3_rules::{Edition, IceClass, IceLoads, PropellerData};
 
@@ -20,7 +22,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let sigma_ref = uri3_rules::Material::from_library("nab")?.sigma_ref_mpa(Edition::Ur2007Corr1);
     let fem = FemBlade {
         elastic: Material::new(117.6e9, 0.34, 7600.0)?,
-        grid: [12, 10, 2],
+        // The quick fidelity's blade, as `brash uri3 --fem` meshes it.
+        grid: Resolution::of(Fidelity::Quick).fem_grid,
         order: ElementOrder::Quadratic,
     };
     let r07 = blade.section(0.7);
