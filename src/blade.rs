@@ -230,12 +230,25 @@ impl BladeFem {
     /// element at the thin edges cannot dominate the peak through its extrapolated nodal
     /// values; the nodal field (in the VTU output) is the averaged extrapolation.
     pub fn peak_von_mises_mpa(solution: &fem_tet::StaticSolution) -> f64 {
-        solution
-            .element_stress
+        peak_element(solution).map_or(0.0, |(_, s)| s / 1e6)
+    }
+
+    /// Where the element of [`BladeFem::peak_von_mises_mpa`] lies: the r/R of its centroid
+    /// and the chord fraction and surface of the wetted face nearest to it. `None` for a
+    /// solution without elements.
+    pub fn peak_location(&self, solution: &fem_tet::StaticSolution) -> Option<PeakLocation> {
+        let (e, _) = peak_element(solution)?;
+        let c = self.mesh.cell_centroid(e);
+        let distance = |f: &WettedFace| (0..3).map(|k| (f.centroid[k] - c[k]).powi(2)).sum();
+        let nearest = self
+            .wetted
             .iter()
-            .map(von_mises)
-            .fold(0.0, f64::max)
-            / 1e6
+            .min_by(|a, b| f64::total_cmp(&distance(a), &distance(b)))?;
+        Some(PeakLocation {
+            r_over_r: c[1].hypot(c[2]) / self.radius,
+            chord_fraction: nearest.chord_fraction,
+            surface: nearest.tag,
+        })
     }
 
     /// The centrifugal load of the blade turning at `rps` about the shaft (x axis).
@@ -248,12 +261,45 @@ impl BladeFem {
     }
 }
 
-/// Von Mises stress of a Voigt stress (xx, yy, zz, xy, yz, zx).
-fn von_mises(s: &[f64; 6]) -> f64 {
-    let [xx, yy, zz, xy, yz, zx] = *s;
-    (0.5 * ((xx - yy).powi(2) + (yy - zz).powi(2) + (zz - xx).powi(2))
-        + 3.0 * (xy * xy + yz * yz + zx * zx))
-        .sqrt()
+/// The element of the largest centroid von Mises stress and that stress, Pa.
+fn peak_element(solution: &fem_tet::StaticSolution) -> Option<(usize, f64)> {
+    solution
+        .element_stress
+        .iter()
+        .map(fem_tet::material::von_mises)
+        .enumerate()
+        .max_by(|a, b| a.1.total_cmp(&b.1))
+}
+
+/// Where on the blade a peak stress lies ([`BladeFem::peak_location`]).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct PeakLocation {
+    /// r/R of the peak element's centroid.
+    pub r_over_r: f64,
+    /// Chord fraction from the leading edge of the wetted face nearest to it.
+    pub chord_fraction: f64,
+    /// That face's surface: face, back, an edge or the tip.
+    pub surface: BoundaryTag,
+}
+
+impl std::fmt::Display for PeakLocation {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let surface = match self.surface {
+            BoundaryTag::Face => "face",
+            BoundaryTag::Back => "back",
+            BoundaryTag::LeadingEdge => "leading edge",
+            BoundaryTag::TrailingEdge => "trailing edge",
+            BoundaryTag::Tip => "tip",
+            BoundaryTag::Root => "root",
+            BoundaryTag::Hub => "hub",
+        };
+        write!(
+            f,
+            "r/R {:.2}, {:.0} % chord, {surface}",
+            self.r_over_r,
+            100.0 * self.chord_fraction
+        )
+    }
 }
 
 #[cfg(test)]
@@ -292,5 +338,10 @@ mod tests {
         let sol = analysis.solve(&[p]).unwrap();
         assert!(sol.equilibrium_error < 1e-8, "{}", sol.equilibrium_error);
         assert!(sol.max_von_mises().0 > 0.0);
+        // A cantilever under a uniform pressure peaks at its clamped root.
+        let at = b.peak_location(&sol).unwrap();
+        assert!(at.r_over_r < 0.4, "{at}");
+        assert!((0.0..=1.0).contains(&at.chord_fraction), "{at}");
+        assert!(at.to_string().starts_with("r/R 0."), "{at}");
     }
 }

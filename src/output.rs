@@ -364,6 +364,11 @@ fn eta_drop_cell(drop: f64, error: f64) -> String {
     }
 }
 
+/// Where a case's peak lies, for the report's tables ("-" if not known).
+fn peak_place(case: &StrengthCase) -> String {
+    case.peak_at.map_or("-".into(), |p| p.to_string())
+}
+
 /// Mean and sample standard deviation (NaN for fewer than two values).
 /// Which instant each ice case loads the blade at, and the spread over its candidates.
 fn critical_instants(md: &mut Markdown, results: &RunResults) {
@@ -1108,6 +1113,7 @@ pub fn write_report(
             vec![
                 c.case.clone(),
                 format!("{:.3}", c.max_von_mises_mpa),
+                peak_place(c),
                 format!("{:.1}", c.safety_factor),
                 format!("{:.2e}", c.max_displacement_m),
                 format!("{:.1e}", c.equilibrium_residual),
@@ -1118,6 +1124,7 @@ pub fn write_report(
         &[
             "case",
             "max von Mises (MPa)",
+            "where",
             "SF",
             "max displacement (m)",
             "equilibrium residual",
@@ -1171,11 +1178,15 @@ fn rule_check_section(md: &mut Markdown, scenario: &Scenario, results: &RunResul
             vec![
                 c.case.clone(),
                 format!("{:.1}", c.max_von_mises_mpa),
+                peak_place(c),
                 format!("{:.2}", c.safety_factor),
             ]
         })
         .collect();
-    md.table(&["case", "max von Mises (MPa)", "SF (required 1.5)"], &rows);
+    md.table(
+        &["case", "max von Mises (MPa)", "where", "SF (required 1.5)"],
+        &rows,
+    );
     if let Some((governing, beam)) = &results.uri3_governing {
         let governing_case = results.uri3.iter().find(|c| &c.case == governing);
         if let Some(g) = governing_case {
@@ -1624,6 +1635,7 @@ mod tests {
         let case = |name: &str, sf: f64| StrengthCase {
             case: name.into(),
             max_von_mises_mpa: 364.04 / sf,
+            peak_at: None,
             safety_factor: sf,
             max_displacement_m: 0.0,
             equilibrium_residual: 0.0,

@@ -1,6 +1,7 @@
 //! The results of a run, as plain serialisable data: what `brash run --json` prints and
 //! what the report tabulates.
 
+use crate::blade::PeakLocation;
 use crate::plan::Plan;
 use serde::Serialize;
 
@@ -184,6 +185,9 @@ pub struct StrengthCase {
     pub case: String,
     /// Maximum von Mises stress, MPa.
     pub max_von_mises_mpa: f64,
+    /// Where that maximum lies (r/R, chord fraction, surface).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub peak_at: Option<PeakLocation>,
     /// Safety factor sigma_ref / sigma_max (seed eq. 19).
     pub safety_factor: f64,
     /// Maximum displacement, m.

@@ -365,6 +365,7 @@ pub fn load_cases(
         cases.push(StrengthCase {
             case: format!("UR I3 case {}", case.id),
             max_von_mises_mpa: s_max,
+            peak_at: model.peak_location(&sol),
             safety_factor: sigma_ref_mpa / s_max,
             max_displacement_m: sol.max_displacement().0,
             equilibrium_residual: sol.equilibrium_error,
@@ -776,6 +777,25 @@ mod tests {
         assert!(
             quick > 1.03 * alike,
             "quick {quick} against 18x15x3 {alike}"
+        );
+    }
+
+    /// Each case reports where its peak lies: case 2 (back, outside 0.9 R) in the
+    /// leading-edge row just outside its patch, case 5 (face, 0.2 c from the trailing edge,
+    /// outside 0.6 R) in the trailing-edge row at its patch's inner edge (on the quick
+    /// blade: r/R 0.92 at 1 % chord, and r/R 0.58 at 99 %).
+    #[test]
+    fn each_rule_case_says_where_its_peak_lies() {
+        let blade = b4_60(3.19);
+        let loads = pc5_loads(&blade);
+        let quick = crate::plan::Resolution::of(crate::scenario::Fidelity::Quick).fem_grid;
+        let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(quick), None).unwrap();
+        let at = |id: usize| cases.cases[id - 1].peak_at.unwrap();
+        let (tip, trailing) = (at(2), at(5));
+        assert!(tip.r_over_r > 0.88 && tip.chord_fraction < 0.05, "{tip}");
+        assert!(
+            (0.55..0.68).contains(&trailing.r_over_r) && trailing.chord_fraction > 0.95,
+            "{trailing}"
         );
     }
 

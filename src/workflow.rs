@@ -204,6 +204,7 @@ pub fn strength_case(
     Ok(StrengthCase {
         case: format!("{}, {how}", set.name),
         max_von_mises_mpa: s_max,
+        peak_at: blade.peak_location(&sol),
         safety_factor: sigma_ref_mpa / s_max,
         max_displacement_m: sol.max_displacement().0,
         equilibrium_residual: sol.equilibrium_error,

@@ -536,6 +536,10 @@ fn uri3_fem_solves_each_load_case_on_the_blade_and_names_the_governing_one() {
     for c in cases {
         let peak = c["max_von_mises_mpa"].as_f64().unwrap();
         assert!((sf(c) - sigma_ref / peak).abs() < 1e-12 * sf(c));
+        // Each peak says where it lies on the blade.
+        let r = c["peak_at"]["r_over_r"].as_f64().unwrap();
+        assert!((0.15..=1.0).contains(&r), "{r}");
+        assert!(c["peak_at"]["surface"].is_string());
         assert!(c["equilibrium_residual"].as_f64().unwrap() < 1e-8);
     }
     let lowest = cases.iter().min_by(|a, b| sf(a).total_cmp(&sf(b))).unwrap();

@@ -87,8 +87,9 @@ pub fn run(args: Args) -> CliResult {
         }))?;
     } else {
         for c in results.strength.iter().chain(&results.uri3) {
+            let place = c.peak_at.map_or(String::new(), |p| format!("   at {p}"));
             println!(
-                "{:<44} {:>10.3} MPa   SF {:>7.2}",
+                "{:<44} {:>10.3} MPa   SF {:>7.2}{place}",
                 c.case, c.max_von_mises_mpa, c.safety_factor
             );
         }

@@ -976,8 +976,8 @@ fn fem_table(fem: &FemCases) -> String {
     let mut out = String::new();
     let _ = writeln!(
         out,
-        "\nFEM blade, TET{} {s}x{c}x{t}, clamped at the root (I3.6.3, required SF 1.5):\n{:<14} {:>12} {:>16} {:>8}",
-        fem.nodes_per_element, "case", "p MPa", "von Mises MPa", "SF"
+        "\nFEM blade, TET{} {s}x{c}x{t}, clamped at the root (I3.6.3, required SF 1.5):\n{:<14} {:>12} {:>16} {:>8}  {:<8} where",
+        fem.nodes_per_element, "case", "p MPa", "von Mises MPa", "SF", ""
     );
     for (case, p) in fem.rule.cases.iter().zip(&fem.rule.patch_pressure_mpa) {
         let verdict = if case.safety_factor >= 1.5 {
@@ -985,16 +985,18 @@ fn fem_table(fem: &FemCases) -> String {
         } else {
             "FAILS"
         };
+        let place = case.peak_at.map_or("-".into(), |p| p.to_string());
         let _ = writeln!(
             out,
-            "{:<14} {p:>12.3} {:>16.1} {:>8.2}  {verdict}",
+            "{:<14} {p:>12.3} {:>16.1} {:>8.2}  {verdict:<8} {place}",
             case.case, case.max_von_mises_mpa, case.safety_factor
         );
     }
     let _ = writeln!(
         out,
         "governing: {}; the rule's simplified root stress on the same root section is {:.1} MPa. \
-         The peaks under the tip cases grow with the mesh on a thin tip: compare at equal grids.",
+         The peaks at the thin edges rise with the span cells toward their converged value \
+         (docs/workflow.md, \"How the FEM peak converges\"): compare at equal grids.",
         fem.governing_case, fem.beam_root_stress_mpa
     );
     if let Some(m) = &fem.mesh_check {
