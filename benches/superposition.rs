@@ -3,7 +3,8 @@
 //! strength case on the quick blade (superposed pressure, strip average, solve on the
 //! factorised TET10 blade), and the whole UR I3 check of the quick blade at full scale
 //! (mesh, factorisation, five load cases, fatigue amplitude, spindle torques) and its edge
-//! thickness. The solvers have their own benches in their crates.
+//! thickness, and the same check on its mesh check's finer blade. The solvers have their own
+//! benches in their crates.
 
 use brash::blade::BladeFem;
 use brash::ice::ContactSample;
@@ -83,6 +84,19 @@ fn bench(c: &mut Criterion) {
     c.bench_function("uri3_load_cases_quick_blade_full_scale", |b| {
         b.iter(|| brash::rules::load_cases(black_box(&full), &loads, 364.04, &blade, None))
     });
+    // The quick mesh check's 54×15×3 blade, 52 M factor values: held in f64 by
+    // `BladeFem::analysis` (`DOUBLE_FACTOR_MAX_VALUES`), where fem-tet's own default would
+    // factor it in f32 and iterate each of the five solves.
+    let finer = brash::rules::FemBlade {
+        grid: brash::rules::finer_grid(quick_grid),
+        ..blade
+    };
+    let mut slow = c.benchmark_group("uri3_mesh_check");
+    slow.sample_size(10);
+    slow.bench_function("load_cases_finer_quick_blade_full_scale", |b| {
+        b.iter(|| brash::rules::load_cases(black_box(&full), &loads, 364.04, &finer, None))
+    });
+    slow.finish();
     c.bench_function("uri3_edge_check_32_stations", |b| {
         b.iter(|| {
             brash::rules::edge_check(black_box(&full), uri3_rules::IceClass::PC5, 364.04, true)
