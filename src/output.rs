@@ -369,7 +369,34 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
-/// Mean and sample standard deviation (NaN for fewer than two values).
+/// Chord fraction from either edge within which an ice case's peak counts as an edge peak.
+const EDGE_BAND: f64 = 0.05;
+
+/// Names the ice cases whose peak lies within [`EDGE_BAND`] of an edge: there the stress
+/// under a contact rises with every refinement of the blade mesh (docs/workflow.md, the
+/// unit-load study), so the case's stress is a lower bound.
+fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
+    let names: Vec<String> = results
+        .strength
+        .iter()
+        .filter(|c| c.critical_time_s.is_some())
+        .filter_map(|c| {
+            let at = c.peak_at?;
+            let near_edge = at.chord_fraction < EDGE_BAND || at.chord_fraction > 1.0 - EDGE_BAND;
+            near_edge.then(|| format!("{} ({at})", c.case))
+        })
+        .collect();
+    if !names.is_empty() {
+        md.paragraph(&format!(
+            "Peaks at an edge under ice contacts: {}. The stress under a contact on the thin \
+             edge rises with every refinement of the blade mesh (docs/workflow.md, \"Blade \
+             peak stress\"), so read these stresses as lower bounds; the strip cases average \
+             the contact and converge.",
+            names.join("; ")
+        ));
+    }
+}
+
 /// Which instant each ice case loads the blade at, and the spread over its candidates.
 fn critical_instants(md: &mut Markdown, results: &RunResults) {
     // One line per ice point: its strip and full-field cases share the instant.
@@ -1132,6 +1159,7 @@ pub fn write_report(
         &rows,
     );
     critical_instants(&mut md, results);
+    edge_contact_peaks(&mut md, results);
     if let Some(seed) = &seed {
         safety_factor_table(&mut md, results, &seed.safety_factors);
         md.paragraph(&format!(
@@ -1750,6 +1778,56 @@ mod tests {
         let mut md = Markdown::new("t");
         verdict_section(&mut md, &[]);
         assert!(md.as_str().contains("no verdict"));
+    }
+
+    /// Ice cases that peak within 5 % of the chord of an edge are named as lower bounds;
+    /// open-water cases and peaks away from the edges are not.
+    #[test]
+    fn ice_peaks_at_an_edge_are_reported_as_lower_bounds() {
+        let scenario = Scenario::seed_default();
+        let prop = scenario.propeller().unwrap();
+        let plan = crate::plan::Plan::new(
+            &scenario,
+            &prop,
+            crate::scenario::Fidelity::Quick,
+            &crate::plan::UnitCosts::default(),
+        );
+        let mut results = RunResults::new("t".into(), plan);
+        let case = |name: &str, chord: f64, ice: bool| StrengthCase {
+            case: name.into(),
+            max_von_mises_mpa: 2.0,
+            peak_at: Some(crate::blade::PeakLocation {
+                r_over_r: 0.8,
+                chord_fraction: chord,
+                surface: propeller_geom::BoundaryTag::Face,
+            }),
+            safety_factor: 182.0,
+            max_displacement_m: 0.0,
+            equilibrium_residual: 0.0,
+            critical_time_s: ice.then_some(0.5),
+            critical_run: None,
+            candidate_stresses_mpa: Vec::new(),
+        };
+        results.strength = vec![
+            case("J=0.5 ice, full field", 0.02, true),
+            case("J=0.6 ice, full field", 0.97, true),
+            case("J=0.5 ice, 7 strips", 0.45, true),
+            case("J=0.5 open water, 7 strips", 0.01, false),
+        ];
+        let mut md = Markdown::new("t");
+        edge_contact_peaks(&mut md, &results);
+        let text = md.as_str();
+        assert!(
+            text.contains("J=0.5 ice, full field (r/R 0.80, 2 % chord, face)"),
+            "{text}"
+        );
+        assert!(text.contains("J=0.6 ice, full field"), "{text}");
+        assert!(!text.contains("7 strips"), "{text}");
+        assert!(text.contains("lower bounds"), "{text}");
+        results.strength.truncate(0);
+        let mut md = Markdown::new("t");
+        edge_contact_peaks(&mut md, &results);
+        assert!(!md.as_str().contains("lower bounds"));
     }
 
     /// The report's verdict section of `results`' rows for a model of D 0.22 m.
