@@ -1598,13 +1598,7 @@ mod tests {
             fatigue: None,
         })
         .unwrap();
-        let plan = crate::plan::Plan::new(
-            &scenario,
-            &prop,
-            crate::scenario::Fidelity::Quick,
-            &crate::plan::UnitCosts::default(),
-        );
-        let mut results = RunResults::new("t".into(), plan);
+        let mut results = quick_results(&scenario, &prop, "t");
         results.uri3 = check.cases.clone();
         results.uri3_check = Some(check.clone());
         let mut md = Markdown::new("t");
@@ -1786,13 +1780,7 @@ mod tests {
     fn ice_peaks_at_an_edge_are_reported_as_lower_bounds() {
         let scenario = Scenario::seed_default();
         let prop = scenario.propeller().unwrap();
-        let plan = crate::plan::Plan::new(
-            &scenario,
-            &prop,
-            crate::scenario::Fidelity::Quick,
-            &crate::plan::UnitCosts::default(),
-        );
-        let mut results = RunResults::new("t".into(), plan);
+        let mut results = quick_results(&scenario, &prop, "t");
         let case = |name: &str, chord: f64, ice: bool| StrengthCase {
             case: name.into(),
             max_von_mises_mpa: 2.0,
@@ -1837,6 +1825,17 @@ mod tests {
         md.as_str().to_owned()
     }
 
+    /// Empty results of a quick run of `scenario` on `prop`, named `name`.
+    fn quick_results(scenario: &Scenario, prop: &Propeller, name: &str) -> RunResults {
+        let plan = crate::plan::Plan::new(
+            scenario,
+            prop,
+            crate::scenario::Fidelity::Quick,
+            &crate::plan::UnitCosts::default(),
+        );
+        RunResults::new(name.into(), plan)
+    }
+
     /// `report.md` of a run of `scenario` with one open-water J and one ice-flow point.
     fn report_of(scenario: &Scenario, tag: &str) -> String {
         report_with_runs(scenario, tag, Vec::new())
@@ -1845,13 +1844,7 @@ mod tests {
     /// [`report_of`] with `runs` as the points' independent runs.
     fn report_with_runs(scenario: &Scenario, tag: &str, runs: Vec<RealisationRow>) -> String {
         let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
-        let plan = crate::plan::Plan::new(
-            scenario,
-            &prop,
-            crate::scenario::Fidelity::Quick,
-            &crate::plan::UnitCosts::default(),
-        );
-        let mut results = RunResults::new(scenario.name.clone(), plan);
+        let mut results = quick_results(scenario, &prop, &scenario.name);
         results.open_water = OpenWater {
             model: "tier 1".into(),
             j: vec![0.4],
@@ -1924,13 +1917,8 @@ mod tests {
             largest_strips_mpa: 0.5 * stress,
             ..run(j, index, eta_drop, 0.01)
         };
-        let plan = crate::plan::Plan::new(
-            &Scenario::seed_default(),
-            &crate::workflow::resolve_propeller("builtin:p1489r-surrogate").unwrap(),
-            crate::scenario::Fidelity::Quick,
-            &crate::plan::UnitCosts::default(),
-        );
-        let mut results = RunResults::new("t".into(), plan);
+        let prop = crate::workflow::resolve_propeller("builtin:p1489r-surrogate").unwrap();
+        let mut results = quick_results(&Scenario::seed_default(), &prop, "t");
         results.realisations = vec![
             row(0.4, 0, 0.02, 3.0),
             row(0.4, 1, 0.04, 4.0),
@@ -2076,15 +2064,8 @@ mod tests {
         // The bollard point ran once: its row is its own.
         assert!(text.contains("| 0.0000 | 0.2000 | 0.2000 |"), "{text}");
         // A point whose third run failed: the counts differ, and the text says so.
-        let mut results = RunResults::new(
-            "t".into(),
-            crate::plan::Plan::new(
-                &scenario,
-                &crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap(),
-                crate::scenario::Fidelity::Quick,
-                &crate::plan::UnitCosts::default(),
-            ),
-        );
+        let prop = crate::workflow::resolve_propeller(&scenario.propeller.spec).unwrap();
+        let mut results = quick_results(&scenario, &prop, "t");
         results.realisations = runs;
         results
             .realisations
