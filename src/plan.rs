@@ -110,7 +110,7 @@ impl Resolution {
                 panels: [30, 24],
                 cells_per_diameter: 40,
                 run_in_s: 0.4,
-                fem_grid: [72, 24, 4],
+                fem_grid: [60, 20, 4],
                 mesh_study: true,
             },
         }
