@@ -51,12 +51,12 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         println!(
             "Bollard (section 4.3): thrust ow / ice {:.2} / {:.2} N (seed {:.2} / {:.2}), \
              torque {:.3} / {:.3} N m (seed {:.2} / {:.2}), {} impacts",
-            p.thrust_open_water_n,
-            p.thrust_n,
+            p.shaft.thrust_open_water_n,
+            p.shaft.thrust_n,
             b.thrust_ow_n,
             b.thrust_ice_n,
-            p.torque_open_water_nm,
-            p.torque_nm,
+            p.shaft.torque_open_water_nm,
+            p.shaft.torque_nm,
             b.torque_ow_nm,
             b.torque_ice_nm,
             p.impacts

@@ -555,16 +555,16 @@ fn bollard_table(md: &mut Markdown, p: &IceFlowPoint, seed: Option<&SeedBollard>
     let rows = vec![
         row(
             "thrust (N)",
-            p.thrust_open_water_n,
-            p.thrust_n,
-            p.thrust_change_error,
+            p.shaft.thrust_open_water_n,
+            p.shaft.thrust_n,
+            p.shaft.thrust_change_error,
             seed.map(|s| (s.thrust_ow_n, s.thrust_ice_n)),
         ),
         row(
             "torque (N m)",
-            p.torque_open_water_nm,
-            p.torque_nm,
-            p.torque_change_error,
+            p.shaft.torque_open_water_nm,
+            p.shaft.torque_nm,
+            p.shaft.torque_change_error,
             seed.map(|s| (s.torque_ow_nm, s.torque_ice_nm)),
         ),
     ];
@@ -1481,6 +1481,7 @@ fn edge_thickness(md: &mut Markdown, edges: &uri3_rules::EdgeCheck) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::results::ShaftLoads;
 
     #[test]
     fn bollard_table_sets_our_change_and_error_beside_the_seeds() {
@@ -1507,15 +1508,22 @@ mod tests {
         assert!(text.contains("No ice reached the blades"), "{text}");
     }
 
+    /// Shaft loads of 40 N and 1 N m in open water and `thrust_n`, `torque_nm` in ice.
+    fn shaft(thrust_n: f64, torque_nm: f64) -> ShaftLoads {
+        ShaftLoads {
+            thrust_open_water_n: 40.0,
+            thrust_n,
+            torque_open_water_nm: 1.0,
+            torque_nm,
+            thrust_change_error: 0.01,
+            torque_change_error: 0.01,
+        }
+    }
+
     fn point(j: f64, drop: f64, error: f64) -> IceFlowPoint {
         IceFlowPoint {
             j,
-            thrust_open_water_n: 40.0,
-            thrust_n: 39.0,
-            torque_open_water_nm: 1.0,
-            torque_nm: 1.02,
-            thrust_change_error: 0.01,
-            torque_change_error: 0.01,
+            shaft: shaft(39.0, 1.02),
             ice_at_end: String::new(),
             kt: 0.2,
             kq: 0.02,
@@ -1561,12 +1569,7 @@ mod tests {
             eta: 0.5,
             kt_contact_change: 0.0,
             kq_contact_change: 0.0,
-            thrust_open_water_n: 40.0,
-            thrust_n: 40.0,
-            torque_open_water_nm: 1.0,
-            torque_nm: 1.0,
-            thrust_change_error: 0.01,
-            torque_change_error: 0.01,
+            shaft: shaft(40.0, 1.0),
             largest_full_field_mpa: f64::NAN,
             largest_strips_mpa: f64::NAN,
         }
@@ -2002,21 +2005,21 @@ mod tests {
                 kt: 0.19,
                 impacts: 10,
                 face_share: 1.0,
-                thrust_n: 38.0,
+                shaft: shaft(38.0, 1.0),
                 ..run(0.4, 0, 0.02, 0.003)
             },
             RealisationRow {
                 kt: 0.20,
                 impacts: 20,
                 face_share: 0.5,
-                thrust_n: 40.0,
+                shaft: shaft(40.0, 1.0),
                 ..run(0.4, 1, 0.03, 0.003)
             },
             RealisationRow {
                 kt: 0.24,
                 impacts: 30,
                 face_share: 0.0,
-                thrust_n: 45.0,
+                shaft: shaft(45.0, 1.0),
                 ..run(0.4, 2, 0.04, 0.003)
             },
         ];
@@ -2029,10 +2032,18 @@ mod tests {
         // The thrust too (the bollard table's), with the error of the mean ratio: the
         // ratios 0.95 / 1.0 / 1.125 have a standard error of 0.052, above the batch means'
         // combined 0.01 / sqrt(3).
-        assert!((p.thrust_n - 41.0).abs() < 1e-12);
+        assert!((p.shaft.thrust_n - 41.0).abs() < 1e-12);
         let ratios = [0.95, 1.0, 1.125];
         let (_, sd) = crate::results::mean_and_sd(&ratios);
-        assert!((p.thrust_change_error - sd / 3f64.sqrt()).abs() < 1e-12);
+        assert!((p.shaft.thrust_change_error - sd / 3f64.sqrt()).abs() < 1e-12);
+        // The shaft loads stay flat fields of the point and of each run in the JSON.
+        for json in [
+            serde_json::to_value(&p).unwrap(),
+            serde_json::to_value(&runs[0]).unwrap(),
+        ] {
+            assert!(json.get("shaft").is_none(), "{json}");
+            assert!(json["thrust_n"].is_number() && json["torque_change_error"].is_number());
+        }
         assert_eq!(
             p.ice_at_end,
             point(0.4, 0.02, 0.003).ice_at_end,

@@ -33,11 +33,10 @@ impl OpenWater {
     }
 }
 
-/// One ice-flow run (seed Table 7): means over the interaction window.
-#[derive(Debug, Clone, Serialize)]
-pub struct IceFlowPoint {
-    /// Advance coefficient.
-    pub j: f64,
+/// Mean shaft loads of an ice-flow run over its open-water window and in ice, and the
+/// batch-means standard errors of their ratios.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct ShaftLoads {
     /// Mean thrust over the open-water window, N.
     pub thrust_open_water_n: f64,
     /// Mean thrust over the interaction window, N.
@@ -50,6 +49,16 @@ pub struct IceFlowPoint {
     pub thrust_change_error: f64,
     /// Standard error of torque_nm / torque_open_water_nm (batch means).
     pub torque_change_error: f64,
+}
+
+/// One ice-flow run (seed Table 7): means over the interaction window.
+#[derive(Debug, Clone, Serialize)]
+pub struct IceFlowPoint {
+    /// Advance coefficient.
+    pub j: f64,
+    /// Mean thrust and torque in open water and in ice, and the errors of their ratios.
+    #[serde(flatten)]
+    pub shaft: ShaftLoads,
     /// Where the ice is at the end of the run (count, mean axial velocity, mean r/R, how
     /// near the rotor plane the nearest upstream sphere came).
     pub ice_at_end: String,
@@ -153,18 +162,20 @@ impl IceFlowPoint {
             face_share: share(|r| r.face_share),
             leading_edge_share: share(|r| r.leading_edge_share),
             particles_released: mean(|r| r.particles_released as f64).round() as usize,
-            thrust_open_water_n: mean(|r| r.thrust_open_water_n),
-            thrust_n: mean(|r| r.thrust_n),
-            torque_open_water_nm: mean(|r| r.torque_open_water_nm),
-            torque_nm: mean(|r| r.torque_nm),
-            thrust_change_error: ratio_error(
-                |r| r.thrust_n / r.thrust_open_water_n,
-                |r| r.thrust_change_error,
-            ),
-            torque_change_error: ratio_error(
-                |r| r.torque_nm / r.torque_open_water_nm,
-                |r| r.torque_change_error,
-            ),
+            shaft: ShaftLoads {
+                thrust_open_water_n: mean(|r| r.shaft.thrust_open_water_n),
+                thrust_n: mean(|r| r.shaft.thrust_n),
+                torque_open_water_nm: mean(|r| r.shaft.torque_open_water_nm),
+                torque_nm: mean(|r| r.shaft.torque_nm),
+                thrust_change_error: ratio_error(
+                    |r| r.shaft.thrust_n / r.shaft.thrust_open_water_n,
+                    |r| r.shaft.thrust_change_error,
+                ),
+                torque_change_error: ratio_error(
+                    |r| r.shaft.torque_nm / r.shaft.torque_open_water_nm,
+                    |r| r.shaft.torque_change_error,
+                ),
+            },
             ..self.clone()
         }
     }
@@ -245,18 +256,9 @@ pub struct RealisationRow {
     pub kt_contact_change: f64,
     /// The contact's share of this run's torque change.
     pub kq_contact_change: f64,
-    /// Mean thrust over this run's open-water window, N.
-    pub thrust_open_water_n: f64,
-    /// Mean thrust in ice, N.
-    pub thrust_n: f64,
-    /// Mean torque over this run's open-water window, N m.
-    pub torque_open_water_nm: f64,
-    /// Mean torque in ice, N m.
-    pub torque_nm: f64,
-    /// Standard error of this run's thrust ratio (batch means).
-    pub thrust_change_error: f64,
-    /// Standard error of this run's torque ratio (batch means).
-    pub torque_change_error: f64,
+    /// This run's mean thrust and torque in open water and in ice.
+    #[serde(flatten)]
+    pub shaft: ShaftLoads,
     /// The largest full-field von Mises stress over this run's candidate instants, MPa
     /// (NaN until the strength stage has run).
     pub largest_full_field_mpa: f64,
@@ -286,12 +288,7 @@ impl RealisationRow {
             eta: o.point.eta,
             kt_contact_change: o.point.kt_contact_change,
             kq_contact_change: o.point.kq_contact_change,
-            thrust_open_water_n: o.point.thrust_open_water_n,
-            thrust_n: o.point.thrust_n,
-            torque_open_water_nm: o.point.torque_open_water_nm,
-            torque_nm: o.point.torque_nm,
-            thrust_change_error: o.point.thrust_change_error,
-            torque_change_error: o.point.torque_change_error,
+            shaft: o.point.shaft,
             largest_full_field_mpa: f64::NAN,
             largest_strips_mpa: f64::NAN,
         }

@@ -658,6 +658,11 @@ mod tests {
         }
     }
 
+    /// The rule's cases of `loads` on the NAB TET10 blade `grid`.
+    fn nab_cases(blade: &Propeller, loads: &IceLoads, grid: [usize; 3]) -> RuleCases {
+        load_cases(blade, loads, SIGMA_REF_NAB, &nab_fem(grid), None).unwrap()
+    }
+
     /// The PC5 loads of `blade` (open, FP) at the seed's full-scale 2.63 rps.
     fn pc5_loads(blade: &Propeller) -> IceLoads {
         let data = PropellerData::new(
@@ -742,7 +747,7 @@ mod tests {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
         let peaks = |grid: [usize; 3]| {
-            let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None).unwrap();
+            let cases = nab_cases(&blade, &loads, grid);
             (cases.peak_von_mises_mpa(), cases.root_area_peak_mpa())
         };
         let runs: Vec<(f64, f64)> = [[12, 10, 2], [18, 15, 3], [24, 20, 4]]
@@ -765,11 +770,7 @@ mod tests {
     fn span_cells_converge_the_rule_peak_and_the_quick_blade_has_them() {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
-        let peak = |grid: [usize; 3]| {
-            load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None)
-                .unwrap()
-                .peak_von_mises_mpa()
-        };
+        let peak = |grid: [usize; 3]| nab_cases(&blade, &loads, grid).peak_von_mises_mpa();
         let (span, chord) = (peak([24, 10, 2]), peak([12, 20, 2]));
         assert!(span > 1.04 * chord, "span {span} against chord {chord}");
         let quick = crate::plan::Resolution::of(crate::scenario::Fidelity::Quick).fem_grid;
@@ -789,7 +790,7 @@ mod tests {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
         let quick = crate::plan::Resolution::of(crate::scenario::Fidelity::Quick).fem_grid;
-        let cases = load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(quick), None).unwrap();
+        let cases = nab_cases(&blade, &loads, quick);
         let at = |id: usize| cases.cases[id - 1].peak_at.unwrap();
         let (tip, trailing) = (at(2), at(5));
         assert!(tip.r_over_r > 0.88 && tip.chord_fraction < 0.05, "{tip}");
@@ -806,12 +807,7 @@ mod tests {
     fn the_fatigue_amplitude_of_the_root_area_settles_with_the_mesh() {
         let blade = b4_60(3.19);
         let loads = pc5_loads(&blade);
-        let amplitude = |grid: [usize; 3]| {
-            load_cases(&blade, &loads, SIGMA_REF_NAB, &nab_fem(grid), None)
-                .unwrap()
-                .fatigue
-                .unwrap()
-        };
+        let amplitude = |grid: [usize; 3]| nab_cases(&blade, &loads, grid).fatigue.unwrap();
         let (medium, fine) = (amplitude([20, 16, 3]), amplitude([24, 20, 4]));
         for a in [medium, fine] {
             assert_eq!([a.backward_case, a.forward_case], [1, 3]);

@@ -21,7 +21,7 @@ use crate::ice::{
 use crate::paraview::FrameSeries;
 use crate::plan::Plan;
 use crate::report::RunFolder;
-use crate::results::IceFlowPoint;
+use crate::results::{IceFlowPoint, ShaftLoads};
 use crate::scenario::{ContactPair, Ice, Scenario};
 use cfd_core::potential::Conditions;
 use cfd_core::potential::vlm::VlmResult;
@@ -1283,12 +1283,14 @@ fn summarise(s: &Summary<'_>) -> IceFlowOutcome {
     IceFlowOutcome {
         point: IceFlowPoint {
             j: s.realisation.j,
-            thrust_open_water_n: ow.0,
-            thrust_n: ice.0,
-            torque_open_water_nm: ow.1,
-            torque_nm: ice.1,
-            thrust_change_error,
-            torque_change_error,
+            shaft: ShaftLoads {
+                thrust_open_water_n: ow.0,
+                thrust_n: ice.0,
+                torque_open_water_nm: ow.1,
+                torque_nm: ice.1,
+                thrust_change_error,
+                torque_change_error,
+            },
             ice_at_end: s.ice_at_end.clone(),
             kt,
             kq,
