@@ -292,6 +292,7 @@ impl std::fmt::Display for PeakLocation {
             BoundaryTag::Tip => "tip",
             BoundaryTag::Root => "root",
             BoundaryTag::Hub => "hub",
+            BoundaryTag::Cut => "window cut",
         };
         write!(
             f,

@@ -94,8 +94,8 @@ pub use description::{
 };
 pub use error::GeomError;
 pub use mesh::{
-    BoundaryFace, BoundaryTag, ChordFrom, MIN_JACOBIAN_RATIO, Patch, SolidMesh, SolidMeshOptions,
-    SurfaceMesh, SurfaceMeshOptions, TET10_EDGES, TetOrder,
+    BladeWindow, BoundaryFace, BoundaryTag, ChordFrom, MIN_JACOBIAN_RATIO, Patch, SolidMesh,
+    SolidMeshOptions, SurfaceMesh, SurfaceMeshOptions, TET10_EDGES, TetOrder,
 };
 pub use propeller::{MassProperties, Propeller, SectionGeometry, SectionProperties, Side};
 pub use section::SectionFamily;

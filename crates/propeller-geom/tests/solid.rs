@@ -3,8 +3,8 @@
 use crate::common::{assert_closed_oriented, b4_60, naca_left, volume_to};
 use propeller_geom::mesh::TIP_CUT_R_OVER_R;
 use propeller_geom::{
-    BoundaryTag, MIN_JACOBIAN_RATIO, Propeller, SolidMesh, SolidMeshOptions, SurfaceMesh,
-    SurfaceMeshOptions, TET10_EDGES, TetOrder,
+    BladeWindow, BoundaryTag, MIN_JACOBIAN_RATIO, Propeller, SolidMesh, SolidMeshOptions,
+    SurfaceMesh, SurfaceMeshOptions, TET10_EDGES, TetOrder,
 };
 use std::collections::HashSet;
 
@@ -320,4 +320,150 @@ fn solid_mesh_bad_counts() {
         .unwrap_err()
         .to_string();
     assert!(e.contains("thickness"), "{e}");
+}
+
+/// The whole blade's own stations as a window give the whole-blade mesh itself, and a window
+/// of a subset of them has exactly those nodes (what submodelling against a coarser model
+/// relies on), with cut faces wherever it does not reach a blade boundary.
+#[test]
+fn window_mesh_of_whole_blade_stations_is_the_whole_blade_mesh() {
+    for p in [b4_60(), naca_left()] {
+        for order in [TetOrder::Linear, TetOrder::Quadratic] {
+            let o = opts(8, 10, 2, order);
+            let whole = p.blade_solid_mesh(&o).unwrap();
+            let all = BladeWindow::whole_blade(&p, &o);
+            assert_eq!(p.blade_window_mesh(&all).unwrap(), whole);
+            let part = BladeWindow {
+                r_over_r: all.r_over_r[2..6].to_vec(),
+                chord_fraction: all.chord_fraction[0..4].to_vec(),
+                ..all.clone()
+            };
+            let m = p.blade_window_mesh(&part).unwrap();
+            assert_eq!(m.len(), part.elements());
+            let known: HashSet<[u64; 3]> =
+                whole.points.iter().map(|x| x.map(f64::to_bits)).collect();
+            assert!(
+                m.points
+                    .iter()
+                    .all(|x| known.contains(&x.map(f64::to_bits)))
+            );
+            let tags: HashSet<BoundaryTag> = m.boundary.iter().map(|f| f.tag).collect();
+            let expected = [
+                BoundaryTag::Cut,
+                BoundaryTag::Face,
+                BoundaryTag::Back,
+                BoundaryTag::LeadingEdge,
+            ];
+            assert_eq!(tags, expected.into_iter().collect());
+            assert_closed_oriented(&boundary_surface(&m));
+        }
+    }
+}
+
+/// Windows that tile the blade add up to its volume, and the section where they meet is a
+/// cut face of both, of the same area.
+#[test]
+fn windows_tile_the_blade_volume() {
+    let p = b4_60();
+    let o = opts(10, 12, 2, TetOrder::Linear);
+    let all = BladeWindow::whole_blade(&p, &o);
+    let whole = p.blade_solid_mesh(&o).unwrap().volume();
+    let (inner, outer) = (
+        BladeWindow {
+            r_over_r: all.r_over_r[..=4].to_vec(),
+            ..all.clone()
+        },
+        BladeWindow {
+            r_over_r: all.r_over_r[4..].to_vec(),
+            ..all.clone()
+        },
+    );
+    let (a, b) = (
+        p.blade_window_mesh(&inner).unwrap(),
+        p.blade_window_mesh(&outer).unwrap(),
+    );
+    assert!(((a.volume() + b.volume()) / whole - 1.0).abs() < 1e-12);
+    let (ca, cb) = (
+        a.tagged_area(BoundaryTag::Cut),
+        b.tagged_area(BoundaryTag::Cut),
+    );
+    assert!(ca > 0.0 && ((ca - cb) / ca).abs() < 1e-12, "{ca} {cb}");
+    assert_eq!(a.tagged_area(BoundaryTag::Tip), 0.0);
+    assert_eq!(b.tagged_area(BoundaryTag::Root), 0.0);
+}
+
+/// A uniform window is evenly spaced, valid, and lies within its radii (the thickness
+/// offsets leave the radius's cylinder by a fraction of a percent of R).
+#[test]
+fn uniform_window_is_evenly_spaced_and_inside_the_blade() {
+    let p = b4_60();
+    let w = BladeWindow::uniform([0.85, 0.95], [0.0, 0.1], [4, 5, 2], TetOrder::Quadratic);
+    assert_eq!(w.r_over_r.len(), 5);
+    assert!((w.chord_fraction[1] - 0.02).abs() < 1e-15);
+    let m = p.blade_window_mesh(&w).unwrap();
+    assert_eq!(m.len(), 6 * 4 * 5 * 2);
+    assert!(m.min_jacobian() > 0.0);
+    let r: Vec<f64> = m
+        .points
+        .iter()
+        .map(|x| x[1].hypot(x[2]) / p.radius())
+        .collect();
+    let (lo, hi) = (r.iter().copied().fold(1.0, f64::min), r.iter().copied().fold(0.0, f64::max));
+    assert!(lo > 0.845 && hi < 0.955, "{lo} {hi}");
+}
+
+/// Bad windows: the error names the field and the limit.
+#[test]
+fn window_mesh_bad_input() {
+    let p = b4_60();
+    let good = BladeWindow::uniform([0.5, 0.6], [0.0, 0.2], [2, 2, 1], TetOrder::Linear);
+    let cases = [
+        (
+            "r_over_r",
+            BladeWindow {
+                r_over_r: vec![0.6, 0.5],
+                ..good.clone()
+            },
+        ),
+        (
+            "r_over_r",
+            BladeWindow {
+                r_over_r: vec![0.1, 0.5],
+                ..good.clone()
+            },
+        ),
+        (
+            "r_over_r",
+            BladeWindow {
+                r_over_r: vec![0.5],
+                ..good.clone()
+            },
+        ),
+        (
+            "chord_fraction",
+            BladeWindow {
+                chord_fraction: vec![0.0, f64::NAN],
+                ..good.clone()
+            },
+        ),
+        (
+            "chord_fraction",
+            BladeWindow {
+                chord_fraction: vec![0.5, 1.2],
+                ..good.clone()
+            },
+        ),
+        (
+            "thickness",
+            BladeWindow {
+                thickness: 0,
+                ..good.clone()
+            },
+        ),
+    ];
+    for (field, w) in cases {
+        let e = p.blade_window_mesh(&w).unwrap_err().to_string();
+        assert!(e.contains(field), "{field}: {e}");
+    }
+    assert!(p.blade_window_mesh(&good).is_ok());
 }

@@ -9,8 +9,8 @@ mod surface;
 
 pub use patch::{ChordFrom, Patch};
 pub use solid::{
-    BoundaryFace, JACOBIAN_CHECK_POINTS, JACOBIAN_RATIO_POINTS, MIN_JACOBIAN_RATIO, SolidMesh,
-    SolidMeshOptions, TET10_EDGES, TetOrder,
+    BladeWindow, BoundaryFace, JACOBIAN_CHECK_POINTS, JACOBIAN_RATIO_POINTS, MIN_JACOBIAN_RATIO,
+    SolidMesh, SolidMeshOptions, TET10_EDGES, TetOrder,
 };
 pub use surface::{SurfaceMesh, SurfaceMeshOptions};
 
@@ -42,11 +42,14 @@ pub enum BoundaryTag {
     Tip,
     /// The hub (cylinder and its two end discs).
     Hub,
+    /// Where a window mesh ([`Propeller::blade_window_mesh`]) cuts the blade: interior
+    /// material, driven by a coarser model's displacement in submodelling.
+    Cut,
 }
 
 impl BoundaryTag {
     /// A small integer for file formats: Face 0, Back 1, LeadingEdge 2, TrailingEdge 3,
-    /// Root 4, Tip 5, Hub 6.
+    /// Root 4, Tip 5, Hub 6, Cut 7.
     pub fn code(self) -> i32 {
         self as i32
     }

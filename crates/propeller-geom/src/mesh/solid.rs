@@ -55,6 +55,113 @@ impl SolidMeshOptions {
     }
 }
 
+/// Part of blade 0 for a local (window) mesh, [`Propeller::blade_window_mesh`]: the grid's
+/// span and chord stations, explicit, and its cells through the thickness.
+///
+/// Plain data, so a whole-blade grid and a window of it can be compared node by node:
+/// [`BladeWindow::whole_blade`] gives the stations of [`Propeller::blade_solid_mesh`].
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct BladeWindow {
+    /// r/R of the span stations, increasing, within [hub, meshed tip].
+    pub r_over_r: Vec<f64>,
+    /// Chord fractions from the leading edge, increasing, within \[0, 1\].
+    pub chord_fraction: Vec<f64>,
+    /// Cells from face to back (in [`SolidMeshOptions::THICKNESS`]).
+    pub thickness: usize,
+    /// TET4 or straight-sided TET10.
+    pub order: TetOrder,
+}
+
+impl BladeWindow {
+    /// Stations closer than this (in r/R or chord fraction) to a blade boundary end on it.
+    const END_TOL: f64 = 1e-9;
+
+    /// The stations of the whole-blade grid `o` ([`Propeller::blade_solid_mesh`]): span
+    /// stations clustered to the tip, cosine chord spacing.
+    pub fn whole_blade(p: &Propeller, o: &SolidMeshOptions) -> Self {
+        Self {
+            r_over_r: span_stations(p, o.span),
+            chord_fraction: chord_stations(o.chord),
+            thickness: o.thickness,
+            order: o.order,
+        }
+    }
+
+    /// Evenly spaced stations: `cells` = (span, chord, thickness) cells over r/R in
+    /// `r_over_r` and the chord fraction in `chord_fraction`.
+    pub fn uniform(
+        r_over_r: [f64; 2],
+        chord_fraction: [f64; 2],
+        cells: [usize; 3],
+        order: TetOrder,
+    ) -> Self {
+        let even = |[a, b]: [f64; 2], n: usize| -> Vec<f64> {
+            (0..=n)
+                .map(|i| a + (b - a) * i as f64 / n.max(1) as f64)
+                .collect()
+        };
+        Self {
+            r_over_r: even(r_over_r, cells[0]),
+            chord_fraction: even(chord_fraction, cells[1]),
+            thickness: cells[2],
+            order,
+        }
+    }
+
+    /// Number of elements the window mesh will have.
+    pub fn elements(&self) -> usize {
+        6 * self.r_over_r.len().saturating_sub(1)
+            * self.chord_fraction.len().saturating_sub(1)
+            * self.thickness
+    }
+
+    fn validate(&self, p: &Propeller) -> Result<(), GeomError> {
+        let (hub, tip) = (p.hub_ratio(), crate::mesh::mesh_tip(p));
+        increasing("r_over_r", &self.r_over_r, hub, tip)?;
+        increasing("chord_fraction", &self.chord_fraction, 0.0, 1.0)?;
+        let t = SolidMeshOptions::THICKNESS;
+        check_count("thickness", self.thickness, *t.start(), *t.end())
+    }
+
+    /// Which ends of the grid lie on the blade's own boundary.
+    fn ends(&self, p: &Propeller) -> GridEnds {
+        let (hub, tip) = (p.hub_ratio(), crate::mesh::mesh_tip(p));
+        let (r, u) = (&self.r_over_r, &self.chord_fraction);
+        let near = |a: f64, b: f64| (a - b).abs() <= Self::END_TOL;
+        [
+            near(r[0], hub),
+            near(r[r.len() - 1], tip),
+            near(u[0], 0.0),
+            near(u[u.len() - 1], 1.0),
+        ]
+    }
+}
+
+/// `v` has 2 to 1001 finite, strictly increasing values within [lo, hi] (to
+/// [`BladeWindow::END_TOL`]).
+fn increasing(name: &str, v: &[f64], lo: f64, hi: f64) -> Result<(), GeomError> {
+    let tol = BladeWindow::END_TOL;
+    if !(2..=1001).contains(&v.len()) {
+        return Err(GeomError::field(
+            name,
+            format!("needs 2 to 1001 stations, got {}", v.len()),
+        ));
+    }
+    if let Some(x) = v
+        .iter()
+        .find(|x| !x.is_finite() || **x < lo - tol || **x > hi + tol)
+    {
+        return Err(GeomError::field(
+            name,
+            format!("stations must lie in [{lo}, {hi}], got {x}"),
+        ));
+    }
+    if v.windows(2).any(|w| w[1] <= w[0]) {
+        return Err(GeomError::field(name, "stations must increase strictly"));
+    }
+    Ok(())
+}
+
 /// A boundary face of the solid mesh: a triangle of 3 (TET4) or 6 (TET10: corners, then
 /// midside nodes of edges 0-1, 1-2, 2-0) nodes, wound counter-clockwise seen from
 /// outside.
@@ -486,28 +593,73 @@ impl Propeller {
             ));
         }
         o.validate()?;
-        let xs = span_stations(self, o.span);
-        let us = chord_stations(o.chord);
-        let (nj, nk) = (o.chord + 1, o.thickness + 1);
-        let node = |i: usize, j: usize, k: usize| (i * nj + j) * nk + k;
-        let through = |k: usize| k as f64 / o.thickness as f64;
-        // The grid in doubled index coordinates, so that midside nodes sit at the
-        // midpoints of the computational grid and follow its clustering.
+        let window = BladeWindow::whole_blade(self, o);
+        // Curved midside nodes sit at the parametric midpoints of the computational grid
+        // (doubled indices), so they follow its clustering.
         let grid_point = |g2: [usize; 3]| {
             let x = grid_fraction(self, g2[0], o.span);
             let u =
                 0.5 * (1.0 - (std::f64::consts::PI * g2[1] as f64 / (2 * o.chord) as f64).cos());
-            let xi = g2[2] as f64 / (2 * o.thickness) as f64;
+            [x, u, g2[2] as f64 / (2 * o.thickness) as f64]
+        };
+        let straight_sided = min_ratio >= 1.0;
+        let curved: Option<&dyn Fn([usize; 3]) -> [f64; 3]> =
+            (!straight_sided).then_some(&grid_point as &dyn Fn([usize; 3]) -> [f64; 3]);
+        let (mut mesh, mids) = self.grid_mesh(&window, curved);
+        if o.order == TetOrder::Quadratic {
+            (mesh.straightened_edges, mesh.partly_straightened_edges) = if straight_sided {
+                (mids, 0)
+            } else {
+                straighten_distorted(&mut mesh, min_ratio)
+            };
+        }
+        check_positive(mesh)
+    }
+
+    /// A straight-sided solid mesh of the part of blade 0 between the span and chord
+    /// stations of `window`: the same map (r/R, chord fraction, thickness fraction) -> X as
+    /// [`Propeller::blade_solid_mesh`], on the window's own grid. Faces where the window
+    /// cuts the blade are tagged [`BoundaryTag::Cut`]; where it reaches the root, tip,
+    /// leading or trailing edge they keep those tags. For local refinement
+    /// (submodelling): a window whose stations are a subset of a whole-blade grid's
+    /// ([`BladeWindow::whole_blade`]) has exactly that grid's nodes there.
+    ///
+    /// Errors: stations not increasing, outside [hub, meshed tip] or \[0, 1\], fewer than
+    /// two per direction, a thickness count outside [`SolidMeshOptions::THICKNESS`], or an
+    /// element with a non-positive Jacobian.
+    pub fn blade_window_mesh(&self, window: &BladeWindow) -> Result<SolidMesh, GeomError> {
+        window.validate(self)?;
+        let (mut mesh, mids) = self.grid_mesh(window, None);
+        if window.order == TetOrder::Quadratic {
+            mesh.straightened_edges = mids;
+        }
+        check_positive(mesh)
+    }
+
+    /// The structured grid of `w` split into Kuhn tetrahedra, with tagged boundary faces;
+    /// TET10 midside nodes at the straight edge midpoints, or at `curved(doubled grid
+    /// index)`'s (r/R, chord fraction, thickness fraction) if given. Returns the mesh and
+    /// the number of midside nodes.
+    fn grid_mesh(
+        &self,
+        w: &BladeWindow,
+        curved: Option<&dyn Fn([usize; 3]) -> [f64; 3]>,
+    ) -> (SolidMesh, usize) {
+        let (xs, us) = (&w.r_over_r, &w.chord_fraction);
+        let (ni, nj, nk) = (xs.len() - 1, us.len() - 1, w.thickness);
+        let node = |i: usize, j: usize, k: usize| (i * (nj + 1) + j) * (nk + 1) + k;
+        let through = |k: usize| k as f64 / nk as f64;
+        let place = |[x, u, xi]: [f64; 3]| {
             let st = self.station(x);
             let (yf, yb) = st.offsets(u);
             st.point(u, yf + xi * (yb - yf))
         };
-        let mut points = Vec::with_capacity(xs.len() * nj * nk);
-        for &x in &xs {
+        let mut points = Vec::with_capacity(xs.len() * us.len() * (nk + 1));
+        for &x in xs {
             let st = self.station(x);
-            for &u in &us {
+            for &u in us {
                 let (yf, yb) = st.offsets(u);
-                for k in 0..nk {
+                for k in 0..=nk {
                     points.push(st.point(u, yf + through(k) * (yb - yf)));
                 }
             }
@@ -519,11 +671,11 @@ impl Propeller {
             let [pa, pb, pc, pd] = [a, b, c, d].map(|n| points[n]);
             dot(sub(pb, pa), cross(sub(pc, pa), sub(pd, pa))) < 0.0
         };
-        let mut tets: Vec<Vec<usize>> = Vec::with_capacity(6 * o.span * o.chord * o.thickness);
+        let mut tets: Vec<Vec<usize>> = Vec::with_capacity(6 * ni * nj * nk);
         let mut grid_of: Vec<[(usize, usize, usize); 4]> = Vec::with_capacity(tets.capacity());
-        for i in 0..o.span {
-            for j in 0..o.chord {
-                for k in 0..o.thickness {
+        for i in 0..ni {
+            for j in 0..nj {
+                for k in 0..nk {
                     for (bits, odd) in KUHN {
                         let mut g = bits.map(|b| corner(i, j, k, b));
                         if odd != flip {
@@ -536,19 +688,18 @@ impl Propeller {
             }
         }
         let mut mids: HashMap<(usize, usize), usize> = HashMap::new();
-        // At the bound 1 every midside node ends on its straight edge: place it there.
-        let straight_sided = min_ratio >= 1.0;
-        if o.order == TetOrder::Quadratic {
+        if w.order == TetOrder::Quadratic {
             for (t, g) in tets.iter_mut().zip(&grid_of) {
                 for [a, b] in TET10_EDGES {
                     let key = (t[a].min(t[b]), t[a].max(t[b]));
                     let id = *mids.entry(key).or_insert_with(|| {
                         let (ga, gb) = (g[a], g[b]);
-                        let mid = if straight_sided {
-                            let (pa, pb) = (points[key.0], points[key.1]);
-                            [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))
-                        } else {
-                            grid_point([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2])
+                        let mid = match curved {
+                            Some(f) => place(f([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2])),
+                            None => {
+                                let (pa, pb) = (points[key.0], points[key.1]);
+                                [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))
+                            }
                         };
                         points.push(mid);
                         points.len() - 1
@@ -557,16 +708,16 @@ impl Propeller {
                 }
             }
         }
-        let last = (o.span, o.chord, o.thickness);
+        let ends = w.ends(self);
         let mut boundary = Vec::new();
         for (t, g) in tets.iter().zip(&grid_of) {
             for f in TET_FACES {
                 let c = f.map(|n| g[n]);
-                let Some(tag) = boundary_tag(c, last) else {
+                let Some(tag) = boundary_tag(c, (ni, nj, nk), ends) else {
                     continue;
                 };
                 let mut nodes: Vec<usize> = f.iter().map(|&n| t[n]).collect();
-                if o.order == TetOrder::Quadratic {
+                if w.order == TetOrder::Quadratic {
                     for e in 0..3 {
                         let (a, b) = (t[f[e]], t[f[(e + 1) % 3]]);
                         nodes.push(mids[&(a.min(b), a.max(b))]);
@@ -587,46 +738,50 @@ impl Propeller {
             }
         }
         let mesh = SolidMesh {
-            order: o.order,
+            order: w.order,
             points,
             tets,
             boundary,
             straightened_edges: 0,
             partly_straightened_edges: 0,
         };
-        let mut mesh = mesh;
-        if o.order == TetOrder::Quadratic {
-            (mesh.straightened_edges, mesh.partly_straightened_edges) = if straight_sided {
-                (mids.len(), 0)
-            } else {
-                straighten_distorted(&mut mesh, min_ratio)
-            };
-        }
-        let jmin = mesh.min_jacobian();
-        if jmin.is_nan() || jmin <= 0.0 {
-            return Err(GeomError::Mesh(format!(
-                "an element is inverted or degenerate (min Jacobian {jmin:e}): refine the \
-                 span/chord counts or raise edge_thickness_ratio"
-            )));
-        }
-        Ok(mesh)
+        (mesh, mids.len())
     }
 }
 
-/// The tag of a tetrahedron face whose three corners share a boundary plane of the grid.
+/// The mesh, or an error if any element is inverted or degenerate.
+fn check_positive(mesh: SolidMesh) -> Result<SolidMesh, GeomError> {
+    let jmin = mesh.min_jacobian();
+    if jmin.is_nan() || jmin <= 0.0 {
+        return Err(GeomError::Mesh(format!(
+            "an element is inverted or degenerate (min Jacobian {jmin:e}): refine the \
+             span/chord counts or raise edge_thickness_ratio"
+        )));
+    }
+    Ok(mesh)
+}
+
+/// Whether a window's grid ends on the blade's own boundaries: (root, tip, leading edge,
+/// trailing edge). Grid planes that do not are cuts.
+type GridEnds = [bool; 4];
+
+/// The tag of a tetrahedron face whose three corners share a boundary plane of the grid:
+/// the blade's own boundary where the grid ends on it (`ends`), else [`BoundaryTag::Cut`].
 fn boundary_tag(
     c: [(usize, usize, usize); 3],
     (ni, nj, nk): (usize, usize, usize),
+    [root, tip, le, te]: GridEnds,
 ) -> Option<BoundaryTag> {
     let all = |f: &dyn Fn((usize, usize, usize)) -> bool| c.iter().all(|&g| f(g));
+    let or_cut = |own: bool, tag| Some(if own { tag } else { BoundaryTag::Cut });
     if all(&|g| g.0 == 0) {
-        Some(BoundaryTag::Root)
+        or_cut(root, BoundaryTag::Root)
     } else if all(&|g| g.0 == ni) {
-        Some(BoundaryTag::Tip)
+        or_cut(tip, BoundaryTag::Tip)
     } else if all(&|g| g.1 == 0) {
-        Some(BoundaryTag::LeadingEdge)
+        or_cut(le, BoundaryTag::LeadingEdge)
     } else if all(&|g| g.1 == nj) {
-        Some(BoundaryTag::TrailingEdge)
+        or_cut(te, BoundaryTag::TrailingEdge)
     } else if all(&|g| g.2 == 0) {
         Some(BoundaryTag::Face)
     } else if all(&|g| g.2 == nk) {
