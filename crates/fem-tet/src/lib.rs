@@ -21,6 +21,8 @@
 //! * dynamics of M d̈ + C ḋ + K d = F (seed eq. 18): the consistent mass matrix, the lowest
 //!   natural frequencies by shift-invert subspace iteration ([`modal`]) and Newmark-β
 //!   transients with Rayleigh damping C = α M + β K ([`transient`]);
+//! * submodelling: a finer local mesh driven by a global solution's displacement on its
+//!   cut faces ([`submodel`]);
 //! * files: Gmsh MSH 4.1 import with physical groups as tags, VTU export, CalculiX `.inp`
 //!   export ([`io`]).
 //!
@@ -62,6 +64,7 @@ pub mod probe;
 pub mod quadrature;
 mod solver;
 pub mod statics;
+pub mod submodel;
 pub mod transient;
 
 pub use assembly::{Dirichlet, Target};

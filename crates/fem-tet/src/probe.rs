@@ -8,9 +8,10 @@ use crate::error::{FemError, Result};
 use crate::material::von_mises;
 use crate::mesh::TetMesh;
 use crate::statics::StaticSolution;
+use crate::submodel::{Locator, interpolate};
 
 /// Tolerance on the barycentric coordinates for "inside" (points on faces are inside).
-const INSIDE_TOL: f64 = 1e-8;
+pub(crate) const INSIDE_TOL: f64 = 1e-8;
 
 /// Result of a probe.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -34,65 +35,27 @@ pub struct Probe {
 pub fn probe(mesh: &TetMesh, solution: &StaticSolution, point: [f64; 3]) -> Result<Probe> {
     let (element, local) =
         locate(mesh, point).ok_or(FemError::ProbeOutside(point[0], point[1], point[2]))?;
-    let npc = mesh.order().nodes_per_cell();
-    let mut n = [0.0; 10];
-    tet_shape(local, &mut n[..npc]);
-    let mut displacement = [0.0; 3];
-    let mut stress = [0.0; 6];
-    for (a, &node) in mesh.cell(element).iter().enumerate() {
-        for i in 0..3 {
-            displacement[i] += n[a] * solution.displacement[node][i];
-        }
-        for k in 0..6 {
-            stress[k] += n[a] * solution.nodal_stress[node][k];
-        }
-    }
+    let stress = interpolate(mesh, &solution.nodal_stress, element, local);
     Ok(Probe {
         point,
         element,
         local,
-        displacement,
+        displacement: interpolate(mesh, &solution.displacement, element, local),
         stress,
         von_mises: von_mises(&stress),
     })
 }
 
 /// The element containing `p` and the reference coordinates of `p` in it; among several
-/// candidates (p on a shared face) the one where p lies deepest inside.
+/// candidates (p on a shared face) the one where p lies deepest inside. For many points on
+/// one mesh, build one [`Locator`] instead.
 pub fn locate(mesh: &TetMesh, p: [f64; 3]) -> Option<(usize, [f64; 3])> {
-    let npc = mesh.order().nodes_per_cell();
-    let mut best: Option<(f64, usize, [f64; 3])> = None;
-    let mut x = [[0.0; 3]; 10];
-    for e in 0..mesh.num_cells() {
-        mesh.cell_coords(e, &mut x[..npc]);
-        if !in_box(&x[..npc], p) {
-            continue;
-        }
-        let Some(xi) = inverse_map(&x[..npc], p) else {
-            continue;
-        };
-        let depth = [1.0 - xi[0] - xi[1] - xi[2], xi[0], xi[1], xi[2]]
-            .into_iter()
-            .fold(f64::INFINITY, f64::min);
-        if depth >= -INSIDE_TOL && best.is_none_or(|b| depth > b.0) {
-            best = Some((depth, e, xi));
-        }
-    }
-    best.map(|(_, e, xi)| (e, xi))
-}
-
-fn in_box(x: &[[f64; 3]], p: [f64; 3]) -> bool {
-    (0..3).all(|i| {
-        let lo = x.iter().map(|v| v[i]).fold(f64::INFINITY, f64::min);
-        let hi = x.iter().map(|v| v[i]).fold(f64::NEG_INFINITY, f64::max);
-        let pad = 1e-6 * (hi - lo) + 1e-12;
-        p[i] >= lo - pad && p[i] <= hi + pad
-    })
+    Locator::new(mesh).locate(p)
 }
 
 /// Reference coordinates of `p`: the straight-tetrahedron solution, refined by Newton
 /// iterations on the isoparametric map for TET10.
-fn inverse_map(x: &[[f64; 3]], p: [f64; 3]) -> Option<[f64; 3]> {
+pub(crate) fn inverse_map(x: &[[f64; 3]], p: [f64; 3]) -> Option<[f64; 3]> {
     let j = [sub(x[1], x[0]), sub(x[2], x[0]), sub(x[3], x[0])];
     let jt = [
         [j[0][0], j[1][0], j[2][0]],

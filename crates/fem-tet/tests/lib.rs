@@ -13,3 +13,4 @@ mod patch;
 mod properties;
 mod robustness;
 mod solver;
+mod submodel;
