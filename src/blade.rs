@@ -11,11 +11,13 @@ use fem_tet::{
     Dirichlet, ElementOrder, FactorPrecision, Load, Material, SolverOptions, StaticAnalysis,
     TetMesh,
 };
-use propeller_geom::{BoundaryTag, Propeller, SolidMeshOptions, TetOrder};
+use propeller_geom::{BladeWindow, BoundaryTag, Propeller, SolidMesh, SolidMeshOptions, TetOrder};
 use serde::Serialize;
 
 /// Name of the clamped root face group.
 pub const ROOT: &str = "root";
+/// Name of the group of a window's cut faces ([`BladeFem::window`]).
+pub const CUT: &str = "cut";
 /// Name of the group of every wetted face (face, back, edges, tip), in [`BladeFem::wetted`]
 /// order.
 pub const WETTED: &str = "wetted";
@@ -57,6 +59,9 @@ pub struct BladeFem {
     pub wetted: Vec<WettedFace>,
     /// Propeller radius R, m (the centrifugal axis passes through the origin along x).
     pub radius: f64,
+    /// Every node's grid coordinates (r/R, chord fraction, thickness fraction),
+    /// [`SolidMesh::node_params`].
+    pub node_params: Vec<[f64; 3]>,
 }
 
 impl BladeFem {
@@ -75,15 +80,32 @@ impl BladeFem {
                 ElementOrder::Quadratic => TetOrder::Quadratic,
             },
         };
-        let solid = prop.blade_solid_mesh(&options)?;
+        Self::from_solid(&prop.blade_solid_mesh(&options)?, order, prop.radius())
+    }
+
+    /// The part of blade 0 in `window` ([`Propeller::blade_window_mesh`]), for a submodel:
+    /// its cut faces form the group [`CUT`] and are not wetted.
+    pub fn window(prop: &Propeller, window: &BladeWindow) -> Result<Self, BrashError> {
+        let order = match window.order {
+            TetOrder::Linear => ElementOrder::Linear,
+            TetOrder::Quadratic => ElementOrder::Quadratic,
+        };
+        Self::from_solid(&prop.blade_window_mesh(window)?, order, prop.radius())
+    }
+
+    /// The fem-tet mesh of `solid` with the groups [`ROOT`], [`WETTED`] and, on a window,
+    /// [`CUT`] (each only if it has faces).
+    fn from_solid(solid: &SolidMesh, order: ElementOrder, radius: f64) -> Result<Self, BrashError> {
         let cells: Vec<usize> = solid.tets.iter().flatten().copied().collect();
         let mut mesh = TetMesh::new(solid.points.clone(), order, cells)?;
         let mut root = Vec::new();
+        let mut cut = Vec::new();
         let mut wetted_nodes = Vec::new();
         let mut wetted = Vec::new();
         for (f, face) in solid.boundary.iter().enumerate() {
             match face.tag {
                 BoundaryTag::Root => root.extend_from_slice(&face.nodes),
+                BoundaryTag::Cut => cut.extend_from_slice(&face.nodes),
                 BoundaryTag::Hub => {}
                 tag => {
                     wetted_nodes.extend_from_slice(&face.nodes);
@@ -99,13 +121,50 @@ impl BladeFem {
                 }
             }
         }
-        mesh.add_face_group(ROOT, &root)?;
-        mesh.add_face_group(WETTED, &wetted_nodes)?;
+        for (name, faces) in [(ROOT, root), (CUT, cut), (WETTED, wetted_nodes)] {
+            if !faces.is_empty() {
+                mesh.add_face_group(name, &faces)?;
+            }
+        }
         Ok(Self {
             mesh,
             wetted,
-            radius: prop.radius(),
+            radius,
+            node_params: solid.node_params.clone(),
         })
+    }
+
+    /// Every node's grid coordinates [`BladeFem::node_params`] as a point of a positively
+    /// oriented reference box: the chord fraction negated where the map from the grid to
+    /// the blade reverses orientation (left-handed blades, some frames). Alike for every
+    /// mesh of one propeller, so a window's points and the whole blade's match.
+    pub fn reference_points(&self) -> Vec<[f64; 3]> {
+        let mut x = [[0.0; 3]; 10];
+        let npc = self.mesh.order().nodes_per_cell();
+        let params: Vec<[f64; 3]> = self.mesh.cell(0)[..4]
+            .iter()
+            .map(|&n| self.node_params[n])
+            .collect();
+        let _ = (&mut x, npc);
+        let d = |a: usize| [0, 1, 2].map(|k| params[a][k] - params[0][k]);
+        let (a, b, c) = (d(1), d(2), d(3));
+        let det = a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+            + a[2] * (b[0] * c[1] - b[1] * c[0]);
+        let sign = if det < 0.0 { -1.0 } else { 1.0 };
+        self.node_params
+            .iter()
+            .map(|p| [p[0], sign * p[1], p[2]])
+            .collect()
+    }
+
+    /// The mesh placed at its [`BladeFem::reference_points`], where a window and the whole
+    /// blade share one parameter box.
+    pub fn parameter_mesh(&self) -> Result<TetMesh, BrashError> {
+        Ok(TetMesh::new(
+            self.reference_points(),
+            self.mesh.order(),
+            self.mesh.cells().to_vec(),
+        )?)
     }
 
     /// Number of elements.
@@ -238,6 +297,12 @@ impl BladeFem {
     /// solution without elements.
     pub fn peak_location(&self, solution: &fem_tet::StaticSolution) -> Option<PeakLocation> {
         let (e, _) = peak_element(solution)?;
+        self.location_of(e)
+    }
+
+    /// Where element `e` lies: the r/R of its centroid and the chord fraction and surface of
+    /// the wetted face nearest to it.
+    pub fn location_of(&self, e: usize) -> Option<PeakLocation> {
         let c = self.mesh.cell_centroid(e);
         let distance = |f: &WettedFace| (0..3).map(|k| (f.centroid[k] - c[k]).powi(2)).sum();
         let nearest = self
@@ -263,11 +328,20 @@ impl BladeFem {
 
 /// The element of the largest centroid von Mises stress and that stress, Pa.
 fn peak_element(solution: &fem_tet::StaticSolution) -> Option<(usize, f64)> {
+    peak_element_where(solution, |_| true)
+}
+
+/// [`peak_element`] among the elements `keep` accepts.
+pub(crate) fn peak_element_where(
+    solution: &fem_tet::StaticSolution,
+    keep: impl Fn(usize) -> bool,
+) -> Option<(usize, f64)> {
     solution
         .element_stress
         .iter()
-        .map(fem_tet::material::von_mises)
         .enumerate()
+        .filter(|(e, _)| keep(*e))
+        .map(|(e, s)| (e, fem_tet::material::von_mises(s)))
         .max_by(|a, b| a.1.total_cmp(&b.1))
 }
 

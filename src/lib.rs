@@ -46,4 +46,5 @@ pub mod rules;
 pub mod scenario;
 pub mod scene;
 pub mod studies;
+pub mod submodel;
 pub mod workflow;

@@ -369,30 +369,71 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
-/// Chord fraction from either edge within which an ice case's peak counts as an edge peak.
-const EDGE_BAND: f64 = 0.05;
-
-/// Names the ice cases whose peak lies within [`EDGE_BAND`] of an edge: there the stress
-/// under a contact rises with every refinement of the blade mesh (docs/workflow.md, the
-/// unit-load study), so the case's stress is a lower bound.
+/// Names the whole-blade ice cases whose peak lies at an edge
+/// ([`crate::submodel::is_edge_peak`]) and says what the edge submodel made of each: its
+/// window, cells and peak against the whole blade's. Without a submodel (`fem.edge_submodel
+/// = false`) such a stress is a lower bound: under a contact on the thin edge it rises with
+/// every refinement of the blade mesh (docs/workflow.md, "Blade peak stress").
 fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
-    let names: Vec<String> = results
+    let submodel_of = |name: &str| {
+        let wanted = format!("{name}, edge submodel");
+        results.strength.iter().find(|c| c.case == wanted)
+    };
+    let mut resolved = Vec::new();
+    let mut bounds = Vec::new();
+    for c in results
         .strength
         .iter()
-        .filter(|c| c.critical_time_s.is_some())
-        .filter_map(|c| {
-            let at = c.peak_at?;
-            let near_edge = at.chord_fraction < EDGE_BAND || at.chord_fraction > 1.0 - EDGE_BAND;
-            near_edge.then(|| format!("{} ({at})", c.case))
-        })
-        .collect();
-    if !names.is_empty() {
+        .filter(|c| c.critical_time_s.is_some() && c.edge_submodel.is_none())
+    {
+        let Some(at) = c.peak_at.filter(crate::submodel::is_edge_peak) else {
+            continue;
+        };
+        match submodel_of(&c.case).and_then(|s| Some((s, s.edge_submodel.as_ref()?))) {
+            Some((s, info)) => resolved.push(format!(
+                "{} ({at}): {:.2} MPa on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % ({} \
+                 elements, {} contacts{}), against {:.2} MPa on the whole blade (x{:.2}), \
+                 peak at {}",
+                c.case,
+                s.max_von_mises_mpa,
+                info.r_over_r[0],
+                info.r_over_r[1],
+                100.0 * info.chord_fraction[0],
+                100.0 * info.chord_fraction[1],
+                info.elements,
+                info.contacts,
+                if info.crossing_force_n > 0.0 {
+                    format!(
+                        ", {:.3} N on contacts crossing its cuts left to the whole blade",
+                        info.crossing_force_n
+                    )
+                } else {
+                    String::new()
+                },
+                info.whole_blade_mpa,
+                s.max_von_mises_mpa / info.whole_blade_mpa,
+                s.peak_at.map_or("-".into(), |p| p.to_string()),
+            )),
+            None => bounds.push(format!("{} ({at})", c.case)),
+        }
+    }
+    if !resolved.is_empty() {
+        md.paragraph(&format!(
+            "Peaks at an edge under ice, re-solved on an edge submodel (a finer window of the \
+             blade about the peak, its cuts held at the whole blade's displacement; the \
+             stress read at least one footprint radius from the cuts; docs/workflow.md, \
+             \"Edge submodel\"): {}. The submodel's stress is the case's.",
+            resolved.join("; ")
+        ));
+    }
+    if !bounds.is_empty() {
         md.paragraph(&format!(
             "Peaks at an edge under ice contacts: {}. The stress under a contact on the thin \
              edge rises with every refinement of the blade mesh (docs/workflow.md, \"Blade \
-             peak stress\"), so read these stresses as lower bounds; the strip cases average \
-             the contact and converge.",
-            names.join("; ")
+             peak stress\"), so read these stresses as lower bounds (`fem.edge_submodel = \
+             true` re-solves them on a finer window); the strip cases average the contact \
+             and converge.",
+            bounds.join("; ")
         ));
     }
 }
@@ -1667,6 +1708,7 @@ mod tests {
             critical_time_s: None,
             critical_run: None,
             candidate_stresses_mpa: Vec::new(),
+            edge_submodel: None,
         };
         results.strength = vec![
             case("J=0.6 open water, 7 strips", 190.0),
@@ -1777,8 +1819,9 @@ mod tests {
         assert!(md.as_str().contains("no verdict"));
     }
 
-    /// Ice cases that peak within 5 % of the chord of an edge are named as lower bounds;
-    /// open-water cases and peaks away from the edges are not.
+    /// Ice cases that peak within 5 % of the chord of an edge are named as lower bounds,
+    /// unless an edge submodel re-solved them; open-water cases and peaks away from the
+    /// edges are not named.
     #[test]
     fn ice_peaks_at_an_edge_are_reported_as_lower_bounds() {
         let scenario = Scenario::seed_default();
@@ -1798,6 +1841,7 @@ mod tests {
             critical_time_s: ice.then_some(0.5),
             critical_run: None,
             candidate_stresses_mpa: Vec::new(),
+            edge_submodel: None,
         };
         results.strength = vec![
             case("J=0.5 ice, full field", 0.02, true),
@@ -1815,6 +1859,38 @@ mod tests {
         assert!(text.contains("J=0.6 ice, full field"), "{text}");
         assert!(!text.contains("7 strips"), "{text}");
         assert!(text.contains("lower bounds"), "{text}");
+        // With its edge submodel, J = 0.6 is reported as re-solved, not as a bound.
+        let mut sub = case("J=0.6 ice, full field, edge submodel", 0.03, true);
+        sub.max_von_mises_mpa = 5.0;
+        sub.edge_submodel = Some(crate::submodel::SubmodelInfo {
+            r_over_r: [0.81, 0.99],
+            chord_fraction: [0.0, 0.28],
+            elements: 16416,
+            contacts: 2,
+            crossing_force_n: 0.0,
+            whole_blade_mpa: 2.0,
+        });
+        results.strength.push(sub);
+        let mut md = Markdown::new("t");
+        edge_contact_peaks(&mut md, &results);
+        let text = md.as_str();
+        let (resolved, bounds) = text
+            .split_once("Peaks at an edge under ice contacts")
+            .unwrap();
+        assert!(
+            resolved.contains("J=0.6 ice, full field (r/R 0.80, 97 % chord, face): 5.00 MPa"),
+            "{text}"
+        );
+        assert!(
+            resolved.contains(
+                "16416 elements, 2 contacts), against 2.00 MPa on the whole blade (x2.50)"
+            ),
+            "{text}"
+        );
+        assert!(
+            !bounds.contains("J=0.6") && bounds.contains("J=0.5 ice, full field"),
+            "{text}"
+        );
         results.strength.truncate(0);
         let mut md = Markdown::new("t");
         edge_contact_peaks(&mut md, &results);

@@ -18,6 +18,7 @@
 use crate::error::BrashError;
 use crate::scenario::{Fidelity, Scenario};
 use crate::scene::SceneSizes;
+use crate::submodel::WindowSettings;
 use cfd_core::bem;
 use cfd_core::potential::{BladeDescription, Conditions};
 use propeller_geom::Propeller;
@@ -77,6 +78,9 @@ pub struct Resolution {
     pub fem_grid: [usize; 3],
     /// Run the FEM mesh study (seed Table 8).
     pub mesh_study: bool,
+    /// The window of an edge submodel ([`crate::submodel`], `fem.edge_submodel`): finer
+    /// cells at higher levels (docs/edge-submodel-cost.svg).
+    pub edge_window: WindowSettings,
 }
 
 impl Resolution {
@@ -98,6 +102,7 @@ impl Resolution {
                 run_in_s: 0.2,
                 fem_grid: [36, 10, 2],
                 mesh_study: false,
+                edge_window: WindowSettings::default(),
             },
             Fidelity::Standard => Self {
                 panels: [20, 16],
@@ -105,6 +110,12 @@ impl Resolution {
                 run_in_s: 0.3,
                 fem_grid: [48, 16, 3],
                 mesh_study: true,
+                edge_window: WindowSettings {
+                    finest_cell: 1.0 / 12.0,
+                    coarsest_cell: 1.0 / 3.0,
+                    growth: 1.15,
+                    ..WindowSettings::default()
+                },
             },
             Fidelity::Fine => Self {
                 panels: [30, 24],
@@ -112,6 +123,12 @@ impl Resolution {
                 run_in_s: 0.4,
                 fem_grid: [60, 20, 4],
                 mesh_study: true,
+                edge_window: WindowSettings {
+                    finest_cell: 1.0 / 16.0,
+                    coarsest_cell: 0.25,
+                    growth: 1.1,
+                    ..WindowSettings::default()
+                },
             },
         }
     }
@@ -427,9 +444,17 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
     PlannedStep {
         step: "blade strength".into(),
         model: format!(
-            "{order} blade {s}x{c}x{t}, root clamped; {} strips and full field{}",
+            "{order} blade {s}x{c}x{t}, root clamped; {} strips and full field{}{}",
             scenario.fem.strips,
-            if res.mesh_study { "; mesh study" } else { "" }
+            if res.mesh_study { "; mesh study" } else { "" },
+            if scenario.fem.edge_submodel && scenario.active_ice().is_some() {
+                format!(
+                    "; ice peaks at an edge re-solved on a window with cells of a/{:.0}",
+                    1.0 / res.edge_window.finest_cell
+                )
+            } else {
+                String::new()
+            }
         ),
         why: why.into(),
         estimated_s: estimate((cases as f64 + study) * fem_cost(res.fem_grid, costs)),

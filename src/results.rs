@@ -217,6 +217,10 @@ pub struct StrengthCase {
     /// the one of the largest.
     #[serde(skip_serializing_if = "Vec::is_empty")]
     pub candidate_stresses_mpa: Vec<f64>,
+    /// Cases re-solved on an edge window ([`crate::submodel`]): where it was cut, how fine,
+    /// and the whole-blade peak it refines.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edge_submodel: Option<crate::submodel::SubmodelInfo>,
 }
 
 /// One of a point's independent ice runs (`ice.realisations` > 1).

@@ -372,6 +372,7 @@ pub fn load_cases(
             critical_time_s: None,
             critical_run: None,
             candidate_stresses_mpa: Vec::new(),
+            edge_submodel: None,
         });
         pressures.push(p_mpa);
         spindle.push(spindle_torque_knm(&model, p_mpa, share_of));

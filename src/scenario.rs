@@ -420,6 +420,11 @@ pub struct FemSettings {
     /// stresses are one realisation").
     #[serde(default = "default_critical_candidates")]
     pub critical_candidates: usize,
+    /// Re-solve every full-field ice case whose peak lies at the leading or trailing edge
+    /// on a finer window of the blade, driven by the whole blade at its cuts
+    /// ([`crate::submodel`]); the window's cells follow the fidelity level.
+    #[serde(default = "yes")]
+    pub edge_submodel: bool,
 }
 
 /// The default of [`FemSettings::critical_candidates`].
@@ -435,6 +440,7 @@ impl Default for FemSettings {
             full_field: true,
             contact_footprint_radius: None,
             critical_candidates: default_critical_candidates(),
+            edge_submodel: true,
         }
     }
 }

@@ -193,25 +193,54 @@ pub fn strength_case(
     rps: f64,
     sigma_ref_mpa: f64,
 ) -> Result<StrengthCase, BrashError> {
+    let sol = solve_set(blade, analysis, set, strips, rps)?;
+    let how = strips.map_or("full field".to_string(), |n| format!("{n} strips"));
+    Ok(case_of(
+        blade,
+        &sol,
+        format!("{}, {how}", set.name),
+        sigma_ref_mpa,
+    ))
+}
+
+/// The blade's solution under one load set (its superposed pressure, strip-averaged if
+/// `strips = Some(n)`, and the centrifugal load at `rps`).
+pub fn solve_set(
+    blade: &BladeFem,
+    analysis: &fem_tet::StaticAnalysis<'_>,
+    set: &LoadSet<'_>,
+    strips: Option<usize>,
+    rps: f64,
+) -> Result<fem_tet::StaticSolution, BrashError> {
     let mut p = superposed_pressure(blade, set);
     if let Some(n) = strips {
         p = blade.strip_average(&p, n);
     }
     let loads = [blade.face_pressures(p), BladeFem::centrifugal(rps)];
-    let sol = analysis.solve(&loads)?;
-    let s_max = BladeFem::peak_von_mises_mpa(&sol);
-    let how = strips.map_or("full field".to_string(), |n| format!("{n} strips"));
-    Ok(StrengthCase {
-        case: format!("{}, {how}", set.name),
+    Ok(analysis.solve(&loads)?)
+}
+
+/// The strength case `case` of a solution on `blade`: its peak, where it lies, and the
+/// safety factor against `sigma_ref_mpa`.
+pub fn case_of(
+    blade: &BladeFem,
+    sol: &fem_tet::StaticSolution,
+    case: String,
+    sigma_ref_mpa: f64,
+) -> StrengthCase {
+    let s_max = BladeFem::peak_von_mises_mpa(sol);
+    StrengthCase {
+        case,
         max_von_mises_mpa: s_max,
-        peak_at: blade.peak_location(&sol),
+        peak_at: blade.peak_location(sol),
         safety_factor: sigma_ref_mpa / s_max,
         max_displacement_m: sol.max_displacement().0,
         equilibrium_residual: sol.equilibrium_error,
         critical_time_s: None,
         critical_run: None,
         candidate_stresses_mpa: Vec::new(),
-    })
+        edge_submodel: None,
+    }
 }
 
 /// Picks each ice point's critical instant: of its candidates (the run's most loaded
@@ -543,8 +572,30 @@ fn strength(
                 sigma_ref,
             )?));
             if scenario.fem.full_field {
-                let full = strength_case(&fem, &analysis, &set, None, rps, sigma_ref)?;
-                cases.push(with_instant(full));
+                let solution = solve_set(&fem, &analysis, &set, None, rps)?;
+                let name = format!("{}, full field", set.name);
+                cases.push(with_instant(case_of(
+                    &fem,
+                    &solution,
+                    name.clone(),
+                    sigma_ref,
+                )));
+                if scenario.fem.edge_submodel {
+                    let edge = crate::submodel::EdgeCase {
+                        prop,
+                        global: (&fem, &solution),
+                        material: elastic_material(scenario)?,
+                        set: &set,
+                        samples: &ice.critical_instant().contact,
+                        footprint: scenario.contact_footprint_radius(),
+                        rps,
+                        settings: plan.resolution.edge_window,
+                    };
+                    let name = format!("{name}, edge submodel");
+                    if let Some(case) = crate::submodel::edge_case(&edge, name, sigma_ref)? {
+                        cases.push(with_instant(case));
+                    }
+                }
             }
         }
     }

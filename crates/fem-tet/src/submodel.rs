@@ -10,7 +10,9 @@
 //!
 //! [`Locator`] finds the global element that holds each point in O(1) per point (a uniform
 //! bucket grid over the element boxes, built once in O(N)); [`cut_constraints`] turns the
-//! interpolated global displacements into one [`Dirichlet`] per cut node.
+//! interpolated global displacements into one [`Dirichlet`] per cut node, the points
+//! matched in space or, for meshes mapped from one parameter box, in it
+//! ([`cut_constraints_mapped`]).
 
 use rayon::prelude::*;
 
@@ -302,9 +304,37 @@ pub fn cut_constraints(
     solution: &StaticSolution,
     reach: f64,
 ) -> Result<Vec<Dirichlet>> {
+    cut_constraints_mapped(local, cut, local.points(), global, solution, reach)
+}
+
+/// [`cut_constraints`] with the points matched in a reference configuration rather than in
+/// space: `local_reference` holds the reference coordinates of every node of `local`, and
+/// `global_reference` is the global mesh (same nodes and cells as the solution's) placed
+/// at its nodes' reference coordinates. For two meshes mapped from one parameter box, such
+/// as a blade and a finer window of it, this pairs the same material points although the
+/// two meshes' facets differ near curved surfaces: matched in space, a node of the finer
+/// mesh on a thin, curved edge finds a wrong point of the coarse one.
+///
+/// Errors: as [`cut_constraints`], and a `local_reference` of another length than the
+/// local mesh's nodes.
+pub fn cut_constraints_mapped(
+    local: &TetMesh,
+    cut: &str,
+    local_reference: &[[f64; 3]],
+    global_reference: &TetMesh,
+    solution: &StaticSolution,
+    reach: f64,
+) -> Result<Vec<Dirichlet>> {
+    if local_reference.len() != local.num_nodes() {
+        return Err(FemError::InvalidMesh(format!(
+            "{} reference points for {} local nodes",
+            local_reference.len(),
+            local.num_nodes()
+        )));
+    }
     let nodes = local.group_nodes(cut)?;
-    let points: Vec<[f64; 3]> = nodes.iter().map(|&n| local.points()[n]).collect();
-    let u = displacements_at(global, solution, &points, reach)?;
+    let points: Vec<[f64; 3]> = nodes.iter().map(|&n| local_reference[n]).collect();
+    let u = displacements_at(global_reference, solution, &points, reach)?;
     Ok(nodes
         .into_iter()
         .zip(u)

@@ -238,6 +238,12 @@ impl Propeller {
         self.desc.hub_ratio
     }
 
+    /// r/R where the meshes of the blade end: 1, or [`crate::mesh::TIP_CUT_R_OVER_R`] if
+    /// the outline closes to a zero chord at the tip.
+    pub fn meshed_tip(&self) -> f64 {
+        crate::mesh::mesh_tip(self)
+    }
+
     /// Sense of rotation.
     pub fn rotation(&self) -> Rotation {
         self.desc.rotation

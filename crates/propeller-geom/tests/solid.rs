@@ -408,7 +408,10 @@ fn uniform_window_is_evenly_spaced_and_inside_the_blade() {
         .iter()
         .map(|x| x[1].hypot(x[2]) / p.radius())
         .collect();
-    let (lo, hi) = (r.iter().copied().fold(1.0, f64::min), r.iter().copied().fold(0.0, f64::max));
+    let (lo, hi) = (
+        r.iter().copied().fold(1.0, f64::min),
+        r.iter().copied().fold(0.0, f64::max),
+    );
     assert!(lo > 0.845 && hi < 0.955, "{lo} {hi}");
 }
 

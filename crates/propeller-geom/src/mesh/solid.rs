@@ -188,6 +188,12 @@ pub struct SolidMesh {
     pub order: TetOrder,
     /// Node positions in the propeller frame, m.
     pub points: Vec<[f64; 3]>,
+    /// Grid coordinates of every node: (r/R, chord fraction from the LE, fraction of the
+    /// thickness from face to back). Midside nodes have their edge's parametric midpoint
+    /// (straight-sided: the mean of its corners'). Two meshes of the same blade match
+    /// material points through these, whatever their facets (submodelling).
+    #[serde(default)]
+    pub node_params: Vec<[f64; 3]>,
     /// Node indices per tetrahedron (4 or 10).
     pub tets: Vec<Vec<usize>>,
     /// Tagged boundary faces (face, back, root, tip, leading and trailing edge).
@@ -655,12 +661,14 @@ impl Propeller {
             st.point(u, yf + xi * (yb - yf))
         };
         let mut points = Vec::with_capacity(xs.len() * us.len() * (nk + 1));
+        let mut node_params = Vec::with_capacity(points.capacity());
         for &x in xs {
             let st = self.station(x);
             for &u in us {
                 let (yf, yb) = st.offsets(u);
                 for k in 0..=nk {
                     points.push(st.point(u, yf + through(k) * (yb - yf)));
+                    node_params.push([x, u, through(k)]);
                 }
             }
         }
@@ -694,14 +702,21 @@ impl Propeller {
                     let key = (t[a].min(t[b]), t[a].max(t[b]));
                     let id = *mids.entry(key).or_insert_with(|| {
                         let (ga, gb) = (g[a], g[b]);
-                        let mid = match curved {
-                            Some(f) => place(f([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2])),
+                        let (mid, param) = match curved {
+                            Some(f) => {
+                                let q = f([ga.0 + gb.0, ga.1 + gb.1, ga.2 + gb.2]);
+                                (place(q), q)
+                            }
                             None => {
-                                let (pa, pb) = (points[key.0], points[key.1]);
-                                [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))
+                                let mean = |v: &[[f64; 3]]| {
+                                    let (pa, pb) = (v[key.0], v[key.1]);
+                                    [0, 1, 2].map(|c| 0.5 * (pa[c] + pb[c]))
+                                };
+                                (mean(&points), mean(&node_params))
                             }
                         };
                         points.push(mid);
+                        node_params.push(param);
                         points.len() - 1
                     });
                     t.push(id);
@@ -740,6 +755,7 @@ impl Propeller {
         let mesh = SolidMesh {
             order: w.order,
             points,
+            node_params,
             tets,
             boundary,
             straightened_edges: 0,

@@ -1,0 +1,163 @@
+//! The edge submodel (`brash::submodel`): a window on the whole blade's own grid reproduces
+//! the whole blade, and a finer window converges the stress under a contact on the thin
+//! leading edge that the whole blade misses, whatever blade drives its cuts.
+
+use brash::blade::{BladeFem, PeakLocation};
+use brash::ice::ContactSample;
+use brash::scenario::Scenario;
+use brash::submodel::{WindowSettings, contacts_inside, core_peak, edge_window, window_analysis};
+use brash::workflow::elastic_material;
+use fem_tet::ElementOrder;
+use fem_tet::material::von_mises;
+use propeller_geom::{BladeWindow, BoundaryTag, Propeller, Side, SolidMeshOptions, TetOrder};
+use std::collections::HashMap;
+
+fn seed() -> (Scenario, Propeller) {
+    let scenario = Scenario::seed_default();
+    let prop = scenario.propeller().unwrap();
+    (scenario, prop)
+}
+
+/// A 1 N contact on the back at (r/R, chord fraction).
+fn unit_contact(prop: &Propeller, r: f64, u: f64) -> ContactSample {
+    ContactSample {
+        tag: BoundaryTag::Back,
+        r_over_r: r,
+        chord_fraction: u,
+        pressure: 0.0,
+        force: 1.0,
+        position: prop.surface_point(r, u, Side::Back),
+    }
+}
+
+/// Cut out of the whole blade's own stations, the window has the blade's nodes and
+/// elements there; held at the blade's displacement on its cuts and loaded alike (uniform
+/// pressure on every wetted face, centrifugal load), every element's stress is the whole
+/// blade's to round-off.
+#[test]
+fn a_window_of_the_blade_grid_reproduces_the_whole_blade() {
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let grid = SolidMeshOptions {
+        span: 12,
+        chord: 10,
+        thickness: 2,
+        order: TetOrder::Quadratic,
+    };
+    let global = BladeFem::new(&prop, [12, 10, 2], ElementOrder::Quadratic).unwrap();
+    let loads = |fem: &BladeFem| {
+        [
+            fem.face_pressures(vec![5e3; fem.wetted.len()]),
+            BladeFem::centrifugal(10.0),
+        ]
+    };
+    let solution = global
+        .analysis(material)
+        .unwrap()
+        .solve(&loads(&global))
+        .unwrap();
+    let all = BladeWindow::whole_blade(&prop, &grid);
+    let window = BladeWindow {
+        r_over_r: all.r_over_r[5..10].to_vec(),
+        chord_fraction: all.chord_fraction[0..6].to_vec(),
+        ..all
+    };
+    let local = BladeFem::window(&prop, &window).unwrap();
+    let local_solution = window_analysis(&local, material, &global, &solution)
+        .unwrap()
+        .solve(&loads(&local))
+        .unwrap();
+    let key = |c: [f64; 3]| c.map(|x| (x * 1e9).round() as i64);
+    let whole: HashMap<[i64; 3], f64> = (0..global.elements())
+        .map(|e| {
+            (
+                key(global.mesh.cell_centroid(e)),
+                von_mises(&solution.element_stress[e]),
+            )
+        })
+        .collect();
+    let peak = whole.values().copied().fold(0.0, f64::max);
+    for e in 0..local.elements() {
+        let expected = whole[&key(local.mesh.cell_centroid(e))];
+        let got = von_mises(&local_solution.element_stress[e]);
+        assert!(
+            (got - expected).abs() < 1e-7 * peak,
+            "element {e}: {got} vs {expected}"
+        );
+    }
+}
+
+/// A unit contact at 0.9 R, 5 % of the chord behind the leading edge (0.33 mm thick), on
+/// the default footprint: the quick 36×10×2 blade gives 1.54 MPa under it (3.05 MPa on
+/// 144×20×3, still rising). The quick edge window, driven by that blade, gives 3.9 MPa,
+/// within 16 % of the finest window measured (4.67 MPa, 144,000 elements;
+/// docs/workflow.md, "Edge submodel"); driven by the standard 48×16×3 blade instead, it
+/// moves by under 3 %, so the cut is far enough from the contact.
+#[test]
+fn an_edge_window_resolves_a_contact_the_whole_blade_misses() {
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let a = scenario.contact_footprint_radius();
+    let contact = unit_contact(&prop, 0.9, 0.05);
+    let at = PeakLocation {
+        r_over_r: 0.9,
+        chord_fraction: 0.05,
+        surface: BoundaryTag::Back,
+    };
+    let window = edge_window(&prop, &at, a, &WindowSettings::default());
+    let (inside, crossing) = contacts_inside(&prop, &window, &[contact], a);
+    assert_eq!((inside.len(), crossing), (1, 0.0));
+    let local = BladeFem::window(&prop, &window).unwrap();
+    let mut peaks = Vec::new();
+    for grid in [[36, 10, 2], [48, 16, 3]] {
+        let global = BladeFem::new(&prop, grid, ElementOrder::Quadratic).unwrap();
+        let load = global.face_pressures(global.contact_pressures(&[contact], a));
+        let solution = global.analysis(material).unwrap().solve(&[load]).unwrap();
+        let whole = BladeFem::peak_von_mises_mpa(&solution);
+        let load = local.face_pressures(local.contact_pressures(&inside, a));
+        let sub = window_analysis(&local, material, &global, &solution)
+            .unwrap()
+            .solve(&[load])
+            .unwrap();
+        assert!(sub.equilibrium_error < 1e-8, "{}", sub.equilibrium_error);
+        let (peak, e) = core_peak(&prop, &local, &window, a, &sub).unwrap();
+        let place = local.location_of(e).unwrap();
+        assert!(
+            (place.r_over_r - 0.9).abs() < 0.01 && place.chord_fraction < 0.08,
+            "{place}"
+        );
+        peaks.push((whole, peak));
+    }
+    let [(whole_quick, quick), (_, standard)] = [peaks[0], peaks[1]];
+    assert!((1.4..1.7).contains(&whole_quick), "{whole_quick}");
+    assert!((3.6..4.3).contains(&quick), "{quick}");
+    assert!((standard / quick - 1.0).abs() < 0.03, "{quick} {standard}");
+}
+
+/// Contacts inside the window count, those whose footprint crosses a cut are left to the
+/// cut with their force reported, those outside are ignored; at the blade's own edge there
+/// is no cut, so a contact there is inside.
+#[test]
+fn contacts_are_sorted_by_where_their_footprint_lies() {
+    let (scenario, prop) = seed();
+    let a = scenario.contact_footprint_radius();
+    let at = PeakLocation {
+        r_over_r: 0.8,
+        chord_fraction: 0.02,
+        surface: BoundaryTag::Back,
+    };
+    let window = edge_window(&prop, &at, a, &WindowSettings::default());
+    let r_cut = *window.r_over_r.last().unwrap();
+    let samples = [
+        unit_contact(&prop, 0.8, 0.02),
+        unit_contact(&prop, 0.8, 0.0),
+        ContactSample {
+            force: 0.25,
+            ..unit_contact(&prop, r_cut - 0.2 * a / prop.radius(), 0.02)
+        },
+        unit_contact(&prop, 0.5, 0.02),
+    ];
+    let (inside, crossing) = contacts_inside(&prop, &window, &samples, a);
+    assert_eq!(inside.len(), 2);
+    assert_eq!(crossing, 0.25);
+}
