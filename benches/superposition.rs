@@ -3,8 +3,8 @@
 //! strength case on the quick blade (superposed pressure, strip average, solve on the
 //! factorised TET10 blade), and the whole UR I3 check of the quick blade at full scale
 //! (mesh, factorisation, five load cases, fatigue amplitude, spindle torques) and its edge
-//! thickness, and the same check on its mesh check's finer blade. The solvers have their own
-//! benches in their crates.
+//! thickness, and the same check on its mesh check's finer blade; the quick edge submodel
+//! under a unit contact. The solvers have their own benches in their crates.
 
 use brash::blade::BladeFem;
 use brash::ice::ContactSample;
@@ -97,6 +97,39 @@ fn bench(c: &mut Criterion) {
         b.iter(|| brash::rules::load_cases(black_box(&full), &loads, 364.04, &finer, None))
     });
     slow.finish();
+    // The quick edge window about a unit contact at 0.9 R, 5 % chord (16,416 TET10): mesh,
+    // cut conditions from the quick blade, factorisation, solve and core peak.
+    let contact = ContactSample {
+        tag: BoundaryTag::Back,
+        r_over_r: 0.9,
+        chord_fraction: 0.05,
+        pressure: 0.0,
+        force: 1.0,
+        position: prop.surface_point(0.9, 0.05, Side::Back),
+    };
+    let footprint = scenario.contact_footprint_radius();
+    let whole = analysis
+        .solve(&[fem.face_pressures(fem.contact_pressures(&[contact], footprint))])
+        .expect("whole blade");
+    let at = brash::blade::PeakLocation {
+        r_over_r: 0.9,
+        chord_fraction: 0.05,
+        surface: BoundaryTag::Back,
+    };
+    let settings = Resolution::of(Fidelity::Quick).edge_window;
+    let mut edge = c.benchmark_group("edge_submodel");
+    edge.sample_size(10);
+    edge.bench_function("quick_window_unit_contact", |b| {
+        b.iter(|| {
+            let window = brash::submodel::edge_window(&prop, &at, footprint, black_box(&settings));
+            let local = BladeFem::window(&prop, &window).expect("window");
+            let a = brash::submodel::window_analysis(&local, material, &fem, &whole).expect("cuts");
+            let load = local.face_pressures(local.contact_pressures(&[contact], footprint));
+            let sol = a.solve(&[load]).expect("solve");
+            brash::submodel::core_peak(&prop, &local, &window, footprint, &sol)
+        })
+    });
+    edge.finish();
     c.bench_function("uri3_edge_check_32_stations", |b| {
         b.iter(|| {
             brash::rules::edge_check(black_box(&full), uri3_rules::IceClass::PC5, 364.04, true)

@@ -369,63 +369,74 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
-/// Names the whole-blade ice cases whose peak lies at an edge
-/// ([`crate::submodel::is_edge_peak`]) and says what the edge submodel made of each: its
-/// window, cells and peak against the whole blade's. Without a submodel (`fem.edge_submodel
-/// = false`) such a stress is a lower bound: under a contact on the thin edge it rises with
-/// every refinement of the blade mesh (docs/workflow.md, "Blade peak stress").
+/// What the edge submodels made of the ice cases ([`crate::submodel`]): each window, its
+/// cells and peak against the whole blade's stress at the edge and its peak. Whole-blade
+/// ice cases that peak at an edge ([`crate::submodel::is_edge_peak`]) without a submodel
+/// (`fem.edge_submodel = false`) are named as lower bounds: under a contact on the thin
+/// edge their stress rises with every refinement of the blade mesh (docs/workflow.md,
+/// "Blade peak stress").
 fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
-    let submodel_of = |name: &str| {
-        let wanted = format!("{name}, edge submodel");
-        results.strength.iter().find(|c| c.case == wanted)
-    };
-    let mut resolved = Vec::new();
-    let mut bounds = Vec::new();
-    for c in results
+    let submodels: Vec<(&StrengthCase, &crate::submodel::SubmodelInfo)> = results
         .strength
         .iter()
-        .filter(|c| c.critical_time_s.is_some() && c.edge_submodel.is_none())
-    {
-        let Some(at) = c.peak_at.filter(crate::submodel::is_edge_peak) else {
-            continue;
-        };
-        match submodel_of(&c.case).and_then(|s| Some((s, s.edge_submodel.as_ref()?))) {
-            Some((s, info)) => resolved.push(format!(
-                "{} ({at}): {:.2} MPa on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % ({} \
-                 elements, {} contacts{}), against {:.2} MPa on the whole blade (x{:.2}), \
-                 peak at {}",
-                c.case,
+        .filter_map(|c| Some((c, c.edge_submodel.as_ref()?)))
+        .collect();
+    let resolved: Vec<String> = submodels
+        .iter()
+        .map(|(s, info)| {
+            let whole = s.case.trim_end_matches(", edge submodel");
+            let crossing = if info.crossing_force_n > 0.0 {
+                format!(
+                    ", {:.3} N on contacts crossing its cuts left to the whole blade",
+                    info.crossing_force_n
+                )
+            } else {
+                String::new()
+            };
+            let governs = if s.max_von_mises_mpa > info.whole_blade_mpa {
+                ", so the edge governs the case"
+            } else {
+                ""
+            };
+            format!(
+                "{whole}: {:.2} MPa ({}) on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % \
+                 ({} elements, {} contacts{crossing}), against {:.2} MPa at the edge on the \
+                 whole blade (x{:.2}) and its peak of {:.2} MPa{governs}",
                 s.max_von_mises_mpa,
+                s.peak_at.map_or("-".into(), |p| p.to_string()),
                 info.r_over_r[0],
                 info.r_over_r[1],
                 100.0 * info.chord_fraction[0],
                 100.0 * info.chord_fraction[1],
                 info.elements,
                 info.contacts,
-                if info.crossing_force_n > 0.0 {
-                    format!(
-                        ", {:.3} N on contacts crossing its cuts left to the whole blade",
-                        info.crossing_force_n
-                    )
-                } else {
-                    String::new()
-                },
+                info.whole_blade_edge_mpa,
+                s.max_von_mises_mpa / info.whole_blade_edge_mpa,
                 info.whole_blade_mpa,
-                s.max_von_mises_mpa / info.whole_blade_mpa,
-                s.peak_at.map_or("-".into(), |p| p.to_string()),
-            )),
-            None => bounds.push(format!("{} ({at})", c.case)),
-        }
-    }
+            )
+        })
+        .collect();
     if !resolved.is_empty() {
         md.paragraph(&format!(
-            "Peaks at an edge under ice, re-solved on an edge submodel (a finer window of the \
-             blade about the peak, its cuts held at the whole blade's displacement; the \
-             stress read at least one footprint radius from the cuts; docs/workflow.md, \
-             \"Edge submodel\"): {}. The submodel's stress is the case's.",
+            "Edge submodels (a finer window of the blade about its largest stress at an edge, \
+             the cuts held at the whole blade's displacement, the stress read at least one \
+             footprint radius from the cuts; docs/workflow.md, \"Edge submodel\"): {}.",
             resolved.join("; ")
         ));
     }
+    let bounds: Vec<String> = results
+        .strength
+        .iter()
+        .filter(|c| c.critical_time_s.is_some() && c.edge_submodel.is_none())
+        .filter(|c| {
+            let sub = format!("{}, edge submodel", c.case);
+            !submodels.iter().any(|(s, _)| s.case == sub)
+        })
+        .filter_map(|c| {
+            let at = c.peak_at.filter(crate::submodel::is_edge_peak)?;
+            Some(format!("{} ({at})", c.case))
+        })
+        .collect();
     if !bounds.is_empty() {
         md.paragraph(&format!(
             "Peaks at an edge under ice contacts: {}. The stress under a contact on the thin \
@@ -1868,7 +1879,8 @@ mod tests {
             elements: 16416,
             contacts: 2,
             crossing_force_n: 0.0,
-            whole_blade_mpa: 2.0,
+            whole_blade_edge_mpa: 2.0,
+            whole_blade_mpa: 2.6,
         });
         results.strength.push(sub);
         let mut md = Markdown::new("t");
@@ -1878,12 +1890,11 @@ mod tests {
             .split_once("Peaks at an edge under ice contacts")
             .unwrap();
         assert!(
-            resolved.contains("J=0.6 ice, full field (r/R 0.80, 97 % chord, face): 5.00 MPa"),
-            "{text}"
-        );
-        assert!(
             resolved.contains(
-                "16416 elements, 2 contacts), against 2.00 MPa on the whole blade (x2.50)"
+                "J=0.6 ice, full field: 5.00 MPa (r/R 0.80, 3 % chord, face) on a window of \
+                 r/R 0.810-0.990, chord 0-28 % (16416 elements, 2 contacts), against 2.00 MPa \
+                 at the edge on the whole blade (x2.50) and its peak of 2.60 MPa, so the edge \
+                 governs the case"
             ),
             "{text}"
         );

@@ -273,7 +273,9 @@ pub struct SubmodelInfo {
     pub contacts: usize,
     /// Force of the contacts whose footprint crosses a cut, left to the cut displacement, N.
     pub crossing_force_n: f64,
-    /// The whole-blade peak the submodel refines, MPa.
+    /// The whole blade's largest stress at an edge, which the window refines, MPa.
+    pub whole_blade_edge_mpa: f64,
+    /// The whole blade's peak, MPa.
     pub whole_blade_mpa: f64,
 }
 
@@ -330,19 +332,54 @@ pub struct EdgeCase<'a> {
     pub settings: WindowSettings,
 }
 
-/// The case re-solved on an edge window, named `name`, if the whole-blade peak lies at an
-/// edge; `None` otherwise (or without a footprint to size the window by). Its stress is
-/// the window's core peak ([`core_peak`]), its safety factor against `sigma_ref_mpa`.
+/// How much the whole blade may underestimate the stress under a contact on the thin edge:
+/// the largest ratio measured, window over whole blade, is 3.0 (a unit contact at 0.9 R,
+/// 5 % chord, on the quick 36×10×2 blade: 4.67 against 1.54 MPa; docs/workflow.md, "Edge
+/// submodel"), with a margin. An edge peak below the whole-blade peak over this factor
+/// cannot become the blade's peak, so it is not re-solved.
+pub const EDGE_UNDER_RESOLUTION: f64 = 4.0;
+
+/// The largest element stress (MPa) within [`EDGE_BAND`] of an edge, by the element's mean
+/// grid chord fraction, and where it lies.
+pub fn edge_band_peak(blade: &BladeFem, solution: &StaticSolution) -> Option<(f64, PeakLocation)> {
+    let mean = |e: usize, k: usize| {
+        let corners = &blade.mesh.cell(e)[..4];
+        corners
+            .iter()
+            .map(|&n| blade.node_params[n][k])
+            .sum::<f64>()
+            / 4.0
+    };
+    let near_edge = |e: usize| {
+        let u = mean(e, 1);
+        !(EDGE_BAND..=1.0 - EDGE_BAND).contains(&u)
+    };
+    let (e, s) = crate::blade::peak_element_where(solution, near_edge)?;
+    let surface = blade.location_of(e)?.surface;
+    let at = PeakLocation {
+        r_over_r: mean(e, 0),
+        chord_fraction: mean(e, 1),
+        surface,
+    };
+    Some((s / 1e6, at))
+}
+
+/// The case re-solved on an edge window, named `name`, if the whole blade's largest stress
+/// at an edge ([`edge_band_peak`]) could be its peak once resolved: at least the whole-blade
+/// peak over [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, or without a footprint to size the
+/// window by. Its stress is the window's core peak ([`core_peak`]), its safety factor
+/// against `sigma_ref_mpa`.
 pub fn edge_case(
     c: &EdgeCase<'_>,
     name: String,
     sigma_ref_mpa: f64,
 ) -> Result<Option<StrengthCase>, BrashError> {
     let (global, global_solution) = c.global;
-    let Some(at) = global.peak_location(global_solution) else {
+    let Some((edge_mpa, at)) = edge_band_peak(global, global_solution) else {
         return Ok(None);
     };
-    if !is_edge_peak(&at) || c.footprint.is_nan() || c.footprint <= 0.0 {
+    let whole_mpa = BladeFem::peak_von_mises_mpa(global_solution);
+    if edge_mpa * EDGE_UNDER_RESOLUTION < whole_mpa || c.footprint.is_nan() || c.footprint <= 0.0 {
         return Ok(None);
     }
     let centre = window_centre(c.prop, &at, c.samples, c.footprint);
@@ -371,7 +408,8 @@ pub fn edge_case(
             elements: local.elements(),
             contacts: inside.len(),
             crossing_force_n: crossing,
-            whole_blade_mpa: BladeFem::peak_von_mises_mpa(global_solution),
+            whole_blade_edge_mpa: edge_mpa,
+            whole_blade_mpa: whole_mpa,
         }),
         ..case_of(&local, &solution, name, sigma_ref_mpa)
     }))
