@@ -993,7 +993,7 @@ pub fn froude_scaled_safety_factor(model_sf: f64, scale: f64) -> f64 {
 }
 
 /// The report's opening verdict, the rows of [`verdict_rows`], as a table and a sentence.
-fn verdict_section(md: &mut Markdown, rows: &[VerdictRow]) {
+fn verdict_section(md: &mut Markdown, rows: &[VerdictRow], edge_submodels: bool) {
     md.heading("Verdict");
     if rows.is_empty() {
         md.paragraph("No strength case or rule check completed (see Missing): no verdict.");
@@ -1040,10 +1040,16 @@ fn verdict_section(md: &mut Markdown, rows: &[VerdictRow]) {
     } else {
         String::new()
     };
+    let edges = if edge_submodels {
+        "the stresses at the thin edges are re-solved on edge windows, whose cells still \
+         leave a single contact's stress some 16 % low at quick fidelity and 8 % at standard \
+         (docs/workflow.md, \"Edge submodel\")"
+    } else {
+        "the full-field peaks where contacts land on the thin leading edge rise with the \
+         mesh (docs/workflow.md; `fem.edge_submodel` re-solves them)"
+    };
     md.paragraph(&format!(
-        "{ice_text}{rule_text}. The ice stresses are one sample of a chaotic flow, and the \
-         full-field peaks where contacts land on the thin leading edge still rise with the \
-         mesh (docs/workflow.md)."
+        "{ice_text}{rule_text}. The ice stresses are one sample of a chaotic flow, and {edges}."
     ));
 }
 
@@ -1064,7 +1070,8 @@ pub fn write_report(
     let mut md = Markdown::new(&format!("Brash run: {}", scenario.name));
     md.paragraph(&scenario.description);
     md.paragraph(&propeller_line(prop));
-    verdict_section(&mut md, &results.verdict);
+    let edge_submodels = results.strength.iter().any(|c| c.edge_submodel.is_some());
+    verdict_section(&mut md, &results.verdict, edge_submodels);
     md.heading("Plan");
     md.paragraph(&format!("```\n{}```", results.plan.to_text()));
     md.heading(&titled("Open water", "seed Table 6"));
@@ -1826,7 +1833,7 @@ mod tests {
         );
         // No stage: no verdict.
         let mut md = Markdown::new("t");
-        verdict_section(&mut md, &[]);
+        verdict_section(&mut md, &[], false);
         assert!(md.as_str().contains("no verdict"));
     }
 
@@ -1911,7 +1918,7 @@ mod tests {
     /// The report's verdict section of `results`' rows for a model of D 0.22 m.
     fn verdict_text(results: &RunResults) -> String {
         let mut md = Markdown::new("t");
-        verdict_section(&mut md, &verdict_rows(results, 0.22));
+        verdict_section(&mut md, &verdict_rows(results, 0.22), false);
         md.as_str().to_owned()
     }
 
