@@ -167,6 +167,13 @@ impl BladeFem {
         )?)
     }
 
+    /// The mean grid coordinates (r/R, chord fraction, thickness fraction) of element `e`'s
+    /// corners.
+    pub fn element_params(&self, e: usize) -> [f64; 3] {
+        let corners = &self.mesh.cell(e)[..4];
+        [0, 1, 2].map(|k| corners.iter().map(|&n| self.node_params[n][k]).sum::<f64>() / 4.0)
+    }
+
     /// Number of elements.
     pub fn elements(&self) -> usize {
         self.mesh.num_cells()

@@ -159,31 +159,38 @@ pub fn contacts_inside(
     samples: &[ContactSample],
     footprint: f64,
 ) -> (Vec<ContactSample>, f64) {
-    let (hub, tip) = (prop.hub_ratio(), prop.meshed_tip());
-    let first_last = |v: &[f64]| (v[0], v[v.len() - 1]);
-    let (r0, r1) = first_last(&window.r_over_r);
-    let (u0, u1) = first_last(&window.chord_fraction);
-    let dr = footprint / prop.radius();
+    let ([r0, r1], [u0, u1]) = (ends(&window.r_over_r), ends(&window.chord_fraction));
     let (mut inside, mut crossing) = (Vec::new(), 0.0);
     for s in samples {
-        let du = footprint / prop.chord(s.r_over_r).max(f64::MIN_POSITIVE);
         let (r, u) = (s.r_over_r, s.chord_fraction);
-        let within = r >= r0 && r <= r1 && u >= u0 && u <= u1;
-        if !within {
+        if !(r0..=r1).contains(&r) || !(u0..=u1).contains(&u) {
             continue;
         }
-        // A margin only where the window cuts the blade.
-        let clear = (r0 <= hub + 1e-9 || r - r0 >= dr)
-            && (r1 >= tip - 1e-9 || r1 - r >= dr)
-            && (u0 <= 1e-9 || u - u0 >= du)
-            && (u1 >= 1.0 - 1e-9 || u1 - u >= du);
-        if clear {
+        if clear_of_cuts(prop, window, r, u, footprint) {
             inside.push(*s);
         } else {
             crossing += s.force;
         }
     }
     (inside, crossing)
+}
+
+/// The first and last of a window's stations.
+fn ends(stations: &[f64]) -> [f64; 2] {
+    [stations[0], stations[stations.len() - 1]]
+}
+
+/// Whether the point (r/R `r`, chord fraction `u`) of `window` lies at least `distance` (m)
+/// from each of its cuts; its ends on the blade's own root, tip and edges are not cuts.
+fn clear_of_cuts(prop: &Propeller, window: &BladeWindow, r: f64, u: f64, distance: f64) -> bool {
+    let (hub, tip) = (prop.hub_ratio(), prop.meshed_tip());
+    let ([r0, r1], [u0, u1]) = (ends(&window.r_over_r), ends(&window.chord_fraction));
+    let (radius, chord) = (prop.radius(), prop.chord(r));
+    let end = 1e-9;
+    (r0 <= hub + end || (r - r0) * radius >= distance)
+        && (r1 >= tip - end || (r1 - r) * radius >= distance)
+        && (u0 <= end || (u - u0) * chord >= distance)
+        && (u1 >= 1.0 - end || (u1 - u) * chord >= distance)
 }
 
 /// The window's static analysis: its cut faces held at the displacement of the whole-blade
@@ -236,26 +243,9 @@ pub fn core_peak(
     footprint: f64,
     solution: &StaticSolution,
 ) -> Option<(f64, usize)> {
-    let (hub, tip) = (prop.hub_ratio(), prop.meshed_tip());
-    let first_last = |v: &[f64]| (v[0], v[v.len() - 1]);
-    let (r0, r1) = first_last(&window.r_over_r);
-    let (u0, u1) = first_last(&window.chord_fraction);
-    let radius = prop.radius();
     let in_core = |e: usize| {
-        let corners = &local.mesh.cell(e)[..4];
-        let mean = |k: usize| {
-            corners
-                .iter()
-                .map(|&n| local.node_params[n][k])
-                .sum::<f64>()
-                / 4.0
-        };
-        let (r, u) = (mean(0), mean(1));
-        let chord = prop.chord(r);
-        (r0 <= hub + 1e-9 || (r - r0) * radius >= footprint)
-            && (r1 >= tip - 1e-9 || (r1 - r) * radius >= footprint)
-            && (u0 <= 1e-9 || (u - u0) * chord >= footprint)
-            && (u1 >= 1.0 - 1e-9 || (u1 - u) * chord >= footprint)
+        let [r, u, _] = local.element_params(e);
+        clear_of_cuts(prop, window, r, u, footprint)
     };
     crate::blade::peak_element_where(solution, in_core).map(|(e, s)| (s / 1e6, e))
 }
@@ -330,6 +320,8 @@ pub struct EdgeCase<'a> {
     pub rps: f64,
     /// Window size and cells.
     pub settings: WindowSettings,
+    /// Where to write the window's mesh and stress field for ParaView, if anywhere.
+    pub vtu: Option<std::path::PathBuf>,
 }
 
 /// How much the whole blade may underestimate the stress under a contact on the thin edge:
@@ -342,24 +334,13 @@ pub const EDGE_UNDER_RESOLUTION: f64 = 4.0;
 /// The largest element stress (MPa) within [`EDGE_BAND`] of an edge, by the element's mean
 /// grid chord fraction, and where it lies.
 pub fn edge_band_peak(blade: &BladeFem, solution: &StaticSolution) -> Option<(f64, PeakLocation)> {
-    let mean = |e: usize, k: usize| {
-        let corners = &blade.mesh.cell(e)[..4];
-        corners
-            .iter()
-            .map(|&n| blade.node_params[n][k])
-            .sum::<f64>()
-            / 4.0
-    };
-    let near_edge = |e: usize| {
-        let u = mean(e, 1);
-        !(EDGE_BAND..=1.0 - EDGE_BAND).contains(&u)
-    };
+    let near_edge = |e: usize| !(EDGE_BAND..=1.0 - EDGE_BAND).contains(&blade.element_params(e)[1]);
     let (e, s) = crate::blade::peak_element_where(solution, near_edge)?;
-    let surface = blade.location_of(e)?.surface;
+    let [r_over_r, chord_fraction, _] = blade.element_params(e);
     let at = PeakLocation {
-        r_over_r: mean(e, 0),
-        chord_fraction: mean(e, 1),
-        surface,
+        r_over_r,
+        chord_fraction,
+        surface: blade.location_of(e)?.surface,
     };
     Some((s / 1e6, at))
 }
@@ -394,17 +375,19 @@ pub fn edge_case(
         contact: local.contact_pressures(&inside, c.footprint),
     };
     let solution = solve_set(&local, &analysis, &set, None, c.rps)?;
+    if let Some(path) = &c.vtu {
+        fem_tet::io::write_vtu(path, &local.mesh, Some(&solution))?;
+    }
     let Some((peak, element)) = core_peak(c.prop, &local, &window, c.footprint, &solution) else {
         return Ok(None);
     };
-    let first_last = |v: &[f64]| [v[0], v[v.len() - 1]];
     Ok(Some(StrengthCase {
         peak_at: local.location_of(element),
         max_von_mises_mpa: peak,
         safety_factor: sigma_ref_mpa / peak,
         edge_submodel: Some(SubmodelInfo {
-            r_over_r: first_last(&window.r_over_r),
-            chord_fraction: first_last(&window.chord_fraction),
+            r_over_r: ends(&window.r_over_r),
+            chord_fraction: ends(&window.chord_fraction),
             elements: local.elements(),
             contacts: inside.len(),
             crossing_force_n: crossing,

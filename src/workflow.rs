@@ -590,6 +590,9 @@ fn strength(
                         footprint: scenario.contact_footprint_radius(),
                         rps,
                         settings: plan.resolution.edge_window,
+                        vtu: scenario.output.vtk.then(|| {
+                            folder.path(&format!("edge_window_{}.vtu", crate::figures::tag(p.j)))
+                        }),
                     };
                     let name = format!("{name}, edge submodel");
                     if let Some(case) = crate::submodel::edge_case(&edge, name, sigma_ref)? {
