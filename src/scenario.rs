@@ -408,7 +408,7 @@ pub struct FemSettings {
     pub order: u8,
     /// Radial strips of the seed's strip method (Table 9: 3, 7 or 11).
     pub strips: usize,
-    /// Also solve the full-field load (no strip averaging).
+    /// Also solve the full-field load (no strip averaging), open water and ice.
     pub full_field: bool,
     /// Radius of the patch over which each DEM contact force is spread on the FEM surface,
     /// m; default: the ice particle's radius (see [`crate::ice::IceFlowOutcome::contact_pressure_on`]).
@@ -420,9 +420,11 @@ pub struct FemSettings {
     /// stresses are one realisation").
     #[serde(default = "default_critical_candidates")]
     pub critical_candidates: usize,
-    /// Re-solve every full-field ice case whose peak lies at the leading or trailing edge
-    /// on a finer window of the blade, driven by the whole blade at its cuts
-    /// ([`crate::submodel`]); the window's cells follow the fidelity level.
+    /// Re-solve the largest stress at the leading or trailing edge of every full-field case
+    /// (open water and ice) on a finer window of the blade, driven by the whole blade at its
+    /// cuts, where it could be the blade's peak ([`crate::submodel::edge_case`]); the
+    /// window's cells follow the fidelity level. Needs ice in the scene: the window is
+    /// sized by the particle radius.
     #[serde(default = "yes")]
     pub edge_submodel: bool,
 }

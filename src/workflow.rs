@@ -532,6 +532,15 @@ fn strength(
     let rps = scenario.operation.rps;
     let strips = scenario.fem.strips;
     pick_critical_instants(scenario, &fem, &analysis, points)?;
+    let stage = FullField {
+        scenario,
+        plan,
+        prop,
+        fem: &fem,
+        analysis: &analysis,
+        folder,
+        sigma_ref,
+    };
     let mut cases = Vec::new();
     for p in points.iter() {
         let ow = LoadSet {
@@ -548,6 +557,10 @@ fn strength(
             rps,
             sigma_ref,
         )?);
+        let tag = crate::figures::tag(p.j);
+        if scenario.fem.full_field {
+            cases.extend(stage.cases(&ow, &[], &format!("{tag}_open_water"))?);
+        }
         if let Some(ice) = &p.ice {
             let scale = |r: f64| ice.strip_scale(r);
             let set = LoadSet {
@@ -572,33 +585,8 @@ fn strength(
                 sigma_ref,
             )?));
             if scenario.fem.full_field {
-                let solution = solve_set(&fem, &analysis, &set, None, rps)?;
-                let name = format!("{}, full field", set.name);
-                cases.push(with_instant(case_of(
-                    &fem,
-                    &solution,
-                    name.clone(),
-                    sigma_ref,
-                )));
-                if scenario.fem.edge_submodel {
-                    let edge = crate::submodel::EdgeCase {
-                        prop,
-                        global: (&fem, &solution),
-                        material: elastic_material(scenario)?,
-                        set: &set,
-                        samples: &ice.critical_instant().contact,
-                        footprint: scenario.contact_footprint_radius(),
-                        rps,
-                        settings: plan.resolution.edge_window,
-                        vtu: scenario.output.vtk.then(|| {
-                            folder.path(&format!("edge_window_{}.vtu", crate::figures::tag(p.j)))
-                        }),
-                    };
-                    let name = format!("{name}, edge submodel");
-                    if let Some(case) = crate::submodel::edge_case(&edge, name, sigma_ref)? {
-                        cases.push(with_instant(case));
-                    }
-                }
+                let full = stage.cases(&set, &ice.critical_instant().contact, &tag)?;
+                cases.extend(full.into_iter().map(with_instant));
             }
         }
     }
@@ -610,6 +598,54 @@ fn strength(
         crate::output::write_blade_vtu(folder, &fem, &analysis, points, scenario)?;
     }
     Ok(cases)
+}
+
+/// What the full-field cases of the strength stage share.
+struct FullField<'a> {
+    scenario: &'a Scenario,
+    plan: &'a Plan,
+    prop: &'a Propeller,
+    fem: &'a BladeFem,
+    analysis: &'a fem_tet::StaticAnalysis<'a>,
+    folder: &'a RunFolder,
+    sigma_ref: f64,
+}
+
+impl FullField<'_> {
+    /// The full-field case of `set` and, with `fem.edge_submodel`, its edge submodel
+    /// ([`crate::submodel::edge_case`]) under the contacts `samples`, whose window goes to
+    /// `edge_window_<tag>.vtu` with `output.vtk`.
+    fn cases(
+        &self,
+        set: &LoadSet<'_>,
+        samples: &[crate::ice::ContactSample],
+        tag: &str,
+    ) -> Result<Vec<StrengthCase>, BrashError> {
+        let rps = self.scenario.operation.rps;
+        let solution = solve_set(self.fem, self.analysis, set, None, rps)?;
+        let name = format!("{}, full field", set.name);
+        let mut cases = vec![case_of(self.fem, &solution, name.clone(), self.sigma_ref)];
+        if self.scenario.fem.edge_submodel {
+            let edge = crate::submodel::EdgeCase {
+                prop: self.prop,
+                global: (self.fem, &solution),
+                material: elastic_material(self.scenario)?,
+                set,
+                samples,
+                footprint: self.scenario.contact_footprint_radius(),
+                rps,
+                settings: self.plan.resolution.edge_window,
+                vtu: self
+                    .scenario
+                    .output
+                    .vtk
+                    .then(|| self.folder.path(&format!("edge_window_{tag}.vtu"))),
+            };
+            let name = format!("{name}, edge submodel");
+            cases.extend(crate::submodel::edge_case(&edge, name, self.sigma_ref)?);
+        }
+        Ok(cases)
+    }
 }
 
 /// Stage 6: the rule check at full scale.
