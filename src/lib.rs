@@ -14,7 +14,8 @@
 //! trimmed to that tier, Hertz–Mindlin ice and two-way coupling (Table 7, Figs. 9–19);
 //! the superposed blade load (hydrodynamic pressure scaled by the strips' ice/open-water
 //! ratio, DEM contact pressure, centrifugal load) on a TET10 blade by strips and as the full
-//! field (Tables 8–9, eq. 19); the UR I3 load cases at full scale on the same blade.
+//! field (Tables 8–9, eq. 19), the stresses at the thin edges re-solved on finer windows of
+//! the blade ([`submodel`]); the UR I3 load cases at full scale on the same blade.
 //!
 //! ```
 //! use brash::plan::{Plan, UnitCosts};

@@ -370,7 +370,7 @@ fn peak_place(case: &StrengthCase) -> String {
 }
 
 /// What the edge submodels made of the ice cases ([`crate::submodel`]): each window, its
-/// cells and peak against the whole blade's stress at the edge and its peak. Whole-blade
+/// cells and peak against the whole blade's stress near its contact and its peak. Whole-blade
 /// ice cases that peak at an edge ([`crate::submodel::is_edge_peak`]) without a submodel
 /// (`fem.edge_submodel = false`) are named as lower bounds: under a contact on the thin
 /// edge their stress rises with every refinement of the blade mesh (docs/workflow.md,
@@ -400,8 +400,8 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
             };
             format!(
                 "{whole}: {:.2} MPa ({}) on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % \
-                 ({} elements, {} contacts{crossing}), against {:.2} MPa at the edge on the \
-                 whole blade (x{:.2}) and its peak of {:.2} MPa{governs}",
+                 ({} elements, {} contacts{crossing}), against {:.2} MPa near the contact on \
+                 the whole blade (x{:.2}) and its peak of {:.2} MPa{governs}",
                 s.max_von_mises_mpa,
                 s.peak_at.map_or("-".into(), |p| p.to_string()),
                 info.r_over_r[0],
@@ -418,9 +418,10 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
         .collect();
     if !resolved.is_empty() {
         md.paragraph(&format!(
-            "Edge submodels (a finer window of the blade about its largest stress at an edge, \
-             the cuts held at the whole blade's displacement, the stress read at least one \
-             footprint radius from the cuts; docs/workflow.md, \"Edge submodel\"): {}.",
+            "Edge submodels (a finer window of the blade about the contact at an edge under \
+             which the whole blade is most stressed, the cuts held at the whole blade's \
+             displacement, the stress read at least one footprint radius from the cuts; \
+             docs/workflow.md, \"Edge submodel\"): {}.",
             resolved.join("; ")
         ));
     }
@@ -1041,9 +1042,9 @@ fn verdict_section(md: &mut Markdown, rows: &[VerdictRow], edge_submodels: bool)
         String::new()
     };
     let edges = if edge_submodels {
-        "the stresses at the thin edges are re-solved on edge windows, whose cells still \
-         leave a single contact's stress some 16 % low at quick fidelity and 8 % at standard \
-         (docs/workflow.md, \"Edge submodel\")"
+        "the stresses under contacts at the thin edges are re-solved on edge windows, whose \
+         cells still leave a single contact's stress some 16 % low at quick fidelity and 8 % \
+         at standard (docs/workflow.md, \"Edge submodel\")"
     } else {
         "the full-field peaks where contacts land on the thin leading edge rise with the \
          mesh (docs/workflow.md; `fem.edge_submodel` re-solves them)"
@@ -1900,8 +1901,8 @@ mod tests {
             resolved.contains(
                 "J=0.6 ice, full field: 5.00 MPa (r/R 0.80, 3 % chord, face) on a window of \
                  r/R 0.810-0.990, chord 0-28 % (16416 elements, 2 contacts), against 2.00 MPa \
-                 at the edge on the whole blade (x2.50) and its peak of 2.60 MPa, so the edge \
-                 governs the case"
+                 near the contact on the whole blade (x2.50) and its peak of 2.60 MPa, so the \
+                 edge governs the case"
             ),
             "{text}"
         );

@@ -449,7 +449,7 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
             if res.mesh_study { "; mesh study" } else { "" },
             if scenario.fem.edge_submodel && scenario.active_ice().is_some() {
                 format!(
-                    "; edge stresses re-solved on a window with cells of a/{:.0}",
+                    "; stresses under edge contacts re-solved on a window with cells of a/{:.0}",
                     1.0 / res.edge_window.finest_cell
                 )
             } else {

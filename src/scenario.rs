@@ -420,11 +420,10 @@ pub struct FemSettings {
     /// stresses are one realisation").
     #[serde(default = "default_critical_candidates")]
     pub critical_candidates: usize,
-    /// Re-solve the largest stress at the leading or trailing edge of every full-field case
-    /// (open water and ice) on a finer window of the blade, driven by the whole blade at its
-    /// cuts, where it could be the blade's peak ([`crate::submodel::edge_case`]); the
-    /// window's cells follow the fidelity level. Needs ice in the scene: the window is
-    /// sized by the particle radius.
+    /// Re-solve each full-field ice case on a finer window of the blade about its contact at
+    /// the leading or trailing edge under which the whole blade is most stressed, driven by
+    /// the whole blade at its cuts, where that stress could be the blade's peak
+    /// ([`crate::submodel::edge_case`]); the window's cells follow the fidelity level.
     #[serde(default = "yes")]
     pub edge_submodel: bool,
 }

@@ -1,5 +1,5 @@
-//! Local refinement under an edge peak: a submodel of the blade around a full-field peak
-//! that lies at the thin leading or trailing edge, meshed finely enough to resolve the
+//! Local refinement at the thin edges: a submodel of the blade about a full-field case's
+//! largest stress at the leading or trailing edge, meshed finely enough to resolve the
 //! contact footprint and driven at its cuts by the whole-blade solution
 //! ([`fem_tet::submodel`], the specified-boundary-displacement method of Cormier et al.
 //! 1999).
@@ -7,8 +7,10 @@
 //! Why: a contact footprint of radius a = 2.5 mm on an edge 0.3 to 1 mm thick needs cells
 //! well below a along both span and chord. The whole-blade meshes of every fidelity have
 //! neither, and their stress under such a contact rises with every refinement
-//! (docs/workflow.md, "Blade peak stress"). The window is a few footprints across, so a
-//! mesh of a/4 cells there costs a fraction of a whole-blade solve.
+//! (docs/workflow.md, "Blade peak stress"). The window is a few footprints across, so
+//! cells of a/8 at its centre cost about as much as the quick whole-blade solve's
+//! factorisation times ten (4.2 s), where the whole blade would need far more to approach
+//! them (docs/workflow.md, "Edge submodel").
 //!
 //! Loads in the window are the whole blade's: the same tier-1 pressure field and strip
 //! scale, the centrifugal load, and every contact whose footprint lies inside the window.
@@ -43,6 +45,28 @@ pub struct WindowSettings {
     pub thickness_cells: usize,
 }
 
+impl WindowSettings {
+    /// Checks every field against its range; the error names the field and its limit.
+    pub fn validate(&self) -> Result<(), BrashError> {
+        let check = |field: &str, v: f64, lo: f64, hi: f64| {
+            if (lo..=hi).contains(&v) {
+                Ok(())
+            } else {
+                Err(BrashError::stage(
+                    "edge submodel",
+                    format!("window setting `{field}` = {v} must lie in [{lo}, {hi}]"),
+                ))
+            }
+        };
+        check("half_span", self.half_span, 0.5, 50.0)?;
+        check("chord_extent", self.chord_extent, 0.5, 50.0)?;
+        check("finest_cell", self.finest_cell, 0.01, 1.0)?;
+        check("coarsest_cell", self.coarsest_cell, self.finest_cell, 5.0)?;
+        check("growth", self.growth, 1.0, 2.0)?;
+        check("thickness_cells", self.thickness_cells as f64, 1.0, 100.0)
+    }
+}
+
 impl Default for WindowSettings {
     fn default() -> Self {
         Self {
@@ -60,12 +84,22 @@ impl Default for WindowSettings {
 /// of the peak, the chord from the nearer edge to `chord_extent` footprints (both clipped
 /// to the blade), cells of `finest_cell` at the peak growing by `growth` up to
 /// `coarsest_cell`, straight-sided TET10.
+///
+/// Errors: settings out of range ([`WindowSettings::validate`]), or a footprint that is not
+/// a positive length.
 pub fn edge_window(
     prop: &Propeller,
     at: &PeakLocation,
     footprint: f64,
     s: &WindowSettings,
-) -> BladeWindow {
+) -> Result<BladeWindow, BrashError> {
+    s.validate()?;
+    if footprint.is_nan() || footprint <= 0.0 {
+        return Err(BrashError::stage(
+            "edge submodel",
+            format!("the contact footprint radius must be positive, got {footprint} m"),
+        ));
+    }
     let (hub, tip) = (prop.hub_ratio(), prop.meshed_tip());
     let (radius, r_c) = (prop.radius(), at.r_over_r.clamp(hub, tip));
     let chord = prop.chord(r_c).max(f64::MIN_POSITIVE);
@@ -87,18 +121,19 @@ pub fn edge_window(
             s.growth,
         )
     };
-    BladeWindow {
+    Ok(BladeWindow {
         r_over_r: grade([(r_c - dr).max(hub), (r_c + dr).min(tip)], r_c, per_r),
         chord_fraction: grade(u, at.chord_fraction.clamp(u[0], u[1]), per_u),
         thickness: s.thickness_cells,
         order: TetOrder::Quadratic,
-    }
+    })
 }
 
 /// Stations over `[lo, hi]` graded towards `centre`: cells of `finest` there, each the
 /// previous times `growth` (at most `coarsest`), outwards to both ends; each side's cells
-/// are then scaled so that it ends exactly at its end.
-pub fn graded_stations(
+/// are then scaled so that it ends exactly at its end. `finest` and `coarsest` positive
+/// ([`WindowSettings::validate`] bounds them).
+fn graded_stations(
     [lo, hi]: [f64; 2],
     centre: f64,
     finest: f64,
@@ -263,7 +298,8 @@ pub struct SubmodelInfo {
     pub contacts: usize,
     /// Force of the contacts whose footprint crosses a cut, left to the cut displacement, N.
     pub crossing_force_n: f64,
-    /// The whole blade's largest stress at an edge, which the window refines, MPa.
+    /// The whole blade's largest stress near the window's contact, which the window
+    /// refines, MPa.
     pub whole_blade_edge_mpa: f64,
     /// The whole blade's peak, MPa.
     pub whole_blade_mpa: f64,
@@ -275,31 +311,6 @@ pub const EDGE_BAND: f64 = 0.05;
 /// Whether a peak lies within [`EDGE_BAND`] of the leading or trailing edge.
 pub fn is_edge_peak(at: &PeakLocation) -> bool {
     at.chord_fraction < EDGE_BAND || at.chord_fraction > 1.0 - EDGE_BAND
-}
-
-/// Where to centre the window for a whole-blade peak at `at`: on the strongest contact
-/// within two footprints of it (the stress under an edge contact peaks under the contact,
-/// which a coarse blade places only to within a cell), else on the peak itself.
-pub fn window_centre(
-    prop: &Propeller,
-    at: &PeakLocation,
-    samples: &[ContactSample],
-    footprint: f64,
-) -> PeakLocation {
-    let radius = prop.radius();
-    let distance = |s: &ContactSample| {
-        let chord = prop.chord(s.r_over_r);
-        ((s.r_over_r - at.r_over_r) * radius).hypot((s.chord_fraction - at.chord_fraction) * chord)
-    };
-    samples
-        .iter()
-        .filter(|s| s.force > 0.0 && distance(s) <= 2.0 * footprint)
-        .max_by(|a, b| a.force.total_cmp(&b.force))
-        .map_or(*at, |s| PeakLocation {
-            r_over_r: s.r_over_r,
-            chord_fraction: s.chord_fraction,
-            surface: s.tag,
-        })
 }
 
 /// Everything an edge submodel of one whole-blade case needs.
@@ -327,44 +338,91 @@ pub struct EdgeCase<'a> {
 /// How much the whole blade may underestimate the stress under a contact on the thin edge:
 /// the largest ratio measured, window over whole blade, is 3.0 (a unit contact at 0.9 R,
 /// 5 % chord, on the quick 36×10×2 blade: 4.67 against 1.54 MPa; docs/workflow.md, "Edge
-/// submodel"), with a margin. An edge peak below the whole-blade peak over this factor
-/// cannot become the blade's peak, so it is not re-solved.
+/// submodel"), with a margin. A contact whose whole-blade stress is below the whole-blade
+/// peak over this factor cannot set the blade's peak once resolved, so it is not re-solved.
 pub const EDGE_UNDER_RESOLUTION: f64 = 4.0;
 
-/// The largest element stress (MPa) within [`EDGE_BAND`] of an edge, by the element's mean
-/// grid chord fraction, and where it lies.
-pub fn edge_band_peak(blade: &BladeFem, solution: &StaticSolution) -> Option<(f64, PeakLocation)> {
-    let near_edge = |e: usize| !(EDGE_BAND..=1.0 - EDGE_BAND).contains(&blade.element_params(e)[1]);
-    let (e, s) = crate::blade::peak_element_where(solution, near_edge)?;
-    let [r_over_r, chord_fraction, _] = blade.element_params(e);
-    let at = PeakLocation {
-        r_over_r,
-        chord_fraction,
-        surface: blade.location_of(e)?.surface,
+/// Chord fraction from either edge within which a contact counts as an edge contact for the
+/// submodel: twice [`EDGE_BAND`], so that the unit-contact study's point at 5 % of the chord
+/// (0.33 mm thick, the quick blade 3 times low) lies well inside it; at mid-chord every
+/// blade mesh gives the same stress under a contact (docs/workflow.md, "Blade peak stress").
+pub const CONTACT_EDGE_BAND: f64 = 0.1;
+
+/// The contact within [`CONTACT_EDGE_BAND`] of an edge under which the whole blade is most
+/// stressed, and that stress (MPa): the largest element stress within two footprint radii
+/// of the contact (in grid coordinates), or of the nearest element if none is that close.
+pub fn strongest_edge_contact<'s>(
+    prop: &Propeller,
+    blade: &BladeFem,
+    solution: &StaticSolution,
+    samples: &'s [ContactSample],
+    footprint: f64,
+) -> Option<(&'s ContactSample, f64)> {
+    let radius = prop.radius();
+    let params: Vec<[f64; 3]> = (0..blade.elements())
+        .map(|e| blade.element_params(e))
+        .collect();
+    let stress_near = |s: &ContactSample| {
+        let chord = prop.chord(s.r_over_r);
+        let distance =
+            |p: &[f64; 3]| ((p[0] - s.r_over_r) * radius).hypot((p[1] - s.chord_fraction) * chord);
+        let (mut near, mut nearest) = (f64::NEG_INFINITY, (f64::INFINITY, 0.0));
+        for (p, sigma) in params.iter().zip(&solution.element_stress) {
+            let (d, vm) = (distance(p), fem_tet::material::von_mises(sigma));
+            if d <= 2.0 * footprint {
+                near = near.max(vm);
+            }
+            if d < nearest.0 {
+                nearest = (d, vm);
+            }
+        }
+        (if near.is_finite() { near } else { nearest.1 }) / 1e6
     };
-    Some((s / 1e6, at))
+    samples
+        .iter()
+        .filter(|s| {
+            s.force > 0.0
+                && !(CONTACT_EDGE_BAND..=1.0 - CONTACT_EDGE_BAND).contains(&s.chord_fraction)
+        })
+        .map(|s| (s, stress_near(s)))
+        .max_by(|a, b| a.1.total_cmp(&b.1))
 }
 
-/// The case re-solved on an edge window, named `name`, if the whole blade's largest stress
-/// at an edge ([`edge_band_peak`]) could be its peak once resolved: at least the whole-blade
-/// peak over [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, or without a footprint to size the
-/// window by. Its stress is the window's core peak ([`core_peak`]), its safety factor
-/// against `sigma_ref_mpa`.
+/// The case re-solved on an edge window, named `name`, about its contact on an edge under
+/// which the whole blade is most stressed ([`strongest_edge_contact`]), if that stress could
+/// set the blade's peak once resolved: at least the whole-blade peak over
+/// [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, without contacts at the edges, or without a
+/// footprint to size the window by. Its stress is the window's core peak ([`core_peak`]),
+/// its safety factor against `sigma_ref_mpa`.
+///
+/// Only under contacts: the hydrodynamic pressure at the leading edge near the tip, which
+/// is the largest edge stress without ice, is not resolved by tier 1 (its leading-edge
+/// suction grows with the chordwise panels), and a window on it measures that, not the
+/// blade (docs/workflow.md, "Edge submodel").
 pub fn edge_case(
     c: &EdgeCase<'_>,
     name: String,
     sigma_ref_mpa: f64,
 ) -> Result<Option<StrengthCase>, BrashError> {
     let (global, global_solution) = c.global;
-    let Some((edge_mpa, at)) = edge_band_peak(global, global_solution) else {
+    if c.footprint.is_nan() || c.footprint <= 0.0 {
+        return Ok(None);
+    }
+    let Some((contact, edge_mpa)) =
+        strongest_edge_contact(c.prop, global, global_solution, c.samples, c.footprint)
+    else {
         return Ok(None);
     };
     let whole_mpa = BladeFem::peak_von_mises_mpa(global_solution);
-    if edge_mpa * EDGE_UNDER_RESOLUTION < whole_mpa || c.footprint.is_nan() || c.footprint <= 0.0 {
+    if edge_mpa * EDGE_UNDER_RESOLUTION < whole_mpa {
         return Ok(None);
     }
-    let centre = window_centre(c.prop, &at, c.samples, c.footprint);
-    let window = edge_window(c.prop, &centre, c.footprint, &c.settings);
+    let centre = PeakLocation {
+        r_over_r: contact.r_over_r,
+        chord_fraction: contact.chord_fraction,
+        surface: contact.tag,
+    };
+    let window = edge_window(c.prop, &centre, c.footprint, &c.settings)?;
     let local = BladeFem::window(c.prop, &window)?;
     let analysis = window_analysis(&local, c.material, global, global_solution)?;
     let (inside, crossing) = contacts_inside(c.prop, &window, c.samples, c.footprint);
@@ -401,6 +459,84 @@ pub fn edge_case(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Window settings out of range, and a non-positive footprint, are errors that name the
+    /// field; the levels' own settings are valid.
+    #[test]
+    fn bad_window_settings_are_named() {
+        let prop = crate::scenario::Scenario::seed_default()
+            .propeller()
+            .unwrap();
+        let at = PeakLocation {
+            r_over_r: 0.9,
+            chord_fraction: 0.02,
+            surface: propeller_geom::BoundaryTag::Back,
+        };
+        let good = WindowSettings::default();
+        for (field, bad) in [
+            (
+                "finest_cell",
+                WindowSettings {
+                    finest_cell: f64::NAN,
+                    ..good
+                },
+            ),
+            (
+                "finest_cell",
+                WindowSettings {
+                    finest_cell: 0.0,
+                    ..good
+                },
+            ),
+            (
+                "coarsest_cell",
+                WindowSettings {
+                    coarsest_cell: 0.1,
+                    ..good
+                },
+            ),
+            (
+                "growth",
+                WindowSettings {
+                    growth: 0.9,
+                    ..good
+                },
+            ),
+            (
+                "half_span",
+                WindowSettings {
+                    half_span: -1.0,
+                    ..good
+                },
+            ),
+            (
+                "thickness_cells",
+                WindowSettings {
+                    thickness_cells: 0,
+                    ..good
+                },
+            ),
+        ] {
+            let e = edge_window(&prop, &at, 0.0025, &bad)
+                .unwrap_err()
+                .to_string();
+            assert!(e.contains(field), "{field}: {e}");
+        }
+        let e = edge_window(&prop, &at, f64::NAN, &good)
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("footprint"), "{e}");
+        for level in [
+            crate::scenario::Fidelity::Quick,
+            crate::scenario::Fidelity::Standard,
+            crate::scenario::Fidelity::Fine,
+        ] {
+            crate::plan::Resolution::of(level)
+                .edge_window
+                .validate()
+                .unwrap();
+        }
+    }
 
     /// Graded stations span their range exactly, increase, hold the centre (or an end within
     /// half a cell of it), start at the finest cell there and grow by at most the ratio asked (times the side's scale to its

@@ -104,7 +104,7 @@ fn an_edge_window_resolves_a_contact_the_whole_blade_misses() {
         chord_fraction: 0.05,
         surface: BoundaryTag::Back,
     };
-    let window = edge_window(&prop, &at, a, &WindowSettings::default());
+    let window = edge_window(&prop, &at, a, &WindowSettings::default()).unwrap();
     let (inside, crossing) = contacts_inside(&prop, &window, &[contact], a);
     assert_eq!((inside.len(), crossing), (1, 0.0));
     let local = BladeFem::window(&prop, &window).unwrap();
@@ -146,7 +146,7 @@ fn contacts_are_sorted_by_where_their_footprint_lies() {
         chord_fraction: 0.02,
         surface: BoundaryTag::Back,
     };
-    let window = edge_window(&prop, &at, a, &WindowSettings::default());
+    let window = edge_window(&prop, &at, a, &WindowSettings::default()).unwrap();
     let r_cut = *window.r_over_r.last().unwrap();
     let samples = [
         unit_contact(&prop, 0.8, 0.02),
@@ -160,4 +160,59 @@ fn contacts_are_sorted_by_where_their_footprint_lies() {
     let (inside, crossing) = contacts_inside(&prop, &window, &samples, a);
     assert_eq!(inside.len(), 2);
     assert_eq!(crossing, 0.25);
+}
+
+/// `edge_case` re-solves a case on a window about its contact at the edge, and only then:
+/// a unit contact at 0.9 R, 5 % chord, with no other load, gives a window case within the
+/// quick window's measured range, named after the case, its peak under the contact; the
+/// same contact at mid-chord, or no contact, gives none.
+#[test]
+fn edge_case_windows_a_contact_at_the_edge_and_nothing_else() {
+    use brash::submodel::{EdgeCase, edge_case};
+    use brash::workflow::LoadSet;
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let a = scenario.contact_footprint_radius();
+    let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
+    let analysis = global.analysis(material).unwrap();
+    let still = cfd_core::potential::PressureField {
+        r_over_r: vec![0.2, 1.0],
+        chord_fractions: vec![0.0, 1.0],
+        face: vec![0.0; 4],
+        back: vec![0.0; 4],
+    };
+    let run = |samples: &[ContactSample]| {
+        let set = LoadSet {
+            name: "J=0.5 ice".into(),
+            hydro: &still,
+            strip_scale: None,
+            contact: global.contact_pressures(samples, a),
+        };
+        let solution = brash::workflow::solve_set(&global, &analysis, &set, None, 0.0).unwrap();
+        let edge = EdgeCase {
+            prop: &prop,
+            global: (&global, &solution),
+            material,
+            set: &set,
+            samples,
+            footprint: a,
+            rps: 0.0,
+            settings: WindowSettings::default(),
+            vtu: None,
+        };
+        edge_case(&edge, "J=0.5 ice, full field, edge submodel".into(), 364.0).unwrap()
+    };
+    let case = run(&[unit_contact(&prop, 0.9, 0.05)]).expect("a window");
+    assert_eq!(case.case, "J=0.5 ice, full field, edge submodel");
+    assert!((3.6..4.3).contains(&case.max_von_mises_mpa), "{case:?}");
+    let info = case.edge_submodel.as_ref().unwrap();
+    assert_eq!((info.contacts, info.crossing_force_n), (1, 0.0));
+    assert!((1.4..1.7).contains(&info.whole_blade_edge_mpa), "{info:?}");
+    let at = case.peak_at.unwrap();
+    assert!(
+        (at.r_over_r - 0.9).abs() < 0.01 && at.chord_fraction < 0.08,
+        "{at}"
+    );
+    assert!(run(&[unit_contact(&prop, 0.9, 0.5)]).is_none());
+    assert!(run(&[]).is_none());
 }

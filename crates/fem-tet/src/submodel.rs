@@ -2,9 +2,9 @@
 //! faces are driven by the displacement of a coarser global solution, so that a local
 //! stress concentration converges without refining the whole model.
 //!
-//! This is the specified-boundary-displacement method (Kelley 1982, *Exp. Mech.* 22,
-//! 152–158; Cormier, Smallwood, Sinclair & Meda 1999, "Aggressive submodelling of stress
-//! concentrations", *Int. J. Numer. Meth. Engng* 46, 889–909; CalculiX's `*SUBMODEL`). It
+//! This is the specified-boundary-displacement method (Cormier, Smallwood, Sinclair & Meda
+//! 1999, "Aggressive submodelling of stress concentrations", *Int. J. Numer. Meth. Engng*
+//! 46, 889–909, who review it; CalculiX's `*SUBMODEL`). It
 //! holds where the cut lies far enough from the concentration that the global displacement
 //! there has converged (St Venant's principle); a caller checks that by moving the cut.
 //!

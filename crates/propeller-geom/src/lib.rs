@@ -41,6 +41,9 @@
 //!   [`MIN_EDGE_THICKNESS_RATIO`] or more of the local maximum thickness thick (default
 //!   [`DEFAULT_EDGE_THICKNESS_RATIO`]), so edge elements do not degenerate; every Jacobian
 //!   at [`mesh::JACOBIAN_CHECK_POINTS`] is positive.
+//! - [`Propeller::blade_window_mesh`]: the same map on the explicit stations of a
+//!   [`BladeWindow`], part of the blade for local refinement, its cuts tagged
+//!   [`BoundaryTag::Cut`]; every node's grid coordinates are [`SolidMesh::node_params`].
 //! - [`Patch`] selects triangles or boundary faces by (r/R, chord fraction from LE or TE,
 //!   side), as the URI3 load cases define their areas, and gives each face's clipped
 //!   share of it ([`Patch::area_fraction`], [`SolidMesh::patch_shares`]).
