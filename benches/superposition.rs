@@ -121,7 +121,8 @@ fn bench(c: &mut Criterion) {
     edge.sample_size(10);
     edge.bench_function("quick_window_unit_contact", |b| {
         b.iter(|| {
-            let window = brash::submodel::edge_window(&prop, &at, footprint, black_box(&settings));
+            let window = brash::submodel::edge_window(&prop, &at, footprint, black_box(&settings))
+                .expect("window");
             let local = BladeFem::window(&prop, &window).expect("window");
             let a = brash::submodel::window_analysis(&local, material, &fem, &whole).expect("cuts");
             let load = local.face_pressures(local.contact_pressures(&[contact], footprint));

@@ -55,7 +55,7 @@ fn window(
         chord_fraction: AT.1,
         surface: BoundaryTag::Back,
     };
-    let window = edge_window(&s.prop, &at, s.footprint, w);
+    let window = edge_window(&s.prop, &at, s.footprint, w)?;
     let local = BladeFem::window(&s.prop, &window)?;
     let analysis = window_analysis(&local, s.material, global, sol)?;
     let (inside, _) = contacts_inside(&s.prop, &window, &[s.contact], s.footprint);
