@@ -165,59 +165,42 @@ impl<'m> Locator<'m> {
         let mut x = [[0.0; 3]; 10];
         let mut best: Option<(f64, Location)> = None;
         let pad = reach.max(0.0);
-        let (lo, hi) = (p.map(|v| v - pad), p.map(|v| v + pad));
-        let b = {
-            let index = |x: f64, i: usize| {
-                let t = ((x - self.origin[i]) / self.cell).floor();
-                (t.max(0.0) as usize).min(self.dims[i] - 1)
-            };
-            (
-                [0, 1, 2].map(|i| index(lo[i], i)),
-                [0, 1, 2].map(|i| index(hi[i], i)),
-            )
-        };
-        for i in b.0[0]..=b.1[0] {
-            for j in b.0[1]..=b.1[1] {
-                for k in b.0[2]..=b.1[2] {
-                    let bucket = (i * self.dims[1] + j) * self.dims[2] + k;
-                    for &e in &self.items[self.start[bucket]..self.start[bucket + 1]] {
-                        let e = e as usize;
-                        let bx = &self.boxes[e];
-                        let slack = 1e-6 * (0..3).map(|i| bx[1][i] - bx[0][i]).fold(0.0, f64::max)
-                            + 1e-12
-                            + pad;
-                        if (0..3).any(|i| p[i] < bx[0][i] - slack || p[i] > bx[1][i] + slack) {
-                            continue;
-                        }
-                        self.mesh.cell_coords(e, &mut x[..npc]);
-                        let Some(xi) = inverse_map(&x[..npc], p) else {
-                            continue;
-                        };
-                        let depth = [1.0 - xi[0] - xi[1] - xi[2], xi[0], xi[1], xi[2]]
-                            .into_iter()
-                            .fold(f64::INFINITY, f64::min);
-                        if best.is_some_and(|b| b.0 >= depth) {
-                            continue;
-                        }
-                        let distance = if depth >= -INSIDE_TOL {
-                            0.0
-                        } else {
-                            distance_to(&x[..npc], xi, p)
-                        };
-                        if distance <= pad {
-                            best = Some((
-                                depth,
-                                Location {
-                                    element: e,
-                                    local: xi,
-                                    distance,
-                                },
-                            ));
-                        }
-                    }
+        self.for_buckets(p.map(|v| v - pad), p.map(|v| v + pad), |bucket| {
+            for &e in &self.items[self.start[bucket]..self.start[bucket + 1]] {
+                let e = e as usize;
+                let bx = &self.boxes[e];
+                let size = (0..3).map(|i| bx[1][i] - bx[0][i]).fold(0.0, f64::max);
+                let slack = 1e-6 * size + 1e-12 + pad;
+                if (0..3).any(|i| p[i] < bx[0][i] - slack || p[i] > bx[1][i] + slack) {
+                    continue;
+                }
+                self.mesh.cell_coords(e, &mut x[..npc]);
+                let Some(xi) = inverse_map(&x[..npc], p) else {
+                    continue;
+                };
+                let depth = [1.0 - xi[0] - xi[1] - xi[2], xi[0], xi[1], xi[2]]
+                    .into_iter()
+                    .fold(f64::INFINITY, f64::min);
+                if best.is_some_and(|b| b.0 >= depth) {
+                    continue;
+                }
+                let distance = if depth >= -INSIDE_TOL {
+                    0.0
+                } else {
+                    distance_to(&x[..npc], xi, p)
+                };
+                if distance <= pad {
+                    best = Some((
+                        depth,
+                        Location {
+                            element: e,
+                            local: xi,
+                            distance,
+                        },
+                    ));
                 }
             }
-        }
+        });
         best.map(|b| b.1)
     }
 }

@@ -1,9 +1,9 @@
 //! Surface and solid mesh generation of the B4-60 surrogate at three sizes; the solid
-//! mesh straight-sided (the default) and curved.
+//! mesh straight-sided (the default) and curved; a window of the blade.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use propeller_geom::{
-    MIN_JACOBIAN_RATIO, Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder,
+    BladeWindow, MIN_JACOBIAN_RATIO, Propeller, SolidMeshOptions, SurfaceMeshOptions, TetOrder,
 };
 use std::hint::black_box;
 
@@ -50,5 +50,15 @@ fn solid(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, surface, solid);
+/// A window of the blade for local refinement: 0.86–0.94 R, the leading 20 % of the chord,
+/// 32 × 24 × 6 cells (the size of the facade's quick edge window).
+fn window(c: &mut Criterion) {
+    let p = Propeller::wageningen_b(4, 0.60, 0.80, 0.22).unwrap();
+    let w = BladeWindow::uniform([0.86, 0.94], [0.0, 0.2], [32, 24, 6], TetOrder::Quadratic);
+    c.bench_function("blade_window_mesh_tet10_32x24x6", |b| {
+        b.iter(|| black_box(p.blade_window_mesh(black_box(&w)).unwrap()))
+    });
+}
+
+criterion_group!(benches, surface, solid, window);
 criterion_main!(benches);
