@@ -91,8 +91,9 @@ pub struct IceFlowOutcome {
     /// Index in `instants` of the critical instant the superposition loads the blade at:
     /// 0 (the most loaded) until the strength stage picks the one of the largest stress.
     pub critical: usize,
-    /// The full-field peak von Mises stress of each of `instants`, MPa: empty until the
-    /// strength stage solves them.
+    /// The full-field peak von Mises stress of each of `instants`, MPa, or with
+    /// `fem.edge_submodel_every_candidate` the larger of that and its edge window's: empty
+    /// until the strength stage solves them.
     pub candidate_stresses_mpa: Vec<f64>,
     /// The same with the load averaged over `fem.strips` strips (the seed's strip method),
     /// MPa: empty until the strength stage solves them.

@@ -43,6 +43,8 @@ pub struct UnitCosts {
     pub panel_influence_s: f64,
     /// Seconds per FEM degree of freedom (assembly, factorisation and solve).
     pub fem_dof_s: f64,
+    /// Seconds per quick edge window (mesh, cut conditions, factorisation, solve).
+    pub quick_edge_window_s: f64,
 }
 
 impl Default for UnitCosts {
@@ -56,6 +58,8 @@ impl Default for UnitCosts {
             dem_step_s: 1.0e-5,
             panel_influence_s: 2.0e-8,
             fem_dof_s: 2.0e-5,
+            // Criterion `edge_submodel/quick_window_unit_contact`: 4.24 s.
+            quick_edge_window_s: 4.2,
         }
     }
 }
@@ -457,8 +461,35 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
             }
         ),
         why: why.into(),
-        estimated_s: estimate((cases as f64 + study) * fem_cost(res.fem_grid, costs)),
+        estimated_s: estimate(
+            (cases as f64 + study) * fem_cost(res.fem_grid, costs)
+                + edge_windows_cost(scenario, res, costs),
+        ),
     }
+}
+
+/// Share of an ice run's candidate instants whose edge contact passes the submodel's
+/// screen, measured on the default case (about 10 of 24 windows).
+const EDGE_WINDOW_SHARE: f64 = 0.4;
+
+/// Estimated seconds of the edge windows: one per ice point, or one per candidate instant
+/// (`fem.edge_submodel_every_candidate`), times [`EDGE_WINDOW_SHARE`]; each the quick
+/// window's cost scaled by its elements to the power 1.35 (the standard and fine windows'
+/// measured 11 and 27 s against 4.3).
+fn edge_windows_cost(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> f64 {
+    if scenario.active_ice().is_none() || !scenario.fem.edge_submodel {
+        return 0.0;
+    }
+    let points = scenario.operation.ice_j.len() + usize::from(scenario.operation.bollard);
+    let per_point = if scenario.fem.edge_submodel_every_candidate {
+        scenario.fem.critical_candidates
+    } else {
+        1
+    };
+    let quick = WindowSettings::default().nominal_elements() as f64;
+    let this = res.edge_window.nominal_elements() as f64;
+    let windows = (points * per_point) as f64 * EDGE_WINDOW_SHARE;
+    windows * costs.quick_edge_window_s * (this / quick).powf(1.35)
 }
 
 #[cfg(test)]

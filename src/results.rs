@@ -263,8 +263,9 @@ pub struct RealisationRow {
     /// This run's mean thrust and torque in open water and in ice.
     #[serde(flatten)]
     pub shaft: ShaftLoads,
-    /// The largest full-field von Mises stress over this run's candidate instants, MPa
-    /// (NaN until the strength stage has run).
+    /// The largest full-field von Mises stress over this run's candidate instants, MPa,
+    /// their edge windows' included with `fem.edge_submodel_every_candidate` (NaN until the
+    /// strength stage has run).
     pub largest_full_field_mpa: f64,
     /// The same with the load averaged over `fem.strips` strips, MPa (NaN until the
     /// strength stage has run).

@@ -426,6 +426,14 @@ pub struct FemSettings {
     /// ([`crate::submodel::edge_case`]); the window's cells follow the fidelity level.
     #[serde(default = "yes")]
     pub edge_submodel: bool,
+    /// With `edge_submodel`: window every candidate instant of an ice run while the critical
+    /// one is picked, and pick by the larger of its whole-blade and window stress; `false`
+    /// windows only the instant picked on the whole blade. About a window's cost (4 s quick)
+    /// per candidate that passes the screen. On the default case the whole blade's pick
+    /// missed a contact at J = 0.6 that its window puts at 4.27 MPa, 2.2 times the picked
+    /// instant's 1.94 (docs/workflow.md, "Edge submodel").
+    #[serde(default = "yes")]
+    pub edge_submodel_every_candidate: bool,
 }
 
 /// The default of [`FemSettings::critical_candidates`].
@@ -442,6 +450,7 @@ impl Default for FemSettings {
             contact_footprint_radius: None,
             critical_candidates: default_critical_candidates(),
             edge_submodel: true,
+            edge_submodel_every_candidate: true,
         }
     }
 }

@@ -67,6 +67,28 @@ impl WindowSettings {
     }
 }
 
+impl WindowSettings {
+    /// Elements of a window of these settings about a contact one footprint radius from
+    /// the edge, clear of the root and tip: the planner's size of a window.
+    pub fn nominal_elements(&self) -> usize {
+        let span = graded_stations(
+            [-self.half_span, self.half_span],
+            0.0,
+            self.finest_cell,
+            self.coarsest_cell,
+            self.growth,
+        );
+        let chord = graded_stations(
+            [0.0, self.chord_extent],
+            1.0_f64.min(self.chord_extent),
+            self.finest_cell,
+            self.coarsest_cell,
+            self.growth,
+        );
+        6 * (span.len() - 1) * (chord.len() - 1) * self.thickness_cells
+    }
+}
+
 impl Default for WindowSettings {
     fn default() -> Self {
         Self {
@@ -536,6 +558,22 @@ mod tests {
                 .validate()
                 .unwrap();
         }
+    }
+
+    /// The planner's window size is the quick window's measured size (13,824 to 16,416
+    /// elements on the default case), and grows with the level.
+    #[test]
+    fn nominal_window_sizes_follow_the_levels() {
+        use crate::plan::Resolution;
+        use crate::scenario::Fidelity;
+        let n = |l| Resolution::of(l).edge_window.nominal_elements();
+        let (quick, standard, fine) =
+            (n(Fidelity::Quick), n(Fidelity::Standard), n(Fidelity::Fine));
+        assert!((12_000..=18_000).contains(&quick), "{quick}");
+        assert!(
+            quick < standard && standard < fine,
+            "{quick} {standard} {fine}"
+        );
     }
 
     /// Graded stations span their range exactly, increase, hold the centre (or an end within

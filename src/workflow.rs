@@ -245,16 +245,18 @@ pub fn case_of(
 
 /// Picks each ice point's critical instant: of its candidates (the run's most loaded
 /// instants), the one whose superposed load gives the largest full-field von Mises stress on
-/// `fem`. Each candidate's stress goes into [`IceFlowOutcome::candidate_stresses_mpa`], and
-/// its strip-method stress into [`IceFlowOutcome::candidate_strip_stresses_mpa`].
+/// the blade, or with `fem.edge_submodel_every_candidate` the largest of that and its edge
+/// submodel's. Each candidate's stress goes into
+/// [`IceFlowOutcome::candidate_stresses_mpa`], and its strip-method stress into
+/// [`IceFlowOutcome::candidate_strip_stresses_mpa`].
 fn pick_critical_instants(
-    scenario: &Scenario,
-    fem: &BladeFem,
-    analysis: &fem_tet::StaticAnalysis<'_>,
+    stage: &FullField<'_>,
     points: &mut [OperatingLoads],
 ) -> Result<(), BrashError> {
+    let (scenario, fem, analysis) = (stage.scenario, stage.fem, stage.analysis);
     let footprint = scenario.contact_footprint_radius();
     let rps = scenario.operation.rps;
+    let every = scenario.fem.edge_submodel && scenario.fem.edge_submodel_every_candidate;
     for p in points.iter_mut() {
         let Some(ice) = &mut p.ice else {
             continue;
@@ -269,9 +271,17 @@ fn pick_critical_instants(
                 strip_scale: Some(&scale),
                 contact: fem.contact_pressures(&instant.contact, footprint),
             };
-            // Only the peaks matter here, so the SF's reference stress is a placeholder.
-            let full = strength_case(fem, analysis, &set, None, rps, 1.0)?;
-            stresses.push(full.max_von_mises_mpa);
+            let full = if every {
+                let cases = stage.cases(&set, &instant.contact, None)?;
+                cases
+                    .iter()
+                    .map(|c| c.max_von_mises_mpa)
+                    .fold(f64::NAN, f64::max)
+            } else {
+                // Only the peaks matter here, so the SF's reference stress is a placeholder.
+                strength_case(fem, analysis, &set, None, rps, 1.0)?.max_von_mises_mpa
+            };
+            stresses.push(full);
             let strips = strength_case(fem, analysis, &set, Some(scenario.fem.strips), rps, 1.0)?;
             strip_stresses.push(strips.max_von_mises_mpa);
         }
@@ -531,7 +541,6 @@ fn strength(
     let analysis = fem.analysis(elastic_material(scenario)?)?;
     let rps = scenario.operation.rps;
     let strips = scenario.fem.strips;
-    pick_critical_instants(scenario, &fem, &analysis, points)?;
     let stage = FullField {
         scenario,
         plan,
@@ -541,6 +550,7 @@ fn strength(
         folder,
         sigma_ref,
     };
+    pick_critical_instants(&stage, points)?;
     let mut cases = Vec::new();
     for p in points.iter() {
         let ow = LoadSet {
@@ -559,7 +569,7 @@ fn strength(
         )?);
         let tag = crate::figures::tag(p.j);
         if scenario.fem.full_field {
-            cases.extend(stage.cases(&ow, &[], &format!("{tag}_open_water"))?);
+            cases.extend(stage.cases(&ow, &[], Some(&format!("{tag}_open_water")))?);
         }
         if let Some(ice) = &p.ice {
             let scale = |r: f64| ice.strip_scale(r);
@@ -585,7 +595,7 @@ fn strength(
                 sigma_ref,
             )?));
             if scenario.fem.full_field {
-                let full = stage.cases(&set, &ice.critical_instant().contact, &tag)?;
+                let full = stage.cases(&set, &ice.critical_instant().contact, Some(&tag))?;
                 cases.extend(full.into_iter().map(with_instant));
             }
         }
@@ -614,12 +624,12 @@ struct FullField<'a> {
 impl FullField<'_> {
     /// The full-field case of `set` and, with `fem.edge_submodel`, its edge submodel
     /// ([`crate::submodel::edge_case`]) under the contacts `samples`, whose window goes to
-    /// `edge_window_<tag>.vtu` with `output.vtk`.
+    /// `edge_window_<tag>.vtu` with `output.vtk` and a `tag`.
     fn cases(
         &self,
         set: &LoadSet<'_>,
         samples: &[crate::ice::ContactSample],
-        tag: &str,
+        tag: Option<&str>,
     ) -> Result<Vec<StrengthCase>, BrashError> {
         let rps = self.scenario.operation.rps;
         let solution = solve_set(self.fem, self.analysis, set, None, rps)?;
@@ -635,11 +645,9 @@ impl FullField<'_> {
                 footprint: self.scenario.contact_footprint_radius(),
                 rps,
                 settings: self.plan.resolution.edge_window,
-                vtu: self
-                    .scenario
-                    .output
-                    .vtk
-                    .then(|| self.folder.path(&format!("edge_window_{tag}.vtu"))),
+                vtu: tag
+                    .filter(|_| self.scenario.output.vtk)
+                    .map(|tag| self.folder.path(&format!("edge_window_{tag}.vtu"))),
             };
             let name = format!("{name}, edge submodel");
             cases.extend(crate::submodel::edge_case(&edge, name, self.sigma_ref)?);

@@ -6,6 +6,20 @@ use brash::scenario::Scenario;
 use brash::workflow;
 use std::path::Path;
 
+/// The stress an ice case's critical instant was picked by: its whole-blade full-field
+/// peak, or its edge window's if that is larger (`fem.edge_submodel_every_candidate`).
+fn picked_stress(
+    cases: &[brash::results::StrengthCase],
+    full: &brash::results::StrengthCase,
+) -> f64 {
+    let window = format!("{}, edge submodel", full.case);
+    cases
+        .iter()
+        .filter(|c| c.case == window)
+        .map(|c| c.max_von_mises_mpa)
+        .fold(full.max_von_mises_mpa, f64::max)
+}
+
 fn small_scenario() -> Scenario {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/small.toml");
     Scenario::from_file(&path).expect("the small scenario parses")
@@ -86,8 +100,14 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
             "{c:?}"
         );
         if c.case.ends_with("full field") {
+            // Every candidate is windowed at its edge contact (the default), so the pick's
+            // stress is the larger of the whole blade's and its window's.
             let largest = candidates.iter().copied().fold(f64::MIN, f64::max);
-            approx::assert_relative_eq!(c.max_von_mises_mpa, largest, max_relative = 1e-12);
+            approx::assert_relative_eq!(
+                picked_stress(&results.strength, c),
+                largest,
+                max_relative = 1e-12
+            );
         }
     }
     // The strip method and the full field carry the same total load.
@@ -322,7 +342,11 @@ fn a_point_run_twice_takes_its_critical_instant_from_both_runs() {
         rows.iter().all(|r| r.largest_full_field_mpa > 0.0),
         "{rows:?}"
     );
-    approx::assert_relative_eq!(full.max_von_mises_mpa, largest, max_relative = 1e-12);
+    approx::assert_relative_eq!(
+        picked_stress(&results.strength, full),
+        largest,
+        max_relative = 1e-12
+    );
     let run = full
         .critical_run
         .expect("the critical instant names its run");
