@@ -369,8 +369,8 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
-/// What the edge submodels made of the ice cases ([`crate::submodel`]): each window, its
-/// cells and peak against the whole blade's stress near its contact and its peak. Whole-blade
+/// What the edge submodels made of the full-field cases ([`crate::submodel`]): each window,
+/// its cells and peak against the whole blade's stress near its centre and its peak. Whole-blade
 /// ice cases that peak at an edge ([`crate::submodel::is_edge_peak`]) without a submodel
 /// (`fem.edge_submodel = false`) are named as lower bounds: under a contact on the thin
 /// edge their stress rises with every refinement of the blade mesh (docs/workflow.md,
@@ -398,10 +398,16 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
             } else {
                 ""
             };
+            let centre = match info.centre {
+                crate::submodel::WindowCentre::Contact => "near the contact on the whole blade",
+                crate::submodel::WindowCentre::EdgeStress => {
+                    "at the edge on the whole blade (no contacts)"
+                }
+            };
             format!(
                 "{whole}: {:.2} MPa ({}) on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % \
-                 ({} elements, {} contacts{crossing}), against {:.2} MPa near the contact on \
-                 the whole blade (x{:.2}) and its peak of {:.2} MPa{governs}",
+                 ({} elements, {} contacts{crossing}), against {:.2} MPa {centre} \
+                 (x{:.2}) and its peak of {:.2} MPa{governs}",
                 s.max_von_mises_mpa,
                 s.peak_at.map_or("-".into(), |p| p.to_string()),
                 info.r_over_r[0],
@@ -419,7 +425,8 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
     if !resolved.is_empty() {
         md.paragraph(&format!(
             "Edge submodels (a finer window of the blade about the contact at an edge under \
-             which the whole blade is most stressed, the cuts held at the whole blade's \
+             which the whole blade is most stressed or, without contacts, about its largest \
+             stress at an edge, the cuts held at the whole blade's \
              displacement, the stress read at least one footprint radius from the cuts; \
              docs/workflow.md, \"Edge submodel\"): {}.",
             resolved.join("; ")
@@ -1885,6 +1892,7 @@ mod tests {
             r_over_r: [0.81, 0.99],
             chord_fraction: [0.0, 0.28],
             elements: 16416,
+            centre: crate::submodel::WindowCentre::Contact,
             contacts: 2,
             crossing_force_n: 0.0,
             whole_blade_edge_mpa: 2.0,

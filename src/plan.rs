@@ -453,7 +453,8 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
             if res.mesh_study { "; mesh study" } else { "" },
             if scenario.fem.edge_submodel && scenario.active_ice().is_some() {
                 format!(
-                    "; stresses under edge contacts re-solved on a window with cells of a/{:.0}",
+                    "; stresses under edge contacts and at the leading edge in open water \
+                     re-solved on a window with cells of a/{:.0}",
                     1.0 / res.edge_window.finest_cell
                 )
             } else {
@@ -473,7 +474,8 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
 const EDGE_WINDOW_SHARE: f64 = 0.4;
 
 /// Estimated seconds of the edge windows: one per ice point, or one per candidate instant
-/// (`fem.edge_submodel_every_candidate`), times [`EDGE_WINDOW_SHARE`]; each the quick
+/// (`fem.edge_submodel_every_candidate`), times [`EDGE_WINDOW_SHARE`], and one for each
+/// point's open-water case (its leading-edge suction, with `fem.full_field`); each the quick
 /// window's cost scaled by its elements to the power 1.35 (the standard and fine windows'
 /// measured 11 and 27 s against 4.3).
 fn edge_windows_cost(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> f64 {
@@ -488,7 +490,8 @@ fn edge_windows_cost(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -
     };
     let quick = WindowSettings::default().nominal_elements() as f64;
     let this = res.edge_window.nominal_elements() as f64;
-    let windows = (points * per_point) as f64 * EDGE_WINDOW_SHARE;
+    let open_water = if scenario.fem.full_field { points } else { 0 };
+    let windows = (points * per_point) as f64 * EDGE_WINDOW_SHARE + open_water as f64;
     windows * costs.quick_edge_window_s * (this / quick).powf(1.35)
 }
 

@@ -143,6 +143,23 @@ pub struct Water {
     pub viscosity: f64,
     /// Gravitational acceleration, m/s².
     pub gravity: f64,
+    /// Pressure at the free surface, Pa; the standard atmosphere by default.
+    #[serde(default = "standard_atmosphere")]
+    pub ambient_pressure: f64,
+    /// Vapour pressure, Pa; by default 2339 Pa, water at 20 °C (Wagner & Pruß 2002,
+    /// IAPWS-95), the temperature of the default viscosity. Tier 1's pressure is floored at
+    /// `vapour_pressure - (ambient_pressure + density gravity shaft_depth)`
+    /// (`cfd_core::potential::cavitation_floor`).
+    #[serde(default = "vapour_pressure_20c")]
+    pub vapour_pressure: f64,
+}
+
+fn standard_atmosphere() -> f64 {
+    101_325.0
+}
+
+fn vapour_pressure_20c() -> f64 {
+    2339.0
 }
 
 impl Default for Water {
@@ -151,6 +168,8 @@ impl Default for Water {
             density: 1000.0,
             viscosity: 1.0e-3,
             gravity: 9.81,
+            ambient_pressure: standard_atmosphere(),
+            vapour_pressure: vapour_pressure_20c(),
         }
     }
 }
@@ -168,6 +187,18 @@ pub struct Operation {
     /// Also run the bollard condition J = 0 (seed section 4.3).
     #[serde(default)]
     pub bollard: bool,
+    /// Depth of the shaft axis below the free surface, m; one propeller diameter by
+    /// default ([`Operation::shaft_depth_for`]). It sets the static pressure, and so the
+    /// cavitation floor of tier 1's pressure.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub shaft_depth: Option<f64>,
+}
+
+impl Operation {
+    /// The shaft depth, m: [`Operation::shaft_depth`] or one `diameter`.
+    pub fn shaft_depth_for(&self, diameter: f64) -> f64 {
+        self.shaft_depth.unwrap_or(diameter)
+    }
 }
 
 /// Contact properties of one material pair (seed Table 5).
@@ -685,6 +716,18 @@ impl Scenario {
         positive("water.density", self.water.density)?;
         positive("water.viscosity", self.water.viscosity)?;
         finite("water.gravity", self.water.gravity)?;
+        positive("water.ambient_pressure", self.water.ambient_pressure)?;
+        non_negative("water.vapour_pressure", self.water.vapour_pressure)?;
+        if self.water.vapour_pressure >= self.water.ambient_pressure {
+            return invalid(
+                "water.vapour_pressure",
+                self.water.vapour_pressure,
+                "must be below water.ambient_pressure (the water would boil)",
+            );
+        }
+        if let Some(depth) = self.operation.shaft_depth {
+            non_negative("operation.shaft_depth", depth)?;
+        }
         positive("operation.rps", self.operation.rps)?;
         if let Some(eta) = self.propeller.camber_effectiveness
             && !(eta.is_finite() && (0.05..=1.5).contains(&eta))
@@ -991,6 +1034,14 @@ fn solid_density(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     Ok(())
 }
 
+fn non_negative(field: &'static str, v: f64) -> Result<(), ScenarioError> {
+    if v.is_finite() && v >= 0.0 {
+        Ok(())
+    } else {
+        invalid(field, v, "must be finite and >= 0")
+    }
+}
+
 fn finite(field: &'static str, v: f64) -> Result<(), ScenarioError> {
     if v.is_finite() {
         Ok(())
@@ -1123,6 +1174,48 @@ mod tests {
         let text = SEED_DEFAULT_TOML.replace("concentration = 0.2", "concentration = 0.7");
         let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
         assert!(err.contains("ice.injector.concentration"), "{err}");
+    }
+
+    #[test]
+    fn cavitation_inputs_default_and_are_checked() {
+        let s = Scenario::seed_default();
+        assert_eq!(
+            (s.water.ambient_pressure, s.water.vapour_pressure),
+            (101_325.0, 2339.0)
+        );
+        assert_eq!(s.operation.shaft_depth_for(0.22), 0.22);
+        let floor = crate::workflow::cavitation_floor(&s, 0.22).unwrap();
+        assert!((floor - (2339.0 - 101_325.0 - 1000.0 * 9.81 * 0.22)).abs() < 1e-9);
+        for (from, to, field) in [
+            (
+                "vapour_pressure = 2339.0",
+                "vapour_pressure = 2e5",
+                "water.vapour_pressure",
+            ),
+            (
+                "vapour_pressure = 2339.0",
+                "vapour_pressure = -1.0",
+                "water.vapour_pressure",
+            ),
+            (
+                "ambient_pressure = 101325.0",
+                "ambient_pressure = nan",
+                "water.ambient_pressure",
+            ),
+            (
+                "# shaft_depth = 0.22",
+                "shaft_depth = -0.5",
+                "operation.shaft_depth",
+            ),
+        ] {
+            assert!(SEED_DEFAULT_TOML.contains(from), "{from}");
+            let text = SEED_DEFAULT_TOML.replace(from, to);
+            let err = Scenario::from_toml_str(&text).unwrap_err().to_string();
+            assert!(err.contains(field), "{to}: {err}");
+        }
+        let text = SEED_DEFAULT_TOML.replace("# shaft_depth = 0.22", "shaft_depth = 0.5");
+        let deep = Scenario::from_toml_str(&text).unwrap();
+        assert_eq!(deep.operation.shaft_depth_for(0.22), 0.5);
     }
 
     #[test]

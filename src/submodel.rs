@@ -316,15 +316,28 @@ pub struct SubmodelInfo {
     pub chord_fraction: [f64; 2],
     /// Elements of the window mesh.
     pub elements: usize,
+    /// What the window is centred on.
+    pub centre: WindowCentre,
     /// Contacts applied in the window.
     pub contacts: usize,
     /// Force of the contacts whose footprint crosses a cut, left to the cut displacement, N.
     pub crossing_force_n: f64,
-    /// The whole blade's largest stress near the window's contact, which the window
+    /// The whole blade's largest stress near the window's centre, which the window
     /// refines, MPa.
     pub whole_blade_edge_mpa: f64,
     /// The whole blade's peak, MPa.
     pub whole_blade_mpa: f64,
+}
+
+/// What an edge window is centred on ([`edge_case`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+#[serde(rename_all = "snake_case")]
+pub enum WindowCentre {
+    /// The edge contact under which the whole blade is most stressed.
+    Contact,
+    /// The whole blade's largest stress at an edge in a case without contacts: the
+    /// hydrodynamic suction at the leading edge.
+    EdgeStress,
 }
 
 /// Chord fraction from either edge within which a peak counts as an edge peak.
@@ -410,17 +423,22 @@ pub fn strongest_edge_contact<'s>(
         .max_by(|a, b| a.1.total_cmp(&b.1))
 }
 
-/// The case re-solved on an edge window, named `name`, about its contact on an edge under
-/// which the whole blade is most stressed ([`strongest_edge_contact`]), if that stress could
-/// set the blade's peak once resolved: at least the whole-blade peak over
-/// [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, without contacts at the edges, or without a
-/// footprint to size the window by. Its stress is the window's core peak ([`core_peak`]),
-/// its safety factor against `sigma_ref_mpa`.
+/// The case re-solved on an edge window, named `name`, centred on
 ///
-/// Only under contacts: the hydrodynamic pressure at the leading edge near the tip, which
-/// is the largest edge stress without ice, is not resolved by tier 1 (its leading-edge
-/// suction grows with the chordwise panels), and a window on it measures that, not the
-/// blade (docs/workflow.md, "Edge submodel").
+/// 1. its contact on an edge under which the whole blade is most stressed
+///    ([`strongest_edge_contact`]);
+/// 2. in a case without contacts (open water), the whole blade's largest stress within
+///    [`CONTACT_EDGE_BAND`] of an edge: the hydrodynamic suction at the leading edge, which
+///    tier 1 resolves at fixed leading-edge stations with Lighthill's correction
+///    ([`cfd_core::potential::leading_edge`]). At bollard the quick window gives 4.53 /
+///    4.86 / 4.95 MPa on 12×10 / 20×16 / 30×24 panels (docs/workflow.md, "Edge
+///    submodel"). An ice case's hydrodynamic load is its open-water case's times the strip
+///    scale, so its open-water case's window stands for it;
+///
+/// if that stress could set the blade's peak once resolved: at least the whole-blade peak
+/// over [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, or without a footprint to size the
+/// window by. Its stress is the window's core peak ([`core_peak`]), its safety factor
+/// against `sigma_ref_mpa`.
 pub fn edge_case(
     c: &EdgeCase<'_>,
     name: String,
@@ -430,19 +448,9 @@ pub fn edge_case(
     if c.footprint.is_nan() || c.footprint <= 0.0 {
         return Ok(None);
     }
-    let Some((contact, edge_mpa)) =
-        strongest_edge_contact(c.prop, global, global_solution, c.samples, c.footprint)
-    else {
-        return Ok(None);
-    };
     let whole_mpa = BladeFem::peak_von_mises_mpa(global_solution);
-    if edge_mpa * EDGE_UNDER_RESOLUTION < whole_mpa {
+    let Some((centre, on, edge_mpa)) = window_centre(c, whole_mpa) else {
         return Ok(None);
-    }
-    let centre = PeakLocation {
-        r_over_r: contact.r_over_r,
-        chord_fraction: contact.chord_fraction,
-        surface: contact.tag,
     };
     let window = edge_window(c.prop, &centre, c.footprint, &c.settings)?;
     let local = BladeFem::window(c.prop, &window)?;
@@ -469,6 +477,7 @@ pub fn edge_case(
             r_over_r: ends(&window.r_over_r),
             chord_fraction: ends(&window.chord_fraction),
             elements: local.elements(),
+            centre: on,
             contacts: inside.len(),
             crossing_force_n: crossing,
             whole_blade_edge_mpa: edge_mpa,
@@ -476,6 +485,33 @@ pub fn edge_case(
         }),
         ..case_of(&local, &solution, name, sigma_ref_mpa)
     }))
+}
+
+/// Where [`edge_case`] centres its window, what is there, and the whole blade's stress
+/// near it (MPa), if it passes the screen.
+fn window_centre(c: &EdgeCase<'_>, whole_mpa: f64) -> Option<(PeakLocation, WindowCentre, f64)> {
+    let (global, solution) = c.global;
+    let (at, on, mpa) = if c.samples.iter().any(|s| s.force > 0.0) {
+        let (s, mpa) = strongest_edge_contact(c.prop, global, solution, c.samples, c.footprint)?;
+        let at = PeakLocation {
+            r_over_r: s.r_over_r,
+            chord_fraction: s.chord_fraction,
+            surface: s.tag,
+        };
+        (at, WindowCentre::Contact, mpa)
+    } else {
+        let at_edge = |e: usize| {
+            let u = global.element_params(e)[1];
+            !(CONTACT_EDGE_BAND..=1.0 - CONTACT_EDGE_BAND).contains(&u)
+        };
+        let (e, sigma) = crate::blade::peak_element_where(solution, at_edge)?;
+        (
+            global.location_of(e)?,
+            WindowCentre::EdgeStress,
+            sigma / 1e6,
+        )
+    };
+    (mpa > 0.0 && mpa * EDGE_UNDER_RESOLUTION >= whole_mpa).then_some((at, on, mpa))
 }
 
 #[cfg(test)]

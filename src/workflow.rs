@@ -85,7 +85,8 @@ fn vlm_settings(scenario: &Scenario, plan: &Plan) -> vlm::VlmSettings {
     }
 }
 
-/// The tier-1 solution at one J, with the scenario's water.
+/// The tier-1 solution at one J, with the scenario's water; its pressure floored at the
+/// vapour pressure ([`cavitation_floor`]).
 pub fn tier1(
     blade: &BladeDescription,
     scenario: &Scenario,
@@ -104,7 +105,24 @@ fn tier1_point(
     let mut cond = Conditions::new(j, scenario.operation.rps)?;
     cond.density = scenario.water.density;
     cond.viscosity = scenario.water.viscosity / scenario.water.density;
-    vlm::solve(blade, &cond, &vlm_settings(scenario, plan))
+    let mut result = vlm::solve(blade, &cond, &vlm_settings(scenario, plan))?;
+    result
+        .pressure
+        .apply_cavitation_floor(cavitation_floor(scenario, blade.diameter)?);
+    Ok(result)
+}
+
+/// The scenario's cavitation floor of tier 1's pressure, Pa relative to p_inf
+/// ([`potential::cavitation_floor`] at [`crate::scenario::Operation::shaft_depth_for`]).
+pub fn cavitation_floor(scenario: &Scenario, diameter: f64) -> Result<f64, potential::HydroError> {
+    let w = &scenario.water;
+    potential::cavitation_floor(
+        w.ambient_pressure,
+        w.vapour_pressure,
+        w.density,
+        w.gravity,
+        scenario.operation.shaft_depth_for(diameter),
+    )
 }
 
 fn hydro(e: potential::HydroError) -> BrashError {

@@ -216,3 +216,67 @@ fn edge_case_windows_a_contact_at_the_edge_and_nothing_else() {
     assert!(run(&[unit_contact(&prop, 0.9, 0.5)]).is_none());
     assert!(run(&[]).is_none());
 }
+
+/// Without contacts the window goes to the whole blade's largest stress at an edge. At
+/// bollard that is tier 1's suction at the leading edge near the tip, which the window
+/// resolves once tier 1 does (Lighthill's correction at fixed leading-edge stations, the
+/// pressure floored at the vapour pressure): the quick window gives 4.60 / 4.82 MPa at 0.94 R,
+/// 3 % chord, on the back with 12×10 / 20×16 panels (+5 %; before the correction 4.89 /
+/// 7.08 MPa), against 2.75 MPa there on the whole blade, whose peak of 3.1 MPa is at the root.
+/// Pinned: the window, its place, 1.4 times the whole blade's edge stress, 10 % between the
+/// panel counts.
+#[test]
+fn an_open_water_case_is_windowed_at_its_leading_edge_suction() {
+    use brash::submodel::{EdgeCase, WindowCentre, edge_case};
+    use brash::workflow::LoadSet;
+    use cfd_core::potential::{BladeDescription, Conditions, vlm};
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let blade = BladeDescription::from_propeller(&prop).unwrap();
+    let floor = brash::workflow::cavitation_floor(&scenario, blade.diameter).unwrap();
+    let rps = scenario.operation.rps;
+    let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
+    let analysis = global.analysis(material).unwrap();
+    let window_stress = |m: usize, n: usize| {
+        let cond = Conditions::new(0.0, rps).unwrap();
+        let mut r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(m, n)).unwrap();
+        assert!(r.pressure.apply_cavitation_floor(floor) > 0);
+        let set = LoadSet {
+            name: "J=0 open water".into(),
+            hydro: &r.pressure,
+            strip_scale: None,
+            contact: vec![],
+        };
+        let solution = brash::workflow::solve_set(&global, &analysis, &set, None, rps).unwrap();
+        let edge = EdgeCase {
+            prop: &prop,
+            global: (&global, &solution),
+            material,
+            set: &set,
+            samples: &[],
+            footprint: scenario.contact_footprint_radius(),
+            rps,
+            settings: WindowSettings::default(),
+            vtu: None,
+        };
+        let case = edge_case(
+            &edge,
+            "J=0 open water, full field, edge submodel".into(),
+            364.0,
+        )
+        .unwrap()
+        .expect("a window at the leading edge");
+        let info = case.edge_submodel.clone().unwrap();
+        let at = case.peak_at.unwrap();
+        eprintln!(
+            "{m}x{n}: window {:.2} MPa at {at}, whole blade {:.2} at the edge, {:.2} peak",
+            case.max_von_mises_mpa, info.whole_blade_edge_mpa, info.whole_blade_mpa
+        );
+        assert_eq!((info.centre, info.contacts), (WindowCentre::EdgeStress, 0));
+        assert!(at.r_over_r > 0.85 && at.chord_fraction < 0.1, "{at}");
+        assert!(case.max_von_mises_mpa > 1.4 * info.whole_blade_edge_mpa);
+        case.max_von_mises_mpa
+    };
+    let (coarse, fine) = (window_stress(12, 10), window_stress(20, 16));
+    assert!((fine / coarse - 1.0).abs() < 0.1, "{coarse} {fine}");
+}

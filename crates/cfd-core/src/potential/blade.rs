@@ -23,6 +23,11 @@ use serde::{Deserialize, Serialize};
 use super::HydroError;
 use super::error::check_range;
 
+/// Smallest leading-edge radius over chord that [`BladeDescription::leading_edge_radius_over_chord`]
+/// returns: a sharp edge's suction peak is then bounded (at `sqrt(1 + 2e5 A0^2)` times the
+/// stream) rather than infinite.
+pub const MIN_LEADING_EDGE_RADIUS: f64 = 1e-5;
+
 /// One radial station of the blade.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct BladeSection {
@@ -299,6 +304,30 @@ impl BladeDescription {
         (f + w * (g - f), t + w * (u - t))
     }
 
+    /// Leading-edge radius over chord at r/R = `x`, from the thickness table: the parabola
+    /// `y^2 = 2 rho (s + s0)` through the half-thickness at the edge, `t0 / 2`, and at
+    /// `s1`, the table's first chord fraction past the edge but at most 0.01,
+    /// `rho / c = (t1^2 - t0^2) / (8 s1)` (a NACA four-digit section of thickness tau, whose
+    /// radius is 1.10 tau^2, gives 1.01 tau^2 at s1 = 0.01 and 1.08 tau^2 at 7e-4, the
+    /// sampling of [`BladeDescription::from_propeller`]). A blunt edge counts as a nose of at
+    /// least its half-thickness, and the radius is at least [`MIN_LEADING_EDGE_RADIUS`] of
+    /// the chord. NaN as [`shape_at`](Self::shape_at).
+    pub fn leading_edge_radius_over_chord(&self, x: f64) -> f64 {
+        let s1 = self
+            .chord_fractions
+            .get(1)
+            .copied()
+            .unwrap_or(1.0)
+            .min(0.01);
+        let (_, t0) = self.shape_at(x, 0.0);
+        let (_, t1) = self.shape_at(x, s1);
+        if !(t0.is_finite() && t1.is_finite()) {
+            return f64::NAN;
+        }
+        let parabola = (t1 * t1 - t0 * t0) / (8.0 * s1);
+        parabola.max(0.5 * t0).max(MIN_LEADING_EDGE_RADIUS)
+    }
+
     /// Expanded area ratio AE/A0 = Z / (pi R^2) * integral of c dr (trapezoid over stations).
     pub fn expanded_area_ratio(&self) -> f64 {
         let r = self.radius();
@@ -442,5 +471,54 @@ mod tests {
         // Finite arguments are unaffected.
         assert!((b.shape_at(0.7, 0.5).0 - 0.02).abs() < 1e-15);
         assert!(b.surface_point(0.7, 0.3, 0.0).iter().all(|v| v.is_finite()));
+    }
+
+    /// A blade of NACA four-digit thickness `tau`, sampled at `fractions`, blunt-edged by
+    /// `edge` (t/c added everywhere).
+    fn naca_blade(tau: f64, edge: f64, fractions: Vec<f64>) -> BladeDescription {
+        let t = |u: f64| {
+            10.0 * tau
+                * (0.2969 * u.sqrt() - 0.126 * u - 0.3516 * u * u + 0.2843 * u.powi(3)
+                    - 0.1036 * u.powi(4))
+                + edge
+        };
+        let sections = [0.2, 0.6, 1.0]
+            .iter()
+            .map(|&x| BladeSection {
+                r_over_r: x,
+                chord_over_d: 0.25,
+                pitch_over_d: 1.0,
+                skew_rad: 0.0,
+                rake_over_d: 0.0,
+                camber: vec![0.0; fractions.len()],
+                thickness: fractions.iter().map(|&u| t(u).max(0.0)).collect(),
+            })
+            .collect();
+        BladeDescription::new(4, 0.22, 0.2, fractions, sections).unwrap()
+    }
+
+    #[test]
+    fn leading_edge_radius_of_naca_sections_and_blunt_edges() {
+        // NACA four-digit: rho / c = 1.1019 tau^2. The parabola through s1 = 0.01 gives
+        // 1.007 tau^2, through the from_propeller sampling's 6.85e-4 1.077 tau^2.
+        let tau = 0.1;
+        let cosine: Vec<f64> = (0..61)
+            .map(|i| 0.5 * (1.0 - (std::f64::consts::PI * i as f64 / 60.0).cos()))
+            .collect();
+        let fine = naca_blade(tau, 0.0, cosine).leading_edge_radius_over_chord(0.7);
+        assert!((fine / (tau * tau) - 1.077).abs() < 0.005, "{fine}");
+        let even: Vec<f64> = [0.0, 0.01]
+            .into_iter()
+            .chain((1..=20).map(|i| i as f64 / 20.0))
+            .collect();
+        let coarse = naca_blade(tau, 0.0, even).leading_edge_radius_over_chord(0.7);
+        assert!((coarse / (tau * tau) - 1.007).abs() < 0.005, "{coarse}");
+        // A blunt edge 0.02 thick is a nose of radius 0.01 at least.
+        let blunt = naca_blade(0.0, 0.02, vec![0.0, 0.5, 1.0]).leading_edge_radius_over_chord(0.7);
+        assert!((blunt - 0.01).abs() < 1e-15, "{blunt}");
+        // A sharp, thin edge gets the floor; NaN stays NaN.
+        let b = blade();
+        assert!(b.leading_edge_radius_over_chord(0.7) >= MIN_LEADING_EDGE_RADIUS);
+        assert!(b.leading_edge_radius_over_chord(f64::NAN).is_nan());
     }
 }

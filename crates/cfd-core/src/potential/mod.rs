@@ -35,6 +35,7 @@ pub mod boundary_layer;
 pub mod error;
 mod from_geom;
 mod lattice;
+pub mod leading_edge;
 pub mod section;
 mod singularity;
 pub mod vlm;
@@ -84,6 +85,26 @@ impl Conditions {
         check_range("viscosity", self.viscosity, 1e-8, 1e-2, "1e-8..=1e-2 m^2/s")?;
         Ok(())
     }
+}
+
+/// The lowest pressure relative to p_inf that water holds, `p_v - p_inf`, Pa, with
+/// `p_inf = ambient + density gravity depth` the static pressure at the shaft's depth (the
+/// blade's own ±R of depth is left out) and `vapour` the vapour pressure. Errors name the
+/// argument out of range: ambient and vapour pressure 0 to 1e8 Pa, density 1 to 2e4 kg/m^3,
+/// gravity 0 to 100 m/s^2, depth 0 to 1e4 m.
+pub fn cavitation_floor(
+    ambient: f64,
+    vapour: f64,
+    density: f64,
+    gravity: f64,
+    depth: f64,
+) -> Result<f64, HydroError> {
+    check_range("ambient_pressure", ambient, 0.0, 1e8, "0..=1e8 Pa")?;
+    check_range("vapour_pressure", vapour, 0.0, 1e8, "0..=1e8 Pa")?;
+    check_range("density", density, 1.0, 2e4, "1..=2e4 kg/m^3")?;
+    check_range("gravity", gravity, 0.0, 100.0, "0..=100 m/s^2")?;
+    check_range("shaft_depth", depth, 0.0, 1e4, "0..=1e4 m")?;
+    Ok(vapour - (ambient + density * gravity * depth))
 }
 
 /// Loads of one radial strip (all blades together).
@@ -229,6 +250,25 @@ impl PressureField {
         blade::interp(&self.r_over_r, &rows, r_over_r)
     }
 
+    /// Raises every pressure below `floor` (Pa, relative to p_inf) to it and returns how
+    /// many table values it raised: the liquid cannot hold a pressure below its vapour
+    /// pressure, so where the suction exceeds the cavitation number,
+    /// `-C_p > sigma = (p_inf - p_v) / (rho V^2 / 2)`, a sheet cavity forms at the vapour
+    /// pressure (Carlton 2019, Marine Propellers and Propulsion, 4th ed., ch. 9). The floor
+    /// keeps the cavity's pressure and leaves out its displacement of the flow over the rest
+    /// of the chord (a partial-cavity model, Kinnas & Fine 1993, is not built). `floor` is
+    /// [`cavitation_floor`]; a NaN floor raises nothing.
+    pub fn apply_cavitation_floor(&mut self, floor: f64) -> usize {
+        let mut raised = 0;
+        for p in self.face.iter_mut().chain(self.back.iter_mut()) {
+            if *p < floor {
+                *p = floor;
+                raised += 1;
+            }
+        }
+        raised
+    }
+
     /// Pressure at many (r/R, chord fraction, side) points, e.g. the FEM's surface nodes.
     pub fn sample(&self, points: &[(f64, f64, Side)]) -> Vec<f64> {
         points
@@ -327,5 +367,26 @@ mod tests {
             serde_json::from_str::<PressureField>(&good).unwrap(),
             table()
         );
+    }
+
+    #[test]
+    fn cavitation_floor_is_vapour_less_static_pressure_and_raises_only_below_it() {
+        // 20 deg C water at 1 m under the standard atmosphere.
+        let floor = cavitation_floor(101_325.0, 2339.0, 1000.0, 9.81, 1.0).unwrap();
+        assert!((floor - (2339.0 - 101_325.0 - 9810.0)).abs() < 1e-9);
+        let mut p = table();
+        p.back = vec![-1.0e6, -50.0, -3.0, -4.0];
+        assert_eq!(p.apply_cavitation_floor(-100.0), 1);
+        assert_eq!(p.back, vec![-100.0, -50.0, -3.0, -4.0]);
+        assert_eq!(p.face, vec![1.0, 2.0, 3.0, 4.0]);
+        assert_eq!(p.apply_cavitation_floor(f64::NAN), 0);
+        for (field, args) in [
+            ("ambient_pressure", [-1.0, 0.0, 1000.0, 9.81, 1.0]),
+            ("vapour_pressure", [1e5, f64::NAN, 1000.0, 9.81, 1.0]),
+            ("shaft_depth", [1e5, 0.0, 1000.0, 9.81, -1.0]),
+        ] {
+            let e = cavitation_floor(args[0], args[1], args[2], args[3], args[4]).unwrap_err();
+            assert!(e.to_string().contains(field), "{e}");
+        }
     }
 }

@@ -34,7 +34,10 @@
 //!    displacement effect (Preston's displacement-surface Kutta condition, strip by strip).
 //! 6. Face and back pressure from Bernoulli in the rotating frame,
 //!    p - p_inf = rho (V_A^2 + omega^2 r^2 - |V_mean +- gamma/2 e_c|^2) / 2,
-//!    with gamma the chordwise vortex-sheet strength (back +, face -).
+//!    with gamma the chordwise vortex-sheet strength (back +, face -), every speed
+//!    multiplied by Lighthill's (1951) leading-edge factor sqrt(X / (X + rho_LE / 2))
+//!    ([`super::leading_edge`]), so that the suction peak at the nose is finite and, tabulated
+//!    at fixed stations ahead of the first control point, converges with the chordwise count.
 //!
 //! 7. Hub (optional, [`VlmSettings::hub_image`]): the lattice and its wake inverted in the
 //!    hub cylinder, r -> r_h^2 / r, with the opposite circulation (the circle theorem's image
@@ -69,6 +72,7 @@ use serde::{Deserialize, Serialize};
 
 use super::boundary_layer::{self, Transition};
 use super::lattice::{Lattice, Singularities, WakeShape};
+use super::leading_edge;
 use super::section::{SectionPolar, WAGENINGEN_POLAR, zero_lift_angle};
 use super::singularity::{V3, add, cross, dot, norm, scale, sub};
 use super::{BladeDescription, Conditions, HydroError, PressureField, RadialLoad};
@@ -922,7 +926,12 @@ fn strip_drag(
     [-f[0], p[1] * f[2] - p[2] * f[1]]
 }
 
-/// Face and back pressure at the control points from the vortex-sheet strength.
+/// Face and back pressure from the vortex-sheet strength, at the control points and at the
+/// leading-edge stations ahead of them ([`leading_edge::stations_before`]), every surface
+/// speed corrected by Lighthill's factor for the section's nose radius
+/// ([`leading_edge`]; [`BladeDescription::leading_edge_radius_over_chord`]). Ahead of the
+/// first control point the mean velocity is held at its value there; the sheet's
+/// singular part is carried by `h = gamma sqrt(s)` ([`StripSheet`]).
 fn pressure_field(
     lattice: &Lattice,
     blade: &BladeDescription,
@@ -933,29 +942,49 @@ fn pressure_field(
 ) -> PressureField {
     let (m, n) = (lattice.m, lattice.n);
     let velocities = velocities_at(lattice, gamma, &lattice.cps, v_a, omega, false);
-    let mut face = Vec::with_capacity(m * n);
-    let mut back = Vec::with_capacity(m * n);
+    // (chord fraction, control point whose mean velocity it takes)
+    let stations: Vec<(f64, usize)> = leading_edge::stations_before(lattice.s_c[0])
+        .into_iter()
+        .map(|s| (s, 0))
+        .chain(lattice.s_c.iter().enumerate().map(|(i, &s)| (s, i)))
+        .collect();
+    let mut face = Vec::with_capacity(m * stations.len());
+    let mut back = Vec::with_capacity(m * stations.len());
     for j in 0..m {
         let chord = panel_chord(lattice, blade, j);
-        let sheet = sheet_at_controls(lattice, chord, &gamma[j * n..(j + 1) * n]);
-        for (i, &g) in sheet.iter().enumerate() {
+        let nose = blade.leading_edge_radius_over_chord(lattice.rho_c[j]) * chord;
+        let sheet = StripSheet::new(lattice, chord, &gamma[j * n..(j + 1) * n]);
+        let e_s = edge_direction(lattice, j);
+        for &(s, i) in &stations {
             let p = lattice.cps[j * n + i];
-            let v = velocities[j * n + i];
-            let e_c = chord_direction(lattice, j, i);
             let r2 = p[1] * p[1] + p[2] * p[2];
             let p_ref = v_a * v_a + omega * omega * r2;
-            let vb = add(v, scale(e_c, 0.5 * g));
-            let vf = add(v, scale(e_c, -0.5 * g));
-            back.push(0.5 * density * (p_ref - dot(vb, vb)));
-            face.push(0.5 * density * (p_ref - dot(vf, vf)));
+            let factor = leading_edge::lighthill_factor(s * chord, nose);
+            let gamma_factor = leading_edge::sheet_times_factor(sheet.h_at(s), s, chord, nose);
+            let (qb2, qf2) = leading_edge::side_speeds2(
+                velocities[j * n + i],
+                chord_direction(lattice, j, i),
+                e_s,
+                factor,
+                gamma_factor,
+            );
+            back.push(0.5 * density * (p_ref - qb2));
+            face.push(0.5 * density * (p_ref - qf2));
         }
     }
     PressureField {
         r_over_r: lattice.rho_c.clone(),
-        chord_fractions: lattice.s_c.clone(),
+        chord_fractions: stations.iter().map(|&(s, _)| s).collect(),
         face,
         back,
     }
+}
+
+/// Unit vector along strip j's leading edge: from its inner to its outer boundary line's
+/// first vortex point.
+fn edge_direction(lattice: &Lattice, j: usize) -> V3 {
+    let d = sub(lattice.lines[j + 1][0], lattice.lines[j][0]);
+    scale(d, 1.0 / norm(d))
 }
 
 /// Chord of strip j's panels, m: the mean of its two edges' chords, as its control points
@@ -965,25 +994,75 @@ fn panel_chord(lattice: &Lattice, blade: &BladeDescription, j: usize) -> f64 {
         * blade.diameter
 }
 
-/// Vortex-sheet strength (m/s) at the control points of one strip: gamma_i = Gamma_i / (c ds_i)
-/// at the vortex points, closed by the Kutta condition gamma = 0 at the trailing edge, and
-/// interpolated linearly to the control chord fractions.
-fn sheet_at_controls(lattice: &Lattice, chord: f64, strip_gamma: &[f64]) -> Vec<f64> {
-    let n = lattice.n;
-    let mut sheet: Vec<f64> = (0..n)
-        .map(|i| {
-            let s0 = if i == 0 { 0.0 } else { lattice.s_c[i - 1] };
-            strip_gamma[i] / (chord * (lattice.s_c[i] - s0))
-        })
-        .collect();
-    sheet.push(0.0);
-    let mut s_sheet = lattice.s_v.clone();
-    s_sheet.push(1.0);
-    lattice
-        .s_c
-        .iter()
-        .map(|&s| super::blade::interp(&s_sheet, &sheet, s))
-        .collect()
+/// One strip's chordwise vortex-sheet strength (m/s) as `gamma(s) = h(s) / sqrt(s)`, with
+/// `h` smooth at the leading edge (thin-aerofoil theory: `2 U A0 + O(s)` there). At the
+/// vortex points `gamma_i = Gamma_i / (c ds_i)`; the Kutta condition closes it with
+/// `gamma = 0` at the trailing edge; `h` is linear between. Over the vortices within
+/// [`NOSE_FIT`] of the edge (at least the first two) `h` is the least-squares line through
+/// them, extended to the edge: on fine lattices the first element, far shorter than its
+/// strip is wide, carries a ripple (B-series-like surrogate at 0.82 R, bollard, 24 elements:
+/// h 0.50 / 0.35 / 0.39 / 0.42 at the first four vortices) that extrapolated from the first
+/// two vortices alone would set the nose's suction.
+struct StripSheet {
+    /// Chord fractions of the vortices, then 1.
+    s: Vec<f64>,
+    /// `h` there.
+    h: Vec<f64>,
+}
+
+/// Chord fraction from the leading edge within which the sheet's `h` is fitted by a line
+/// ([`StripSheet`]).
+const NOSE_FIT: f64 = 0.1;
+
+/// Intercept and slope of the least-squares line through (x, y); `None` for fewer than two
+/// distinct abscissae.
+fn least_squares_line(x: &[f64], y: &[f64]) -> Option<(f64, f64)> {
+    let n = x.len() as f64;
+    let (mx, my) = (x.iter().sum::<f64>() / n, y.iter().sum::<f64>() / n);
+    let sxx: f64 = x.iter().map(|v| (v - mx) * (v - mx)).sum();
+    let sxy: f64 = x.iter().zip(y).map(|(u, v)| (u - mx) * (v - my)).sum();
+    (x.len() >= 2 && sxx > 0.0).then(|| (my - sxy / sxx * mx, sxy / sxx))
+}
+
+impl StripSheet {
+    fn new(lattice: &Lattice, chord: f64, strip_gamma: &[f64]) -> Self {
+        let mut s = lattice.s_v.clone();
+        let mut h: Vec<f64> = (0..lattice.n)
+            .map(|i| {
+                let s0 = if i == 0 { 0.0 } else { lattice.s_c[i - 1] };
+                strip_gamma[i] / (chord * (lattice.s_c[i] - s0)) * s[i].sqrt()
+            })
+            .collect();
+        let fitted = s
+            .iter()
+            .filter(|&&v| v <= NOSE_FIT)
+            .count()
+            .max(2)
+            .min(s.len());
+        if let Some((a, b)) = least_squares_line(&s[..fitted], &h[..fitted]) {
+            for k in 0..fitted {
+                h[k] = a + b * s[k];
+            }
+        }
+        s.push(1.0);
+        h.push(0.0);
+        Self { s, h }
+    }
+
+    /// `h` at chord fraction `s`.
+    fn h_at(&self, s: f64) -> f64 {
+        if s < self.s[0] && self.s.len() > 1 {
+            // On the fitted line (or, with one vortex, the line to the Kutta point).
+            let w = (s - self.s[0]) / (self.s[1] - self.s[0]);
+            return self.h[0] + w * (self.h[1] - self.h[0]);
+        }
+        super::blade::interp(&self.s, &self.h, s)
+    }
+
+    /// The sheet's strength at chord fractions `fractions` (all past the edge).
+    fn at(&self, fractions: &[f64]) -> Vec<f64> {
+        fractions.iter().map(|&s| self.h_at(s) / s.sqrt()).collect()
+    }
 }
 
 /// Lowest edge velocity, as a fraction of the strip's mid-chord speed, passed to the layer:
@@ -1057,7 +1136,7 @@ fn transpiration(
     let mut strips = Vec::with_capacity(m);
     for j in 0..m {
         let chord = panel_chord(lattice, blade, j);
-        let sheet = sheet_at_controls(lattice, chord, &gamma[j * n..(j + 1) * n]);
+        let sheet = StripSheet::new(lattice, chord, &gamma[j * n..(j + 1) * n]).at(&lattice.s_c);
         let u = &u_c[j * n..(j + 1) * n];
         // Edge velocities; the trailing-edge value is held at the last interior control
         // point's: the finite-angle trailing edge is an inviscid stagnation point (linear

@@ -193,12 +193,7 @@ fn tip_strips_of_a_fast_closing_blade_carry_smooth_loads() {
     // from 0.5 R out the inflow angle between the undisturbed angle and the pitch angle
     // plus 0.1 rad (a cambered section lifts up to its zero-lift angle, a few degrees,
     // beyond the pitch angle; measured at most 0.012 rad beyond it at the tip).
-    let path = concat!(
-        env!("CARGO_MANIFEST_DIR"),
-        "/../../data/propellers/p1489r-surrogate.toml"
-    );
-    let prop = propeller_geom::Propeller::from_file(path).unwrap();
-    let blade = cfd_core::potential::BladeDescription::from_propeller(&prop).unwrap();
+    let blade = surrogate();
     for j in [0.0, 0.5] {
         let cond = Conditions::new(j, 10.0).unwrap();
         let r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(10, 12)).unwrap();
@@ -207,11 +202,15 @@ fn tip_strips_of_a_fast_closing_blade_carry_smooth_loads() {
             std::f64::consts::PI * 10.0 * blade.diameter,
         );
         let q_tip = 0.5 * cond.density * (v_a * v_a + tip * tip);
+        // At the control points; the leading-edge stations ahead of them carry the nose's
+        // suction peak (leading_edge_suction_converges_with_the_chordwise_count).
         let p = &r.pressure;
+        let columns = p.chord_fractions.len();
         let worst = p
             .face
-            .iter()
-            .chain(&p.back)
+            .chunks_exact(columns)
+            .chain(p.back.chunks_exact(columns))
+            .flat_map(|row| &row[columns - 12..])
             .fold(0.0f64, |m, v| m.max(v.abs()));
         assert!(
             worst < 3.0 * q_tip,
@@ -555,4 +554,53 @@ fn a_left_handed_propeller_has_its_right_handed_twins_open_water_curve() {
     );
     assert_eq!((l.point.kt, l.point.kq), (r.point.kt, r.point.kq));
     assert!(r.point.kt > 0.1, "{}", r.point.kt);
+}
+
+/// The seed surrogate's blade description.
+fn surrogate() -> cfd_core::potential::BladeDescription {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../data/propellers/p1489r-surrogate.toml"
+    );
+    let prop = propeller_geom::Propeller::from_file(path).unwrap();
+    cfd_core::potential::BladeDescription::from_propeller(&prop).unwrap()
+}
+
+#[test]
+fn leading_edge_suction_converges_with_the_chordwise_count() {
+    // Bollard on the seed surrogate (12 strips), the heaviest leading-edge loading. Linear
+    // theory's suction grows like 1 / sqrt(s) towards the edge: held constant ahead of the
+    // first control point, as the table did before Lighthill's correction, the back
+    // pressure at the edge follows the first control point (measured -7 kPa at 8 chordwise
+    // elements, -27 kPa at 24, at 0.9 R). Corrected and tabulated at fixed stations it
+    // converges: from 16 to 24 elements the nose suction at 0.7 / 0.9 R moves by 5.8 /
+    // 7.8 % (-77.7 to -82.2, -281.6 to -303.6 kPa) and the pressure at 0.4 to 5 % of the
+    // chord by 2 to 8 %. Pinned: 12 % and 10 %, and the nose within a factor 1.3 from 8
+    // to 24 elements (it grows with the slowly converging leading-edge singularity).
+    let blade = surrogate();
+    let cond = Conditions::new(0.0, 10.0).unwrap();
+    let field = |n: usize| {
+        let s = vlm::VlmSettings::with_panels(12, n);
+        vlm::solve(&blade, &cond, &s).unwrap().pressure
+    };
+    let (p8, p16, p24) = (field(8), field(16), field(24));
+    for x in [0.7, 0.9] {
+        let nose = [&p8, &p16, &p24].map(|p| p.at(x, 0.0, Side::Back));
+        eprintln!("nose suction at r/R {x}: {nose:?} Pa");
+        assert!(nose.iter().all(|v| v.is_finite() && *v < 0.0), "{nose:?}");
+        assert!((nose[2] / nose[1] - 1.0).abs() < 0.12, "r/R {x}: {nose:?}");
+        assert!(nose[2] / nose[0] < 1.3, "r/R {x}: {nose:?}");
+        for s in [0.004, 0.016, 0.05] {
+            let (a, b) = (p16.at(x, s, Side::Back), p24.at(x, s, Side::Back));
+            assert!((b / a - 1.0).abs() < 0.1, "r/R {x} s {s}: {a} {b}");
+        }
+    }
+    // Before the correction the edge took the first control point's value.
+    let first = |p: &cfd_core::potential::PressureField, n: usize| {
+        let s0 = p.chord_fractions[p.chord_fractions.len() - n];
+        p.at(0.9, s0, Side::Back)
+    };
+    let (f8, f24) = (first(&p8, 8), first(&p24, 24));
+    eprintln!("first control point at 0.9 R: {f8:.0} Pa (8), {f24:.0} Pa (24)");
+    assert!(f24 < 3.0 * f8, "{f8} {f24}");
 }
