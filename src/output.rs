@@ -369,6 +369,26 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
+/// Each step's measured wall time against the plan's estimate.
+fn step_times(md: &mut Markdown, results: &RunResults) {
+    if results.step_times.is_empty() {
+        return;
+    }
+    let rows: Vec<Vec<String>> = results
+        .step_times
+        .iter()
+        .map(|t| {
+            vec![
+                t.step.clone(),
+                t.estimated_s.map_or("-".into(), |e| format!("{e:.1}")),
+                format!("{:.1}", t.wall_s),
+            ]
+        })
+        .collect();
+    md.table(&["step", "estimated, s", "measured, s"], &rows);
+    md.paragraph(&format!("Whole run: {:.1} s.", results.wall_time_s));
+}
+
 /// What the edge submodels made of the full-field cases ([`crate::submodel`]): each window,
 /// its cells and peak against the whole blade's stress near its centre and its peak. Whole-blade
 /// ice cases that peak at an edge ([`crate::submodel::is_edge_peak`]) without a submodel
@@ -1082,6 +1102,7 @@ pub fn write_report(
     verdict_section(&mut md, &results.verdict, edge_submodels);
     md.heading("Plan");
     md.paragraph(&format!("```\n{}```", results.plan.to_text()));
+    step_times(&mut md, results);
     md.heading(&titled("Open water", "seed Table 6"));
     let ow = &results.open_water;
     let rows: Vec<Vec<String>> = (0..ow.j.len())

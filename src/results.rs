@@ -343,8 +343,21 @@ pub struct RunResults {
     pub verdict: Vec<VerdictRow>,
     /// Stages that did not complete, with the reason.
     pub missing: Vec<String>,
+    /// Wall time of each step of the plan that ran, against its estimate.
+    pub step_times: Vec<StepTime>,
     /// Total wall time, s.
     pub wall_time_s: f64,
+}
+
+/// The wall time of one step of the plan, against the plan's estimate.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct StepTime {
+    /// The step, as [`crate::plan::PlannedStep::step`] names it.
+    pub step: String,
+    /// The plan's estimate, s (`None` when the plan could not size it).
+    pub estimated_s: Option<f64>,
+    /// Measured wall time, s.
+    pub wall_s: f64,
 }
 
 impl RunResults {
@@ -371,7 +384,28 @@ impl RunResults {
             uri3_check: None,
             verdict: Vec::new(),
             missing: Vec::new(),
+            step_times: Vec::new(),
             wall_time_s: 0.0,
         }
+    }
+
+    /// Records the wall time of the plan's `step` since `start`, with the plan's estimate
+    /// (the sum over its entries of that name).
+    pub fn record_step(&mut self, step: &str, start: std::time::Instant) {
+        let planned: Vec<Option<f64>> = self
+            .plan
+            .steps
+            .iter()
+            .filter(|p| p.step == step)
+            .map(|p| p.estimated_s)
+            .collect();
+        let estimated_s = (!planned.is_empty())
+            .then(|| planned.iter().copied().sum::<Option<f64>>())
+            .flatten();
+        self.step_times.push(StepTime {
+            step: step.to_string(),
+            estimated_s,
+            wall_s: start.elapsed().as_secs_f64(),
+        });
     }
 }

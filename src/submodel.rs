@@ -444,6 +444,40 @@ pub fn edge_case(
     name: String,
     sigma_ref_mpa: f64,
 ) -> Result<Option<StrengthCase>, BrashError> {
+    let Some(edge) = edge_solution(c, name, sigma_ref_mpa)? else {
+        return Ok(None);
+    };
+    if let Some(path) = &c.vtu {
+        edge.write_vtu(path)?;
+    }
+    Ok(Some(edge.case))
+}
+
+/// An edge window's strength case with the window and its solution, kept to be written
+/// for ParaView later ([`EdgeSolution::write_vtu`]).
+pub struct EdgeSolution {
+    /// The window's strength case.
+    pub case: StrengthCase,
+    /// The window's FEM model.
+    pub window: BladeFem,
+    /// Its solution under the case.
+    pub solution: StaticSolution,
+}
+
+impl EdgeSolution {
+    /// Writes the window's mesh and stress field to `path` (VTU).
+    pub fn write_vtu(&self, path: &std::path::Path) -> Result<(), BrashError> {
+        fem_tet::io::write_vtu(path, &self.window.mesh, Some(&self.solution))?;
+        Ok(())
+    }
+}
+
+/// [`edge_case`] with the window and its solution, writing nothing (`c.vtu` is not used).
+pub fn edge_solution(
+    c: &EdgeCase<'_>,
+    name: String,
+    sigma_ref_mpa: f64,
+) -> Result<Option<EdgeSolution>, BrashError> {
     let (global, global_solution) = c.global;
     if c.footprint.is_nan() || c.footprint <= 0.0 {
         return Ok(None);
@@ -463,13 +497,10 @@ pub fn edge_case(
         contact: local.contact_pressures(&inside, c.footprint),
     };
     let solution = solve_set(&local, &analysis, &set, None, c.rps)?;
-    if let Some(path) = &c.vtu {
-        fem_tet::io::write_vtu(path, &local.mesh, Some(&solution))?;
-    }
     let Some((peak, element)) = core_peak(c.prop, &local, &window, c.footprint, &solution) else {
         return Ok(None);
     };
-    Ok(Some(StrengthCase {
+    let case = StrengthCase {
         peak_at: local.location_of(element),
         max_von_mises_mpa: peak,
         safety_factor: sigma_ref_mpa / peak,
@@ -484,6 +515,11 @@ pub fn edge_case(
             whole_blade_mpa: whole_mpa,
         }),
         ..case_of(&local, &solution, name, sigma_ref_mpa)
+    };
+    Ok(Some(EdgeSolution {
+        case,
+        window: local,
+        solution,
     }))
 }
 

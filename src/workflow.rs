@@ -270,31 +270,40 @@ pub fn case_of(
 fn pick_critical_instants(
     stage: &FullField<'_>,
     points: &mut [OperatingLoads],
-) -> Result<(), BrashError> {
+) -> Result<Vec<Option<SolvedFullField>>, BrashError> {
     let (scenario, fem, analysis) = (stage.scenario, stage.fem, stage.analysis);
     let footprint = scenario.contact_footprint_radius();
     let rps = scenario.operation.rps;
     let every = scenario.fem.edge_submodel && scenario.fem.edge_submodel_every_candidate;
+    let mut picked = Vec::with_capacity(points.len());
     for p in points.iter_mut() {
         let Some(ice) = &mut p.ice else {
+            picked.push(None);
             continue;
         };
         let mut stresses = Vec::with_capacity(ice.instants.len());
         let mut strip_stresses = Vec::with_capacity(ice.instants.len());
+        // The most stressed candidate's solved full field so far (the last of equal
+        // stresses, as the pick below), kept so that it is not solved again.
+        let mut best: Option<SolvedFullField> = None;
         for instant in &ice.instants {
             let scale = |r: f64| ice.strip_scale_of(instant, r);
             let set = LoadSet {
-                name: String::new(),
+                name: format!("J={} ice", p.j),
                 hydro: &p.tier1.pressure,
                 strip_scale: Some(&scale),
                 contact: fem.contact_pressures(&instant.contact, footprint),
             };
             let full = if every {
-                let cases = stage.cases(&set, &instant.contact, None)?;
-                cases
-                    .iter()
-                    .map(|c| c.max_von_mises_mpa)
-                    .fold(f64::NAN, f64::max)
+                let solved = stage.solve(&set, &instant.contact)?;
+                let peak = solved.peak_mpa();
+                if best
+                    .as_ref()
+                    .is_none_or(|b| peak.total_cmp(&b.peak_mpa()).is_ge())
+                {
+                    best = Some(solved);
+                }
+                peak
             } else {
                 // Only the peaks matter here, so the SF's reference stress is a placeholder.
                 strength_case(fem, analysis, &set, None, rps, 1.0)?.max_von_mises_mpa
@@ -310,8 +319,9 @@ fn pick_critical_instants(
             .map_or(0, |(k, _)| k);
         ice.candidate_stresses_mpa = stresses;
         ice.candidate_strip_stresses_mpa = strip_stresses;
+        picked.push(best);
     }
-    Ok(())
+    Ok(picked)
 }
 
 /// Fills each run's largest full-field and strip-method stresses over its own candidate
@@ -376,7 +386,9 @@ pub fn run(
         }
     };
 
+    let step = Instant::now();
     let (table, missing) = open_water(&blade, scenario, &plan);
+    results.record_step("open water", step);
     results.open_water = table;
     results.missing.extend(missing);
     crate::output::write_open_water(&folder, &results.open_water, scenario)?;
@@ -392,6 +404,7 @@ pub fn run(
         .chain(bollard)
         .collect();
     let bars = progress.then(indicatif::MultiProgress::new);
+    let step = Instant::now();
     // Tier 1 once per point: every run of it shares the pressure field.
     let tier1s: Vec<_> = js
         .par_iter()
@@ -471,6 +484,9 @@ pub fn run(
             (_, None) => {}
         }
     }
+    if scenario.active_ice().is_some() {
+        results.record_step("crushed-ice flow", step);
+    }
     for p in &points {
         if let Some(o) = &p.ice {
             results.ice_flow.push(o.point.clone());
@@ -487,6 +503,7 @@ pub fn run(
             "strength: tier 1 solved none of the operating points (see above)".to_string()
         });
     } else {
+        let step = Instant::now();
         match strength(scenario, &plan, &prop, &mut points, &folder) {
             Ok(cases) => {
                 largest_stress_per_run(&mut results.realisations, &points);
@@ -494,6 +511,7 @@ pub fn run(
             }
             Err(e) => results.missing.push(format!("strength: {e}")),
         }
+        results.record_step("blade strength", step);
     }
     finish(scenario, &plan, &prop, &folder, results, &points, start)
 }
@@ -508,7 +526,10 @@ fn finish(
     points: &[OperatingLoads],
     start: Instant,
 ) -> Result<RunResults, BrashError> {
-    match rule_check(scenario, plan, prop, folder) {
+    let step = Instant::now();
+    let check = rule_check(scenario, plan, prop, folder);
+    results.record_step("UR I3 rule check", step);
+    match check {
         Ok(check) => {
             folder.write_json("uri3.json", &check)?;
             results.uri3 = check.cases.clone();
@@ -568,9 +589,9 @@ fn strength(
         folder,
         sigma_ref,
     };
-    pick_critical_instants(&stage, points)?;
+    let mut picked = pick_critical_instants(&stage, points)?;
     let mut cases = Vec::new();
-    for p in points.iter() {
+    for (p, picked) in points.iter().zip(picked.iter_mut()) {
         let ow = LoadSet {
             name: format!("J={} open water", p.j),
             hydro: &p.tier1.pressure,
@@ -613,7 +634,11 @@ fn strength(
                 sigma_ref,
             )?));
             if scenario.fem.full_field {
-                let full = stage.cases(&set, &ice.critical_instant().contact, Some(&tag))?;
+                // With every candidate windowed, the pick solved the critical one already.
+                let full = match picked.take() {
+                    Some(solved) => stage.finish(solved, Some(&tag))?,
+                    None => stage.cases(&set, &ice.critical_instant().contact, Some(&tag))?,
+                };
                 cases.extend(full.into_iter().map(with_instant));
             }
         }
@@ -649,28 +674,70 @@ impl FullField<'_> {
         samples: &[crate::ice::ContactSample],
         tag: Option<&str>,
     ) -> Result<Vec<StrengthCase>, BrashError> {
+        let solved = self.solve(set, samples)?;
+        self.finish(solved, tag)
+    }
+
+    /// The full-field case of `set` and its edge submodel's solution, writing nothing.
+    fn solve(
+        &self,
+        set: &LoadSet<'_>,
+        samples: &[crate::ice::ContactSample],
+    ) -> Result<SolvedFullField, BrashError> {
         let rps = self.scenario.operation.rps;
         let solution = solve_set(self.fem, self.analysis, set, None, rps)?;
         let name = format!("{}, full field", set.name);
-        let mut cases = vec![case_of(self.fem, &solution, name.clone(), self.sigma_ref)];
-        if self.scenario.fem.edge_submodel {
-            let edge = crate::submodel::EdgeCase {
-                prop: self.prop,
-                global: (self.fem, &solution),
-                material: elastic_material(self.scenario)?,
-                set,
-                samples,
-                footprint: self.scenario.contact_footprint_radius(),
-                rps,
-                settings: self.plan.resolution.edge_window,
-                vtu: tag
-                    .filter(|_| self.scenario.output.vtk)
-                    .map(|tag| self.folder.path(&format!("edge_window_{tag}.vtu"))),
-            };
-            let name = format!("{name}, edge submodel");
-            cases.extend(crate::submodel::edge_case(&edge, name, self.sigma_ref)?);
+        let whole = case_of(self.fem, &solution, name.clone(), self.sigma_ref);
+        if !self.scenario.fem.edge_submodel {
+            return Ok(SolvedFullField { whole, edge: None });
         }
-        Ok(cases)
+        let edge = crate::submodel::EdgeCase {
+            prop: self.prop,
+            global: (self.fem, &solution),
+            material: elastic_material(self.scenario)?,
+            set,
+            samples,
+            footprint: self.scenario.contact_footprint_radius(),
+            rps,
+            settings: self.plan.resolution.edge_window,
+            vtu: None,
+        };
+        let name = format!("{name}, edge submodel");
+        let edge = crate::submodel::edge_solution(&edge, name, self.sigma_ref)?;
+        Ok(SolvedFullField { whole, edge })
+    }
+
+    /// The cases of a solved full field; its window written to `edge_window_<tag>.vtu`
+    /// with `output.vtk` and a `tag`.
+    fn finish(
+        &self,
+        solved: SolvedFullField,
+        tag: Option<&str>,
+    ) -> Result<Vec<StrengthCase>, BrashError> {
+        if let (Some(edge), Some(tag)) = (&solved.edge, tag)
+            && self.scenario.output.vtk
+        {
+            edge.write_vtu(&self.folder.path(&format!("edge_window_{tag}.vtu")))?;
+        }
+        let edge = solved.edge.map(|e| e.case);
+        Ok(std::iter::once(solved.whole).chain(edge).collect())
+    }
+}
+
+/// A full-field case and its edge submodel, solved ([`FullField::solve`]).
+struct SolvedFullField {
+    whole: StrengthCase,
+    edge: Option<crate::submodel::EdgeSolution>,
+}
+
+impl SolvedFullField {
+    /// The larger of the whole blade's and the window's peak, MPa.
+    fn peak_mpa(&self) -> f64 {
+        let edge = self
+            .edge
+            .as_ref()
+            .map_or(f64::NAN, |e| e.case.max_von_mises_mpa);
+        self.whole.max_von_mises_mpa.max(edge)
     }
 }
 

@@ -163,7 +163,23 @@ fn small_scene_runs_every_stage_and_its_results_hold_physically() {
     }
     let json: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("results.json")).unwrap()).unwrap();
-    assert!(json["wall_time_s"].as_f64().unwrap() > 0.0);
+    let wall = json["wall_time_s"].as_f64().unwrap();
+    assert!(wall > 0.0);
+    // Every step of the plan that ran has its wall time, and together they are the run's.
+    let steps = json["step_times"].as_array().unwrap();
+    let names: Vec<&str> = steps.iter().map(|t| t["step"].as_str().unwrap()).collect();
+    assert_eq!(
+        names,
+        [
+            "open water",
+            "crushed-ice flow",
+            "blade strength",
+            "UR I3 rule check"
+        ]
+    );
+    let sum: f64 = steps.iter().map(|t| t["wall_s"].as_f64().unwrap()).sum();
+    assert!(sum > 0.0 && sum <= wall, "{sum} {wall}");
+    assert!(steps.iter().all(|t| t["estimated_s"].as_f64().is_some()));
     std::fs::remove_dir_all(&out).ok();
 }
 
