@@ -414,6 +414,20 @@ mod tests {
     }
 
     fn blade() -> BladeDescription {
+        uniform_blade(
+            vec![0.0, 0.5, 1.0],
+            vec![0.0, 0.02, 0.0],
+            vec![0.0, 0.04, 0.0],
+        )
+    }
+
+    /// A blade of constant chord 0.25 D and P/D 1, every section of this camber and
+    /// thickness at `fractions`.
+    fn uniform_blade(
+        fractions: Vec<f64>,
+        camber: Vec<f64>,
+        thickness: Vec<f64>,
+    ) -> BladeDescription {
         let sections = [0.2, 0.6, 1.0]
             .iter()
             .map(|&x| BladeSection {
@@ -422,11 +436,11 @@ mod tests {
                 pitch_over_d: 1.0,
                 skew_rad: 0.0,
                 rake_over_d: 0.0,
-                camber: vec![0.0, 0.02, 0.0],
-                thickness: vec![0.0, 0.04, 0.0],
+                camber: camber.clone(),
+                thickness: thickness.clone(),
             })
             .collect();
-        BladeDescription::new(4, 0.22, 0.2, vec![0.0, 0.5, 1.0], sections).unwrap()
+        BladeDescription::new(4, 0.22, 0.2, fractions, sections).unwrap()
     }
 
     #[test]
@@ -482,19 +496,8 @@ mod tests {
                     - 0.1036 * u.powi(4))
                 + edge
         };
-        let sections = [0.2, 0.6, 1.0]
-            .iter()
-            .map(|&x| BladeSection {
-                r_over_r: x,
-                chord_over_d: 0.25,
-                pitch_over_d: 1.0,
-                skew_rad: 0.0,
-                rake_over_d: 0.0,
-                camber: vec![0.0; fractions.len()],
-                thickness: fractions.iter().map(|&u| t(u).max(0.0)).collect(),
-            })
-            .collect();
-        BladeDescription::new(4, 0.22, 0.2, fractions, sections).unwrap()
+        let thickness = fractions.iter().map(|&u| t(u).max(0.0)).collect();
+        uniform_blade(fractions.clone(), vec![0.0; fractions.len()], thickness)
     }
 
     #[test]
