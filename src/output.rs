@@ -369,6 +369,48 @@ fn peak_place(case: &StrengthCase) -> String {
     case.peak_at.map_or("-".into(), |p| p.to_string())
 }
 
+/// Where tier 1's pressure at the strength stage's points reached the cavitation floor
+/// ([`crate::workflow::cavitation_floor`]): the floor and, per J, how many table values it
+/// raised (they sit exactly at it).
+fn cavitation_floor_line(
+    md: &mut Markdown,
+    scenario: &Scenario,
+    prop: &Propeller,
+    points: &[OperatingLoads],
+) {
+    let Ok(floor) = crate::workflow::cavitation_floor(scenario, prop.diameter()) else {
+        return;
+    };
+    let counts: Vec<String> = points
+        .iter()
+        .map(|p| {
+            let field = &p.tier1.pressure;
+            let at_floor = field
+                .face
+                .iter()
+                .chain(&field.back)
+                .filter(|&&v| v == floor);
+            format!(
+                "J = {}: {} of {}",
+                p.j,
+                at_floor.count(),
+                field.face.len() + field.back.len()
+            )
+        })
+        .collect();
+    if counts.is_empty() {
+        return;
+    }
+    md.paragraph(&format!(
+        "Tier 1's blade pressure is floored at the vapour pressure, p_v - p_inf = {:.1} kPa \
+         at the shaft's depth of {:.3} m (a sheet cavity; docs/hydrodynamics.md, \
+         \"Cavitation floor\"). Table values at the floor: {}.",
+        floor / 1e3,
+        scenario.operation.shaft_depth_for(prop.diameter()),
+        counts.join("; ")
+    ));
+}
+
 /// Each step's measured wall time against the plan's estimate.
 fn step_times(md: &mut Markdown, results: &RunResults) {
     if results.step_times.is_empty() {
@@ -1088,7 +1130,7 @@ pub fn write_report(
     scenario: &Scenario,
     prop: &Propeller,
     results: &RunResults,
-    _points: &[OperatingLoads],
+    points: &[OperatingLoads],
 ) -> Result<(), BrashError> {
     let seed = is_seed_case(scenario).then(seed_tables);
     let titled = |title: &str, seed_ref: &str| match &seed {
@@ -1138,6 +1180,7 @@ pub fn write_report(
     };
     md.table(header, &rows);
     md.paragraph(&format!("Model: {}.", ow.model));
+    cavitation_floor_line(&mut md, scenario, prop, points);
     md.image("open water", "open_water.svg");
     md.heading(&titled("Crushed-ice flow", "seed Table 7"));
     if scenario.active_ice().is_none() {

@@ -439,6 +439,12 @@ fn a_point_run_twice_takes_its_critical_instant_from_both_runs() {
     assert!(report.contains("Independent runs"), "{report}");
     assert!(report.contains(&format!(" of run {}", run + 1)), "{report}");
     assert!(report.contains("open `frames_j0_50.pvd`"), "{report}");
+    // The cavitation floor at one diameter's depth, and how much of J = 0.5's table it cut.
+    assert!(
+        report.contains("floored at the vapour pressure, p_v - p_inf = -101.1 kPa")
+            && report.contains("Table values at the floor: J = 0.5: "),
+        "{report}"
+    );
     // The verdict opens the report and is in results.json.
     assert_eq!(results.verdict[0].check, "crushed-ice flow (seed eq. 19)");
     assert!(
