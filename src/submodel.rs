@@ -427,9 +427,9 @@ pub fn strongest_edge_contact<'s>(
 ///
 /// 1. its contact on an edge under which the whole blade is most stressed
 ///    ([`strongest_edge_contact`]);
-/// 2. in a case without contacts (open water), the whole blade's largest stress within
-///    [`CONTACT_EDGE_BAND`] of an edge: the hydrodynamic suction at the leading edge, which
-///    tier 1 resolves at fixed leading-edge stations with Lighthill's correction
+/// 2. in a case without contacts (open water, or an ice instant that has none), the whole
+///    blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge: the hydrodynamic
+///    suction at the leading edge, which tier 1 resolves at fixed leading-edge stations with Lighthill's correction
 ///    ([`cfd_core::potential::leading_edge`]). At bollard the quick window gives 4.53 /
 ///    4.86 / 4.95 MPa on 12×10 / 20×16 / 30×24 panels (docs/workflow.md, "Edge
 ///    submodel"). An ice case's hydrodynamic load is its open-water case's times the strip
