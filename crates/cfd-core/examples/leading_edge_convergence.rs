@@ -69,6 +69,9 @@ fn main() -> Res<()> {
     draw(&rows, &format!("{root}/docs/tier1-leading-edge-cost.svg"))
 }
 
+/// A chart series: its label, colour and the reading it plots.
+type Series = (&'static str, RGBColor, fn(&Row) -> f64);
+
 fn draw(rows: &[Row], path: &str) -> Res<()> {
     let area = SVGBackend::new(path, (760, 500)).into_drawing_area();
     area.fill(&WHITE)?;
@@ -90,7 +93,7 @@ fn draw(rows: &[Row], path: &str) -> Res<()> {
         .x_label_formatter(&|t| format!("{t:.2}"))
         .y_desc("suction on the back, -(p - p_inf) (kPa)")
         .draw()?;
-    let series: [(&str, RGBColor, fn(&Row) -> f64); 3] = [
+    let series: [Series; 3] = [
         ("nose, Lighthill-corrected", BLUE, |r| -r.nose),
         ("1 % of the chord", GREEN, |r| -r.one_percent),
         ("first control point (the edge before)", RED, |r| {
