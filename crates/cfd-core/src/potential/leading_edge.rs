@@ -47,17 +47,20 @@ pub fn stations_before(first_control: f64) -> Vec<f64> {
 }
 
 /// Lighthill's factor `sqrt(X / (X + rho / 2))` at distance `x_from_edge` (m) behind a
-/// nose of radius `rho` (m); 0 at the nose, 1 far from it.
+/// nose of radius `rho` (m); 0 at the nose (and ahead of it), 1 far from it; NaN for a NaN
+/// argument.
 pub fn lighthill_factor(x_from_edge: f64, rho: f64) -> f64 {
-    let x = x_from_edge.max(0.0);
+    let x = if x_from_edge < 0.0 { 0.0 } else { x_from_edge };
     (x / (x + 0.5 * rho)).sqrt()
 }
 
 /// The vortex-sheet strength times Lighthill's factor at chord fraction `s`, for a sheet
 /// written as `gamma = h / sqrt(s)` (h is smooth at the edge, `2 U A0` in thin-aerofoil
-/// theory): `h sqrt(c / (s c + rho / 2))`, finite at the nose.
+/// theory): `h sqrt(c / (s c + rho / 2))`, finite at the nose (`s` below 0 counts as the
+/// nose); NaN for a NaN argument.
 pub fn sheet_times_factor(h: f64, s: f64, chord: f64, rho: f64) -> f64 {
-    h * (chord / (s.max(0.0) * chord + 0.5 * rho)).sqrt()
+    let s = if s < 0.0 { 0.0 } else { s };
+    h * (chord / (s * chord + 0.5 * rho)).sqrt()
 }
 
 /// Squared corrected speeds (back, face) of one surface point: the mean velocity `v` and
@@ -130,6 +133,18 @@ mod tests {
         assert_eq!((b, f), (16.0, 16.0));
         let (b, f) = side_speeds2([3.0, 0.0, 0.0], e_c, e_s, 1.0, 2.0);
         assert_eq!((b, f), (16.0, 4.0));
+    }
+
+    #[test]
+    fn nan_gives_nan_and_ahead_of_the_nose_is_the_nose() {
+        assert!(lighthill_factor(f64::NAN, 1e-3).is_nan());
+        assert!(lighthill_factor(0.1, f64::NAN).is_nan());
+        assert!(sheet_times_factor(1.0, f64::NAN, 0.1, 1e-3).is_nan());
+        assert_eq!(lighthill_factor(-1.0, 1e-3), 0.0);
+        assert_eq!(
+            sheet_times_factor(1.0, -0.5, 0.1, 1e-3),
+            sheet_times_factor(1.0, 0.0, 0.1, 1e-3)
+        );
     }
 
     #[test]
