@@ -67,8 +67,10 @@
 //! - [`potential`], tier 1: steady potential flow by a vortex-lattice lifting surface with
 //!   thickness sources (PUF-2 / MPUF-3A style, Kerwin & Lee 1978), giving KT, KQ, the radial
 //!   circulation and loads, and the face and back pressure the FEM loads need
-//!   ([`potential::PressureField`]); [`potential::section`] holds the zero-lift angle
-//!   (Abbott & von Doenhoff 1959) and the section drag shared by all tiers.
+//!   ([`potential::PressureField`], its leading edge corrected by Lighthill's rule in
+//!   [`potential::leading_edge`] and floored at the vapour pressure by
+//!   [`potential::PressureField::apply_cavitation_floor`]); [`potential::section`] holds the
+//!   zero-lift angle (Abbott & von Doenhoff 1959) and the section drag shared by all tiers.
 //! - [`rotor`], tier 2: the blades as rotating actuator lines (Sorensen & Shen 2002) that
 //!   put body forces into the flow solver above, calibrated to tier 1's circulation, with
 //!   the force spread by a Gaussian (Shives & Crawford 2013); actuator-disk momentum theory
