@@ -14,10 +14,9 @@
 //! included: the speed `(U sqrt(X) +- U A0 sqrt(c)) / sqrt(X + rho / 2)` of potential flow
 //! round the parabola `y^2 = 2 rho X` is `f` times the linear `U (1 +- A0 sqrt(c / X))`. It
 //! puts the stagnation point on the face at `X = A0^2 c` and the suction peak
-//! `q_max / U = sqrt(1 + 2 A0^2 c / rho)` just behind the nose (Kerwin & Lee 1978 apply it
-//! to propeller lifting surfaces in PUF-2). On a swept edge it acts on the velocity normal
-//! to the edge; the component along the edge passes the nose unchanged (infinite swept
-//! wing).
+//! `q_max / U = sqrt(1 + 2 A0^2 c / rho)` just behind the nose. On a swept edge it acts on
+//! the velocity normal to the edge; the component along the edge passes the nose unchanged
+//! (infinite swept wing).
 //!
 //! ```
 //! use cfd_core::potential::leading_edge::{lighthill_factor, sheet_times_factor};
