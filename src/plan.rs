@@ -52,10 +52,12 @@ impl Default for UnitCosts {
         Self {
             // The ice scene's flow (RK3, TVD, multigrid pressure, actuator line) with the
             // three quick points sharing two cores: 21 M cell updates per point took 37-60 s
-            // of CFD (load average 3.5).
-            fv_cell_update_s: 2.5e-6,
-            dem_particle_step_s: 1.0 / 1.5e7,
-            dem_step_s: 1.0e-5,
+            // of CFD (load average 3.5); the three costs then scaled by 0.72 to the default
+            // run's crushed-ice step on the idle machine (131-143 s measured against 189.5 s
+            // estimated with 2.5e-6, 1 / 1.5e7 and 1e-5).
+            fv_cell_update_s: 1.8e-6,
+            dem_particle_step_s: 1.0 / 2.1e7,
+            dem_step_s: 7.2e-6,
             panel_influence_s: 2.0e-8,
             fem_dof_s: 2.0e-5,
             // Criterion `edge_submodel/quick_window_unit_contact`: 4.24 s.
@@ -193,9 +195,11 @@ impl Plan {
             why: "the standard check the superposition result is judged against; the finer \
                   blade shows how far its peaks move with the mesh"
                 .into(),
+            // Each blade is factored once for its five load cases.
             estimated_s: estimate(
-                5.0 * (fem_cost(res.fem_grid, costs)
-                    + fem_cost(crate::rules::finer_grid(res.fem_grid), costs)),
+                (1.0 + 4.0 * FURTHER_LOAD_CASE_COST)
+                    * (fem_cost(res.fem_grid, costs)
+                        + fem_cost(crate::rules::finer_grid(res.fem_grid), costs)),
             ),
         });
         let estimated_total_s = steps.iter().filter_map(|s| s.estimated_s).sum();
@@ -421,7 +425,14 @@ fn tier0_kt(prop: &Propeller, scenario: &Scenario, j: f64) -> f64 {
     kt.map_or(0.2, |r| r.point.kt)
 }
 
-/// The cost of one FEM solve on a blade `grid`, s.
+/// Cost of a further load case on an already factored blade, over the first case's
+/// (mesh, assembly, factorisation and solve): fitted to the default run's rule check, five
+/// cases on each of two blades in 2.7 to 3.0 s, against 9.4 s estimated when every case
+/// was costed as a first one.
+const FURTHER_LOAD_CASE_COST: f64 = 0.12;
+
+/// Seconds of one FEM load case on a fresh blade of `grid` (TET10 node count times
+/// [`UnitCosts::fem_dof_s`] per dof).
 fn fem_cost(grid: [usize; 3], costs: &UnitCosts) -> f64 {
     let [s, c, t] = grid;
     let nodes = ((2 * s + 1) * (2 * c + 1) * (2 * t + 1)) as f64;
@@ -473,11 +484,22 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
 /// screen, measured on the default case (about 10 of 24 windows).
 const EDGE_WINDOW_SHARE: f64 = 0.4;
 
+/// Share of the edge windows that need their own factorisation: the others fall on
+/// stations an earlier window of the stage used ([`crate::submodel::WindowCache`]).
+/// Measured on the default run: 8 factorisations for 18 windows.
+const EDGE_WINDOW_FACTORED_SHARE: f64 = 0.45;
+
+/// Cost of a window whose factor is reused, over a factored one's: the cuts re-prescribed,
+/// one solve and the stress recovery. Measured on the default run: 0.25 to 0.33 s against
+/// 2.9 to 4.6 s.
+const REUSED_WINDOW_COST: f64 = 0.09;
+
 /// Estimated seconds of the edge windows: one per ice point, or one per candidate instant
 /// (`fem.edge_submodel_every_candidate`), times [`EDGE_WINDOW_SHARE`], and one for each
 /// point's open-water case (its leading-edge suction, with `fem.full_field`); each the quick
 /// window's cost scaled by its elements to the power 1.35 (the standard and fine windows'
-/// measured 11 and 27 s against 4.3).
+/// measured 11 and 27 s against 4.3), the share [`EDGE_WINDOW_FACTORED_SHARE`] of them at
+/// full cost and the rest at [`REUSED_WINDOW_COST`] of it.
 fn edge_windows_cost(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> f64 {
     if scenario.active_ice().is_none() || !scenario.fem.edge_submodel {
         return 0.0;
@@ -492,7 +514,9 @@ fn edge_windows_cost(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -
     let this = res.edge_window.nominal_elements() as f64;
     let open_water = if scenario.fem.full_field { points } else { 0 };
     let windows = (points * per_point) as f64 * EDGE_WINDOW_SHARE + open_water as f64;
-    windows * costs.quick_edge_window_s * (this / quick).powf(1.35)
+    let share =
+        EDGE_WINDOW_FACTORED_SHARE + (1.0 - EDGE_WINDOW_FACTORED_SHARE) * REUSED_WINDOW_COST;
+    windows * share * costs.quick_edge_window_s * (this / quick).powf(1.35)
 }
 
 #[cfg(test)]

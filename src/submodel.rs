@@ -27,6 +27,8 @@ use fem_tet::{
 };
 use propeller_geom::{BladeWindow, Propeller, TetOrder};
 use serde::{Deserialize, Serialize};
+use std::cell::{Cell, RefCell};
+use typed_arena::Arena;
 
 /// How an edge window is sized and meshed, lengths in contact footprint radii a.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -259,6 +261,26 @@ pub fn window_analysis<'w>(
     global: &BladeFem,
     solution: &StaticSolution,
 ) -> Result<StaticAnalysis<'w>, BrashError> {
+    let constraints = window_constraints(window, global, solution)?;
+    let options = SolverOptions {
+        precision: FactorPrecision::DoubleUpTo(crate::blade::DOUBLE_FACTOR_MAX_VALUES),
+        ..SolverOptions::default()
+    };
+    Ok(StaticAnalysis::with_options(
+        &window.mesh,
+        material,
+        &constraints,
+        options,
+    )?)
+}
+
+/// The window's cut faces held at the whole blade's displacement, its root (if it reaches
+/// the hub) clamped.
+fn window_constraints(
+    window: &BladeFem,
+    global: &BladeFem,
+    solution: &StaticSolution,
+) -> Result<Vec<Dirichlet>, BrashError> {
     // Matched in the grid's parameters, not in space: on the thin, curved edge the two
     // meshes' facets differ, and a spatial match there puts spurious strain into the cut.
     let mut constraints = fem_tet::submodel::cut_constraints_mapped(
@@ -272,16 +294,127 @@ pub fn window_analysis<'w>(
     if window.mesh.face_group(ROOT).is_ok() {
         constraints.push(Dirichlet::fixed(ROOT));
     }
-    let options = SolverOptions {
-        precision: FactorPrecision::DoubleUpTo(crate::blade::DOUBLE_FACTOR_MAX_VALUES),
-        ..SolverOptions::default()
-    };
-    Ok(StaticAnalysis::with_options(
-        &window.mesh,
-        material,
-        &constraints,
-        options,
-    )?)
+    Ok(constraints)
+}
+
+/// Where a [`WindowCache`] keeps its window models: an arena, so that the factored
+/// analyses, which borrow their models, can be kept beside them (`WindowModels::new()`).
+pub type WindowModels = Arena<BladeFem>;
+
+/// Bytes of window factors a [`WindowCache`] keeps by default: 3 GiB, five quick windows
+/// (about 600 MB each, 76 M values) or one standard one.
+pub const WINDOW_CACHE_BYTES: usize = 3 << 30;
+
+/// Edge windows met again are not factored again. Ice contacts are sampled at the blade
+/// surface's nodes, so the candidate instants of one J, and of neighbouring J, put many
+/// windows on the same stations (the default run: 18 windows on 8). The window's stiffness
+/// does not depend on the whole-blade solution that drives its cuts, only its right-hand
+/// side does ([`StaticAnalysis::set_prescribed`]), so one factorisation serves every case
+/// windowed there. The cache keeps every window's model (a few MB) and, within a byte
+/// budget, the factored analyses, dropping the least recently used first. One cache
+/// belongs to one propeller.
+pub struct WindowCache<'a> {
+    prop: &'a Propeller,
+    models: &'a WindowModels,
+    entries: RefCell<Vec<CachedWindow<'a>>>,
+    budget_bytes: usize,
+    clock: Cell<u64>,
+    factorisations: Cell<usize>,
+    solves: Cell<usize>,
+}
+
+struct CachedWindow<'a> {
+    window: BladeWindow,
+    material: Material,
+    model: &'a BladeFem,
+    analysis: Option<StaticAnalysis<'a>>,
+    last_used: u64,
+}
+
+impl<'a> WindowCache<'a> {
+    /// A cache for windows of `prop`, their models allocated in `models`, keeping at most
+    /// `budget_bytes` of factors (0: none kept between solves).
+    pub fn new(prop: &'a Propeller, models: &'a WindowModels, budget_bytes: usize) -> Self {
+        Self {
+            prop,
+            models,
+            entries: RefCell::new(Vec::new()),
+            budget_bytes,
+            clock: Cell::new(0),
+            factorisations: Cell::new(0),
+            solves: Cell::new(0),
+        }
+    }
+
+    /// Windows solved and factorisations made so far.
+    pub fn counts(&self) -> (usize, usize) {
+        (self.solves.get(), self.factorisations.get())
+    }
+
+    /// Runs `f` on the model of `window` and its analysis, driven at its cuts by the
+    /// whole-blade `solution` on `global`: factored on first use, re-prescribed after.
+    fn with_analysis<R>(
+        &self,
+        window: &BladeWindow,
+        material: Material,
+        (global, solution): (&BladeFem, &StaticSolution),
+        f: impl FnOnce(&BladeFem, &StaticAnalysis<'a>) -> Result<R, BrashError>,
+    ) -> Result<R, BrashError> {
+        let now = self.clock.get() + 1;
+        self.clock.set(now);
+        let mut entries = self.entries.borrow_mut();
+        let k = match entries
+            .iter()
+            .position(|e| e.window == *window && e.material == material)
+        {
+            Some(k) => k,
+            None => {
+                let model = &*self.models.alloc(BladeFem::window(self.prop, window)?);
+                entries.push(CachedWindow {
+                    window: window.clone(),
+                    material,
+                    model,
+                    analysis: None,
+                    last_used: now,
+                });
+                entries.len() - 1
+            }
+        };
+        let entry = &mut entries[k];
+        entry.last_used = now;
+        let model = entry.model;
+        let analysis = match entry.analysis.take() {
+            Some(mut a) => {
+                a.set_prescribed(&window_constraints(model, global, solution)?)?;
+                a
+            }
+            None => {
+                self.factorisations.set(self.factorisations.get() + 1);
+                window_analysis(model, material, global, solution)?
+            }
+        };
+        self.solves.set(self.solves.get() + 1);
+        let result = f(model, &analysis);
+        entries[k].analysis = Some(analysis);
+        Self::evict(&mut entries, self.budget_bytes);
+        result
+    }
+
+    /// Drops the least recently used factors until the kept ones fit `budget` bytes.
+    fn evict(entries: &mut [CachedWindow<'a>], budget: usize) {
+        let bytes =
+            |e: &CachedWindow<'_>| e.analysis.as_ref().map_or(0, |a| a.stats().factor_bytes);
+        while entries.iter().map(bytes).sum::<usize>() > budget {
+            let Some(oldest) = entries
+                .iter_mut()
+                .filter(|e| e.analysis.is_some())
+                .min_by_key(|e| e.last_used)
+            else {
+                return;
+            };
+            oldest.analysis = None;
+        }
+    }
 }
 
 /// How far outside the whole blade's parameter box a window node may lie (round-off).
@@ -444,7 +577,9 @@ pub fn edge_case(
     name: String,
     sigma_ref_mpa: f64,
 ) -> Result<Option<StrengthCase>, BrashError> {
-    let Some(edge) = edge_solution(c, name, sigma_ref_mpa)? else {
+    let models = WindowModels::new();
+    let cache = WindowCache::new(c.prop, &models, 0);
+    let Some(edge) = edge_solution(c, name, sigma_ref_mpa, &cache)? else {
         return Ok(None);
     };
     if let Some(path) = &c.vtu {
@@ -472,55 +607,65 @@ impl EdgeSolution {
     }
 }
 
-/// [`edge_case`] with the window and its solution, writing nothing (`c.vtu` is not used).
+/// [`edge_case`] with the window and its solution, writing nothing (`c.vtu` is not used);
+/// the window's factor taken from, and kept in, `cache`.
+///
+/// Errors: as [`edge_case`], and a cache of another propeller than `c.prop`.
 pub fn edge_solution(
     c: &EdgeCase<'_>,
     name: String,
     sigma_ref_mpa: f64,
+    cache: &WindowCache<'_>,
 ) -> Result<Option<EdgeSolution>, BrashError> {
-    let (global, global_solution) = c.global;
+    if !std::ptr::eq(c.prop, cache.prop) {
+        return Err(BrashError::stage(
+            "edge submodel",
+            "the window cache belongs to another propeller",
+        ));
+    }
     if c.footprint.is_nan() || c.footprint <= 0.0 {
         return Ok(None);
     }
-    let whole_mpa = BladeFem::peak_von_mises_mpa(global_solution);
+    let whole_mpa = BladeFem::peak_von_mises_mpa(c.global.1);
     let Some((centre, on, edge_mpa)) = window_centre(c, whole_mpa) else {
         return Ok(None);
     };
     let window = edge_window(c.prop, &centre, c.footprint, &c.settings)?;
-    let local = BladeFem::window(c.prop, &window)?;
-    let analysis = window_analysis(&local, c.material, global, global_solution)?;
-    let (inside, crossing) = contacts_inside(c.prop, &window, c.samples, c.footprint);
-    let set = LoadSet {
-        name: name.clone(),
-        hydro: c.set.hydro,
-        strip_scale: c.set.strip_scale,
-        contact: local.contact_pressures(&inside, c.footprint),
-    };
-    let solution = solve_set(&local, &analysis, &set, None, c.rps)?;
-    let Some((peak, element)) = core_peak(c.prop, &local, &window, c.footprint, &solution) else {
-        return Ok(None);
-    };
-    let case = StrengthCase {
-        peak_at: local.location_of(element),
-        max_von_mises_mpa: peak,
-        safety_factor: sigma_ref_mpa / peak,
-        edge_submodel: Some(SubmodelInfo {
-            r_over_r: ends(&window.r_over_r),
-            chord_fraction: ends(&window.chord_fraction),
-            elements: local.elements(),
-            centre: on,
-            contacts: inside.len(),
-            crossing_force_n: crossing,
-            whole_blade_edge_mpa: edge_mpa,
-            whole_blade_mpa: whole_mpa,
-        }),
-        ..case_of(&local, &solution, name, sigma_ref_mpa)
-    };
-    Ok(Some(EdgeSolution {
-        case,
-        window: local,
-        solution,
-    }))
+    cache.with_analysis(&window, c.material, c.global, |local, analysis| {
+        let (inside, crossing) = contacts_inside(c.prop, &window, c.samples, c.footprint);
+        let set = LoadSet {
+            name: name.clone(),
+            hydro: c.set.hydro,
+            strip_scale: c.set.strip_scale,
+            contact: local.contact_pressures(&inside, c.footprint),
+        };
+        let solution = solve_set(local, analysis, &set, None, c.rps)?;
+        let Some((peak, element)) = core_peak(c.prop, local, &window, c.footprint, &solution)
+        else {
+            return Ok(None);
+        };
+        let case = StrengthCase {
+            peak_at: local.location_of(element),
+            max_von_mises_mpa: peak,
+            safety_factor: sigma_ref_mpa / peak,
+            edge_submodel: Some(SubmodelInfo {
+                r_over_r: ends(&window.r_over_r),
+                chord_fraction: ends(&window.chord_fraction),
+                elements: local.elements(),
+                centre: on,
+                contacts: inside.len(),
+                crossing_force_n: crossing,
+                whole_blade_edge_mpa: edge_mpa,
+                whole_blade_mpa: whole_mpa,
+            }),
+            ..case_of(local, &solution, name.clone(), sigma_ref_mpa)
+        };
+        Ok(Some(EdgeSolution {
+            case,
+            window: local.clone(),
+            solution,
+        }))
+    })
 }
 
 /// Where [`edge_case`] centres its window, what is there, and the whole blade's stress

@@ -580,12 +580,19 @@ fn strength(
     let analysis = fem.analysis(elastic_material(scenario)?)?;
     let rps = scenario.operation.rps;
     let strips = scenario.fem.strips;
+    let window_models = crate::submodel::WindowModels::new();
+    let windows = crate::submodel::WindowCache::new(
+        prop,
+        &window_models,
+        crate::submodel::WINDOW_CACHE_BYTES,
+    );
     let stage = FullField {
         scenario,
         plan,
         prop,
         fem: &fem,
         analysis: &analysis,
+        windows: &windows,
         folder,
         sigma_ref,
     };
@@ -660,6 +667,8 @@ struct FullField<'a> {
     prop: &'a Propeller,
     fem: &'a BladeFem,
     analysis: &'a fem_tet::StaticAnalysis<'a>,
+    /// The edge windows' models and factors, reused where windows meet again.
+    windows: &'a crate::submodel::WindowCache<'a>,
     folder: &'a RunFolder,
     sigma_ref: f64,
 }
@@ -703,7 +712,7 @@ impl FullField<'_> {
             vtu: None,
         };
         let name = format!("{name}, edge submodel");
-        let edge = crate::submodel::edge_solution(&edge, name, self.sigma_ref)?;
+        let edge = crate::submodel::edge_solution(&edge, name, self.sigma_ref, self.windows)?;
         Ok(SolvedFullField { whole, edge })
     }
 

@@ -217,6 +217,90 @@ fn edge_case_windows_a_contact_at_the_edge_and_nothing_else() {
     assert!(run(&[]).is_none());
 }
 
+/// A window met again is not factored again ([`brash::submodel::WindowCache`]): two cases
+/// with their contact at the same station, one 1 N and one 3 N with the blade's own
+/// pressure, give through one cache exactly what fresh windows give (`edge_case`, whose
+/// cache keeps nothing), with one factorisation; a cache of another propeller is refused.
+#[test]
+fn a_window_cache_factors_a_station_once_and_changes_nothing() {
+    use brash::submodel::{EdgeCase, WindowCache, edge_case, edge_solution};
+    use brash::workflow::LoadSet;
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let a = scenario.contact_footprint_radius();
+    let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
+    let analysis = global.analysis(material).unwrap();
+    let field = |p: f64| cfd_core::potential::PressureField {
+        r_over_r: vec![0.2, 1.0],
+        chord_fractions: vec![0.0, 1.0],
+        face: vec![p; 4],
+        back: vec![-p; 4],
+    };
+    let cases = [(1.0, field(0.0)), (3.0, field(2e3))];
+    let solved: Vec<_> = cases
+        .iter()
+        .map(|(force, hydro)| {
+            let samples = vec![ContactSample {
+                force: *force,
+                ..unit_contact(&prop, 0.9, 0.05)
+            }];
+            let set = LoadSet {
+                name: "J=0.5 ice".into(),
+                hydro,
+                strip_scale: None,
+                contact: global.contact_pressures(&samples, a),
+            };
+            let solution =
+                brash::workflow::solve_set(&global, &analysis, &set, None, 10.0).unwrap();
+            (samples, set, solution)
+        })
+        .collect();
+    let edge = |k: usize| {
+        let (samples, set, solution) = &solved[k];
+        EdgeCase {
+            prop: &prop,
+            global: (&global, solution),
+            material,
+            set,
+            samples,
+            footprint: a,
+            rps: 10.0,
+            settings: WindowSettings::default(),
+            vtu: None,
+        }
+    };
+    let name = || "J=0.5 ice, full field, edge submodel".to_string();
+    let fresh: Vec<_> = (0..2)
+        .map(|k| edge_case(&edge(k), name(), 364.0).unwrap().unwrap())
+        .collect();
+    let run = |budget: usize| {
+        let models = brash::submodel::WindowModels::new();
+        let cache = WindowCache::new(&prop, &models, budget);
+        let stresses: Vec<f64> = (0..2)
+            .map(|k| {
+                let s = edge_solution(&edge(k), name(), 364.0, &cache)
+                    .unwrap()
+                    .unwrap();
+                s.case.max_von_mises_mpa
+            })
+            .collect();
+        (stresses, cache.counts())
+    };
+    let (kept, counts) = run(brash::submodel::WINDOW_CACHE_BYTES);
+    assert_eq!(counts, (2, 1));
+    for (k, f) in fresh.iter().enumerate() {
+        assert_eq!(kept[k], f.max_von_mises_mpa, "case {k}");
+    }
+    assert!(fresh[1].max_von_mises_mpa > 2.0 * fresh[0].max_von_mises_mpa);
+    let other = Propeller::from_spec("b-series:4:0.55:1.0:0.25").unwrap();
+    let models = brash::submodel::WindowModels::new();
+    let foreign = WindowCache::new(&other, &models, 0);
+    let err = edge_solution(&edge(0), name(), 364.0, &foreign)
+        .err()
+        .unwrap();
+    assert!(err.to_string().contains("another propeller"), "{err}");
+}
+
 /// Without contacts the window goes to the whole blade's largest stress at an edge. At
 /// bollard that is tier 1's suction at the leading edge near the tip, which the window
 /// resolves once tier 1 does (Lighthill's correction at fixed leading-edge stations, the

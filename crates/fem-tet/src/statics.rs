@@ -286,6 +286,41 @@ impl<'m> StaticAnalysis<'m> {
         Ok(())
     }
 
+    /// Replaces the prescribed displacements by those of `constraints`, keeping the factor:
+    /// the free-dof stiffness K_ff does not depend on the prescribed values, only the
+    /// right-hand side's −K_fp u_p does, and that is re-assembled. For a submodel driven
+    /// at its cuts by several global solutions, one factorisation serves them all.
+    ///
+    /// Errors: constraints that hold other dofs than the analysis' (the count of dofs that
+    /// differ, [`FemError::InvalidParameter`]), unknown groups, non-finite values.
+    pub fn set_prescribed(&mut self, constraints: &[Dirichlet]) -> Result<()> {
+        let new = DofMap::new(self.mesh, constraints)?;
+        let differing = new
+            .constrained
+            .iter()
+            .zip(&self.dofs.constrained)
+            .filter(|(a, b)| a != b)
+            .count();
+        if differing > 0 {
+            return Err(FemError::InvalidParameter {
+                field: "constraints (dofs differing from the analysis')",
+                value: differing as f64,
+                limit: "0: the same constrained dofs as the analysis was built with",
+            });
+        }
+        self.dofs.prescribed = new.prescribed;
+        let tab = Tabulated::new(
+            &rules(self.mesh.order()).0,
+            self.mesh.order().nodes_per_cell(),
+        );
+        let material = self.material;
+        self.stiffness.prescribed_rhs = assemble(self.mesh, &self.dofs, &self.pattern, |x, ke| {
+            element_stiffness(x, &tab, &material, ke)
+        })
+        .prescribed_rhs;
+        Ok(())
+    }
+
     /// Sizes and timings of the set-up.
     pub fn stats(&self) -> SetupStats {
         self.stats

@@ -198,3 +198,59 @@ fn submodel_bad_input_is_an_error() {
     let other = generate::box_mesh([1.0, 0.1, 0.1], [2, 1, 1], ElementOrder::Linear).unwrap();
     assert!(displacements_at(&other, &s, &[[0.5, 0.05, 0.05]], 0.0).is_err());
 }
+
+/// One factorisation serves a submodel driven by several global solutions: re-prescribing
+/// the cut displacements ([`StaticAnalysis::set_prescribed`]) gives what a fresh analysis
+/// with those displacements gives, to round-off, and constraints on other dofs are refused.
+#[test]
+fn re_prescribed_cut_displacements_match_a_fresh_analysis() {
+    let global = generate::box_mesh([1.0, 0.2, 0.02], [20, 6, 2], ElementOrder::Quadratic).unwrap();
+    let analysis = StaticAnalysis::new(&global, nab(), &[Dirichlet::fixed("x0")]).unwrap();
+    let bend = analysis
+        .solve(&[Load::Gravity {
+            acceleration: [0.0, 0.0, -9.81],
+        }])
+        .unwrap();
+    let twist = analysis
+        .solve(&[Load::Gravity {
+            acceleration: [0.0, 30.0, 5.0],
+        }])
+        .unwrap();
+    let mut local = generate::box_mesh([0.2, 0.2, 0.02], [9, 7, 3], ElementOrder::Quadratic)
+        .unwrap()
+        .map_points(|p| [p[0] + 0.41, p[1], p[2]])
+        .unwrap();
+    let cut: Vec<_> = [
+        local.face_group("x0").unwrap(),
+        local.face_group("x1").unwrap(),
+    ]
+    .concat();
+    local.add_face_group("cut", &cut).unwrap();
+    let gravity = [Load::Gravity {
+        acceleration: [0.0, 0.0, -9.81],
+    }];
+    let bc_bend = cut_constraints(&local, "cut", &global, &bend, 0.0).unwrap();
+    let bc_twist = cut_constraints(&local, "cut", &global, &twist, 0.0).unwrap();
+    let mut reused = StaticAnalysis::new(&local, nab(), &bc_bend).unwrap();
+    let first = reused.solve(&gravity).unwrap();
+    reused.set_prescribed(&bc_twist).unwrap();
+    let second = reused.solve(&gravity).unwrap();
+    let fresh = StaticAnalysis::new(&local, nab(), &bc_twist)
+        .unwrap()
+        .solve(&gravity)
+        .unwrap();
+    let peak = |s: &fem_tet::StaticSolution| s.max_von_mises().0;
+    assert!((peak(&first) - peak(&second)).abs() > 0.1 * peak(&second));
+    for (a, b) in second.element_stress.iter().zip(&fresh.element_stress) {
+        for k in 0..6 {
+            assert!((a[k] - b[k]).abs() <= 1e-9 * peak(&fresh), "{a:?} {b:?}");
+        }
+    }
+    let other = reused
+        .set_prescribed(&[Dirichlet::fixed("x0")])
+        .unwrap_err();
+    assert!(
+        matches!(other, FemError::InvalidParameter { field, .. } if field.starts_with("constraints")),
+        "{other}"
+    );
+}
