@@ -316,13 +316,7 @@ fn ice_flow_step(
             };
         }
     };
-    let cost = |s: &SceneSizes| {
-        let cells = s.cells.iter().product::<usize>() as f64;
-        let fv = cells * s.coupling_steps as f64 * costs.fv_cell_update_s;
-        let dem_steps = (s.coupling_steps * s.substeps) as f64;
-        let particle_steps = s.particles_requested as f64 * 0.5 * (s.end_s / s.dem_dt);
-        fv + dem_steps * costs.dem_step_s + particle_steps * costs.dem_particle_step_s
-    };
+    let cost = |s: &SceneSizes| ice_scene_cost_s(s, costs);
     // Each point runs `ice.realisations` times, the runs' release delays under a blade
     // passage apart (negligible here).
     let runs = scenario.active_ice().map_or(1, |ice| ice.realisations);
@@ -365,6 +359,17 @@ fn ice_flow_step(
         ),
         estimated_s: estimate(total / threads),
     }
+}
+
+/// Estimated seconds of one ice scene of sizes `s` on one thread: its fluid cell updates,
+/// DEM steps and particle steps (half the requested particles on average over the run) at
+/// `costs`.
+pub fn ice_scene_cost_s(s: &SceneSizes, costs: &UnitCosts) -> f64 {
+    let cells = s.cells.iter().product::<usize>() as f64;
+    let fv = cells * s.coupling_steps as f64 * costs.fv_cell_update_s;
+    let dem_steps = (s.coupling_steps * s.substeps) as f64;
+    let particle_steps = s.particles_requested as f64 * 0.5 * (s.end_s / s.dem_dt);
+    fv + dem_steps * costs.dem_step_s + particle_steps * costs.dem_particle_step_s
 }
 
 /// How the ice leaves the injector at the first ice-flow J, for the plan.

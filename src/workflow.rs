@@ -324,6 +324,35 @@ fn pick_critical_instants(
     Ok(picked)
 }
 
+/// `run` of every job, returned in the order of `jobs`, run on the thread pool by the
+/// longest-processing-time-first rule of list scheduling: the jobs sorted by decreasing
+/// `cost` (equal costs in their order), each thread taking the next one as it finishes
+/// (Graham, SIAM J. Appl. Math. 17 (1969) 416: within 4/3 of the shortest schedule).
+fn longest_first<T: Sync, R: Send>(
+    jobs: &[T],
+    cost: impl Fn(&T) -> f64,
+    run: impl Fn(&T) -> R + Sync,
+) -> Vec<R> {
+    use std::sync::atomic::{AtomicUsize, Ordering};
+    let costs: Vec<f64> = jobs.iter().map(cost).collect();
+    let mut order: Vec<usize> = (0..jobs.len()).collect();
+    order.sort_by(|&a, &b| costs[b].total_cmp(&costs[a]));
+    let next = AtomicUsize::new(0);
+    let workers = rayon::current_num_threads().clamp(1, jobs.len().max(1));
+    let mut ran: Vec<(usize, R)> = (0..workers)
+        .into_par_iter()
+        .flat_map_iter(|_| {
+            std::iter::from_fn(|| {
+                let i = *order.get(next.fetch_add(1, Ordering::Relaxed))?;
+                Some((i, run(&jobs[i])))
+            })
+            .collect::<Vec<_>>()
+        })
+        .collect();
+    ran.sort_by_key(|&(i, _)| i);
+    ran.into_iter().map(|(_, r)| r).collect()
+}
+
 /// Fills each run's largest full-field and strip-method stresses over its own candidate
 /// instants.
 fn largest_stress_per_run(rows: &mut [RealisationRow], points: &[OperatingLoads]) {
@@ -439,22 +468,35 @@ pub fn run(
             })
         })
         .collect();
-    let outcomes: Vec<_> = jobs
-        .par_iter()
-        .map(|&(k, realisation)| {
-            scenario.active_ice().map(|_| {
-                crate::scene::simulate(
-                    scenario,
-                    &plan,
-                    &prop,
-                    &points[k].tier1,
-                    realisation,
-                    &folder,
-                    bars.as_ref(),
-                )
-            })
+    // Longest scenes first, each thread taking the next as it finishes: the bollard point,
+    // twice as long as the others, no longer starts last behind one of them.
+    let scene_cost = |&(k, _): &(usize, Realisation)| {
+        let p = &points[k];
+        crate::scene::SceneSizes::new(
+            scenario,
+            &plan.resolution,
+            &prop,
+            p.j,
+            p.tier1.point.kt,
+            0.0,
+        )
+        .map_or(0.0, |s| {
+            crate::plan::ice_scene_cost_s(&s, &UnitCosts::default())
         })
-        .collect();
+    };
+    let outcomes = longest_first(&jobs, scene_cost, |&(k, realisation)| {
+        scenario.active_ice().map(|_| {
+            crate::scene::simulate(
+                scenario,
+                &plan,
+                &prop,
+                &points[k].tier1,
+                realisation,
+                &folder,
+                bars.as_ref(),
+            )
+        })
+    });
     for (&(k, realisation), outcome) in jobs.iter().zip(outcomes) {
         let ice = match outcome {
             None => None,
@@ -787,6 +829,37 @@ fn rule_check(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The jobs run longest first (one thread: in that order exactly), ties in their
+    /// order, and their results come back in the jobs' order, also on two threads.
+    #[test]
+    fn longest_first_runs_the_costly_jobs_first_and_keeps_the_order() {
+        let jobs = [1.0, 5.0, 3.0, 5.0, 0.5];
+        let started = std::sync::Mutex::new(Vec::new());
+        let one = rayon::ThreadPoolBuilder::new()
+            .num_threads(1)
+            .build()
+            .unwrap();
+        let out = one.install(|| {
+            longest_first(
+                &jobs,
+                |&c| c,
+                |&c| {
+                    started.lock().unwrap().push(c);
+                    2.0 * c
+                },
+            )
+        });
+        assert_eq!(out, vec![2.0, 10.0, 6.0, 10.0, 1.0]);
+        assert_eq!(*started.lock().unwrap(), vec![5.0, 5.0, 3.0, 1.0, 0.5]);
+        let two = rayon::ThreadPoolBuilder::new()
+            .num_threads(2)
+            .build()
+            .unwrap();
+        let out = two.install(|| longest_first(&jobs, |&c| c, |&c| -c));
+        assert_eq!(out, vec![-1.0, -5.0, -3.0, -5.0, -0.5]);
+        assert!(longest_first(&[] as &[f64], |&c| c, |&c| c).is_empty());
+    }
 
     #[test]
     fn tier_1_settings_follow_the_plan_and_the_calibration_switch() {
