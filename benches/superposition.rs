@@ -4,7 +4,7 @@
 //! factorised TET10 blade), and the whole UR I3 check of the quick blade at full scale
 //! (mesh, factorisation, five load cases, fatigue amplitude, spindle torques) and its edge
 //! thickness, and the same check on its mesh check's finer blade; the quick edge submodel
-//! under a unit contact. The solvers have their own benches in their crates.
+//! under a unit contact, factored and with its factor reused. The solvers have their own benches in their crates.
 
 use brash::blade::BladeFem;
 use brash::ice::ContactSample;
@@ -130,6 +130,40 @@ fn bench(c: &mut Criterion) {
             brash::submodel::core_peak(&prop, &local, &window, footprint, &sol)
         })
     });
+    // The same window met again through a window cache: its factor kept, the cuts
+    // re-prescribed from the whole blade, one solve and the core peak.
+    let still = cfd_core::potential::PressureField {
+        r_over_r: vec![0.2, 1.0],
+        chord_fractions: vec![0.0, 1.0],
+        face: vec![0.0; 4],
+        back: vec![0.0; 4],
+    };
+    let set = brash::workflow::LoadSet {
+        name: "unit contact".into(),
+        hydro: &still,
+        strip_scale: None,
+        contact: fem.contact_pressures(&[contact], footprint),
+    };
+    let case = brash::submodel::EdgeCase {
+        prop: &prop,
+        global: (&fem, &whole),
+        material,
+        set: &set,
+        samples: &[contact],
+        footprint,
+        rps: 0.0,
+        settings,
+        vtu: None,
+    };
+    let models = brash::submodel::WindowModels::new();
+    let cache =
+        brash::submodel::WindowCache::new(&prop, &models, brash::submodel::WINDOW_CACHE_BYTES);
+    let solve = || {
+        brash::submodel::edge_solution(black_box(&case), "unit contact".into(), 364.0, &cache)
+            .expect("window")
+    };
+    solve();
+    edge.bench_function("quick_window_unit_contact_reused", |b| b.iter(solve));
     edge.finish();
     c.bench_function("uri3_edge_check_32_stations", |b| {
         b.iter(|| {
