@@ -428,7 +428,17 @@ fn step_times(md: &mut Markdown, results: &RunResults) {
         })
         .collect();
     md.table(&["step", "estimated, s", "measured, s"], &rows);
-    md.paragraph(&format!("Whole run: {:.1} s.", results.wall_time_s));
+    let windows = results.edge_windows.map_or(String::new(), |w| {
+        format!(
+            " The blade strength step solved {} edge windows on {} factorisations (a window \
+             on a station met before reuses its factor).",
+            w.solved, w.factorisations
+        )
+    });
+    md.paragraph(&format!(
+        "Whole run: {:.1} s.{windows}",
+        results.wall_time_s
+    ));
 }
 
 /// What the edge submodels made of the full-field cases ([`crate::submodel`]): each window,
@@ -463,13 +473,17 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
             let centre = match info.centre {
                 crate::submodel::WindowCentre::Contact => "near the contact on the whole blade",
                 crate::submodel::WindowCentre::EdgeStress => {
-                    "at the edge on the whole blade (no contacts)"
+                    "at the edge on the whole blade (its largest edge stress away from any \
+                     edge contact's window)"
                 }
             };
+            let other = info.other_window_mpa.map_or(String::new(), |mpa| {
+                format!("; its other window {mpa:.2} MPa")
+            });
             format!(
                 "{whole}: {:.2} MPa ({}) on a window of r/R {:.3}-{:.3}, chord {:.0}-{:.0} % \
                  ({} elements, {} contacts{crossing}), against {:.2} MPa {centre} \
-                 (x{:.2}) and its peak of {:.2} MPa{governs}",
+                 (x{:.2}) and its peak of {:.2} MPa{governs}{other}",
                 s.max_von_mises_mpa,
                 s.peak_at.map_or("-".into(), |p| p.to_string()),
                 info.r_over_r[0],
@@ -486,9 +500,9 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
         .collect();
     if !resolved.is_empty() {
         md.paragraph(&format!(
-            "Edge submodels (a finer window of the blade about the contact at an edge under \
-             which the whole blade is most stressed or, without contacts, about its largest \
-             stress at an edge, the cuts held at the whole blade's \
+            "Edge submodels (finer windows of the blade about the contact at an edge under \
+             which the whole blade is most stressed and about its largest stress at an edge \
+             outside that window, the larger of the two kept, the cuts held at the whole blade's \
              displacement, the stress read at least one footprint radius from the cuts; \
              docs/workflow.md, \"Edge submodel\"): {}.",
             resolved.join("; ")
@@ -1961,6 +1975,7 @@ mod tests {
             crossing_force_n: 0.0,
             whole_blade_edge_mpa: 2.0,
             whole_blade_mpa: 2.6,
+            other_window_mpa: None,
         });
         results.strength.push(sub);
         let mut md = Markdown::new("t");

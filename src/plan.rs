@@ -60,8 +60,9 @@ impl Default for UnitCosts {
             dem_step_s: 7.2e-6,
             panel_influence_s: 2.0e-8,
             fem_dof_s: 2.0e-5,
-            // Criterion `edge_submodel/quick_window_unit_contact`: 4.24 s.
-            quick_edge_window_s: 4.2,
+            // The default run's factored quick windows: 2.9 to 4.6 s, 3.2 s on average
+            // (criterion `edge_submodel/quick_window_unit_contact`, alone: 4.12 s).
+            quick_edge_window_s: 3.2,
         }
     }
 }
@@ -485,22 +486,23 @@ fn fem_step(scenario: &Scenario, res: &Resolution, costs: &UnitCosts) -> Planned
     }
 }
 
-/// Share of an ice run's candidate instants whose edge contact passes the submodel's
-/// screen, measured on the default case (about 10 of 24 windows).
-const EDGE_WINDOW_SHARE: f64 = 0.4;
+/// Edge windows per candidate instant of an ice run: up to two pass the submodel's screen
+/// (the strongest edge contact's and the largest edge stress outside it). Measured on the
+/// default case: 29 windows for 24 candidates, beside the 4 open-water ones.
+const EDGE_WINDOW_SHARE: f64 = 1.2;
 
 /// Share of the edge windows that need their own factorisation: the others fall on
 /// stations an earlier window of the stage used ([`crate::submodel::WindowCache`]).
-/// Measured on the default run: 8 factorisations for 18 windows.
-const EDGE_WINDOW_FACTORED_SHARE: f64 = 0.45;
+/// Measured on the default run: 13 factorisations for 33 windows.
+const EDGE_WINDOW_FACTORED_SHARE: f64 = 0.4;
 
 /// Cost of a window whose factor is reused, over a factored one's: the cuts re-prescribed,
 /// one solve and the stress recovery. Measured on the default run: 0.25 to 0.33 s against
 /// 2.9 to 4.6 s.
 const REUSED_WINDOW_COST: f64 = 0.09;
 
-/// Estimated seconds of the edge windows: one per ice point, or one per candidate instant
-/// (`fem.edge_submodel_every_candidate`), times [`EDGE_WINDOW_SHARE`], and one for each
+/// Estimated seconds of the edge windows: [`EDGE_WINDOW_SHARE`] per ice point, or per
+/// candidate instant (`fem.edge_submodel_every_candidate`), and one for each
 /// point's open-water case (its leading-edge suction, with `fem.full_field`); each the quick
 /// window's cost scaled by its elements to the power 1.35 (the standard and fine windows'
 /// measured 11 and 27 s against 4.3), the share [`EDGE_WINDOW_FACTORED_SHARE`] of them at

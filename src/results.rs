@@ -345,8 +345,21 @@ pub struct RunResults {
     pub missing: Vec<String>,
     /// Wall time of each step of the plan that ran, against its estimate.
     pub step_times: Vec<StepTime>,
+    /// Edge windows the strength step solved, and the factorisations they took
+    /// ([`crate::submodel::WindowCache`]); `None` without edge submodels.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub edge_windows: Option<EdgeWindowCounts>,
     /// Total wall time, s.
     pub wall_time_s: f64,
+}
+
+/// How many edge windows a run solved, on how many factorisations.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
+pub struct EdgeWindowCounts {
+    /// Windows solved.
+    pub solved: usize,
+    /// Factorisations they took: the others reused a window station's factor.
+    pub factorisations: usize,
 }
 
 /// The wall time of one step of the plan, against the plan's estimate.
@@ -385,6 +398,7 @@ impl RunResults {
             verdict: Vec::new(),
             missing: Vec::new(),
             step_times: Vec::new(),
+            edge_windows: None,
             wall_time_s: 0.0,
         }
     }

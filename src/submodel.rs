@@ -460,6 +460,9 @@ pub struct SubmodelInfo {
     pub whole_blade_edge_mpa: f64,
     /// The whole blade's peak, MPa.
     pub whole_blade_mpa: f64,
+    /// The peak of the case's other window, if it had two (an edge contact's and the
+    /// largest edge stress outside it, [`edge_case`]) and this one governs, MPa.
+    pub other_window_mpa: Option<f64>,
 }
 
 /// What an edge window is centred on ([`edge_case`]).
@@ -468,8 +471,9 @@ pub struct SubmodelInfo {
 pub enum WindowCentre {
     /// The edge contact under which the whole blade is most stressed.
     Contact,
-    /// The whole blade's largest stress at an edge in a case without contacts: the
-    /// hydrodynamic suction at the leading edge.
+    /// The whole blade's largest stress at an edge outside the contact's window (anywhere
+    /// at an edge in a case without contacts): the hydrodynamic suction at the leading
+    /// edge, or another contact's stress.
     EdgeStress,
 }
 
@@ -556,22 +560,24 @@ pub fn strongest_edge_contact<'s>(
         .max_by(|a, b| a.1.total_cmp(&b.1))
 }
 
-/// The case re-solved on an edge window, named `name`, centred on
+/// The case re-solved on edge windows, named `name`, centred on
 ///
 /// 1. its contact on an edge under which the whole blade is most stressed
 ///    ([`strongest_edge_contact`]);
-/// 2. in a case without contacts (open water, or an ice instant that has none), the whole
-///    blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge: the hydrodynamic
-///    suction at the leading edge, which tier 1 resolves at fixed leading-edge stations with Lighthill's correction
-///    ([`cfd_core::potential::leading_edge`]). At bollard the quick window gives 4.53 /
-///    4.86 / 4.95 MPa on 12×10 / 20×16 / 30×24 panels (docs/workflow.md, "Edge
-///    submodel"). An ice case's hydrodynamic load is its open-water case's times the strip
-///    scale, so its open-water case's window stands for it;
+/// 2. the whole blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge outside
+///    that contact's window (anywhere at an edge in a case without contacts: open water,
+///    or an ice instant that has none). That is the hydrodynamic suction at the leading
+///    edge, which tier 1 resolves at fixed leading-edge stations with Lighthill's
+///    correction ([`cfd_core::potential::leading_edge`]), and which in an ice case is the
+///    open-water load times the strip scale; or another contact's stress. At bollard the
+///    quick window gives 4.53 / 4.86 / 4.95 MPa on 12×10 / 20×16 / 30×24 panels
+///    (docs/workflow.md, "Edge submodel");
 ///
-/// if that stress could set the blade's peak once resolved: at least the whole-blade peak
-/// over [`EDGE_UNDER_RESOLUTION`]. `None` otherwise, or without a footprint to size the
-/// window by. Its stress is the window's core peak ([`core_peak`]), its safety factor
-/// against `sigma_ref_mpa`.
+/// each if its stress could set the blade's peak once resolved: at least the whole-blade
+/// peak over [`EDGE_UNDER_RESOLUTION`]. The case is the window with the larger core peak
+/// ([`core_peak`]), the other's in [`SubmodelInfo::other_window_mpa`]; its safety factor
+/// against `sigma_ref_mpa`. `None` if no window passes the screen, or without a footprint
+/// to size the windows by.
 pub fn edge_case(
     c: &EdgeCase<'_>,
     name: String,
@@ -608,7 +614,7 @@ impl EdgeSolution {
 }
 
 /// [`edge_case`] with the window and its solution, writing nothing (`c.vtu` is not used);
-/// the window's factor taken from, and kept in, `cache`.
+/// the windows' factors taken from, and kept in, `cache`.
 ///
 /// Errors: as [`edge_case`], and a cache of another propeller than `c.prop`.
 pub fn edge_solution(
@@ -627,21 +633,58 @@ pub fn edge_solution(
         return Ok(None);
     }
     let whole_mpa = BladeFem::peak_von_mises_mpa(c.global.1);
-    let Some((centre, on, edge_mpa)) = window_centre(c, whole_mpa) else {
+    let mut solved = Vec::new();
+    for centre in window_centres(c, whole_mpa)? {
+        if let Some(s) = solve_window(c, &name, sigma_ref_mpa, cache, centre, whole_mpa)? {
+            solved.push(s);
+        }
+    }
+    let governing = (0..solved.len()).max_by(|&a, &b| {
+        let mpa = |k: usize| solved[k].case.max_von_mises_mpa;
+        mpa(a).total_cmp(&mpa(b))
+    });
+    let Some(k) = governing else {
         return Ok(None);
     };
-    let window = edge_window(c.prop, &centre, c.footprint, &c.settings)?;
-    cache.with_analysis(&window, c.material, c.global, |local, analysis| {
-        let (inside, crossing) = contacts_inside(c.prop, &window, c.samples, c.footprint);
+    let other = solved
+        .iter()
+        .enumerate()
+        .find(|&(j, _)| j != k)
+        .map(|(_, s)| s.case.max_von_mises_mpa);
+    let mut edge = solved.swap_remove(k);
+    if let Some(info) = edge.case.edge_submodel.as_mut() {
+        info.other_window_mpa = other;
+    }
+    Ok(Some(edge))
+}
+
+/// Where a window goes, what is there and the whole blade's stress near it (MPa).
+struct Centre {
+    on: WindowCentre,
+    whole_blade_edge_mpa: f64,
+    window: BladeWindow,
+}
+
+/// The window about `centre`, solved under the case: its core peak as a strength case.
+fn solve_window(
+    c: &EdgeCase<'_>,
+    name: &str,
+    sigma_ref_mpa: f64,
+    cache: &WindowCache<'_>,
+    centre: Centre,
+    whole_mpa: f64,
+) -> Result<Option<EdgeSolution>, BrashError> {
+    let window = &centre.window;
+    cache.with_analysis(window, c.material, c.global, |local, analysis| {
+        let (inside, crossing) = contacts_inside(c.prop, window, c.samples, c.footprint);
         let set = LoadSet {
-            name: name.clone(),
+            name: name.to_owned(),
             hydro: c.set.hydro,
             strip_scale: c.set.strip_scale,
             contact: local.contact_pressures(&inside, c.footprint),
         };
         let solution = solve_set(local, analysis, &set, None, c.rps)?;
-        let Some((peak, element)) = core_peak(c.prop, local, &window, c.footprint, &solution)
-        else {
+        let Some((peak, element)) = core_peak(c.prop, local, window, c.footprint, &solution) else {
             return Ok(None);
         };
         let case = StrengthCase {
@@ -652,13 +695,14 @@ pub fn edge_solution(
                 r_over_r: ends(&window.r_over_r),
                 chord_fraction: ends(&window.chord_fraction),
                 elements: local.elements(),
-                centre: on,
+                centre: centre.on,
                 contacts: inside.len(),
                 crossing_force_n: crossing,
-                whole_blade_edge_mpa: edge_mpa,
+                whole_blade_edge_mpa: centre.whole_blade_edge_mpa,
                 whole_blade_mpa: whole_mpa,
+                other_window_mpa: None,
             }),
-            ..case_of(local, &solution, name.clone(), sigma_ref_mpa)
+            ..case_of(local, &solution, name.to_owned(), sigma_ref_mpa)
         };
         Ok(Some(EdgeSolution {
             case,
@@ -668,31 +712,56 @@ pub fn edge_solution(
     })
 }
 
-/// Where [`edge_case`] centres its window, what is there, and the whole blade's stress
-/// near it (MPa), if it passes the screen.
-fn window_centre(c: &EdgeCase<'_>, whole_mpa: f64) -> Option<(PeakLocation, WindowCentre, f64)> {
+/// Where [`edge_case`] centres its windows, each only if it passes the screen (the whole
+/// blade's stress there at least its peak over [`EDGE_UNDER_RESOLUTION`]):
+///
+/// - with contacts, the edge contact under which the whole blade is most stressed;
+/// - the whole blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge outside that
+///   contact's window (anywhere at an edge without contacts): the hydrodynamic suction at
+///   the leading edge, whose load in an ice case is the open-water one times the strip
+///   scale, or another contact's stress.
+fn window_centres(c: &EdgeCase<'_>, whole_mpa: f64) -> Result<Vec<Centre>, BrashError> {
     let (global, solution) = c.global;
-    let (at, on, mpa) = if c.samples.iter().any(|s| s.force > 0.0) {
-        let (s, mpa) = strongest_edge_contact(c.prop, global, solution, c.samples, c.footprint)?;
+    let passes = |mpa: f64| mpa > 0.0 && mpa * EDGE_UNDER_RESOLUTION >= whole_mpa;
+    let mut centres = Vec::new();
+    if c.samples.iter().any(|s| s.force > 0.0)
+        && let Some((s, mpa)) =
+            strongest_edge_contact(c.prop, global, solution, c.samples, c.footprint)
+        && passes(mpa)
+    {
         let at = PeakLocation {
             r_over_r: s.r_over_r,
             chord_fraction: s.chord_fraction,
             surface: s.tag,
         };
-        (at, WindowCentre::Contact, mpa)
-    } else {
-        let at_edge = |e: usize| {
-            let u = global.element_params(e)[1];
-            !(CONTACT_EDGE_BAND..=1.0 - CONTACT_EDGE_BAND).contains(&u)
+        let window = edge_window(c.prop, &at, c.footprint, &c.settings)?;
+        centres.push(Centre {
+            on: WindowCentre::Contact,
+            whole_blade_edge_mpa: mpa,
+            window,
+        });
+    }
+    let outside_contact_window = |e: usize| {
+        let [r, u, _] = global.element_params(e);
+        let at_edge = !(CONTACT_EDGE_BAND..=1.0 - CONTACT_EDGE_BAND).contains(&u);
+        let inside = |w: &BladeWindow| {
+            let ([r0, r1], [u0, u1]) = (ends(&w.r_over_r), ends(&w.chord_fraction));
+            (r0..=r1).contains(&r) && (u0..=u1).contains(&u)
         };
-        let (e, sigma) = crate::blade::peak_element_where(solution, at_edge)?;
-        (
-            global.location_of(e)?,
-            WindowCentre::EdgeStress,
-            sigma / 1e6,
-        )
+        at_edge && !centres.iter().any(|k| inside(&k.window))
     };
-    (mpa > 0.0 && mpa * EDGE_UNDER_RESOLUTION >= whole_mpa).then_some((at, on, mpa))
+    if let Some((e, sigma)) = crate::blade::peak_element_where(solution, outside_contact_window)
+        && passes(sigma / 1e6)
+        && let Some(at) = global.location_of(e)
+    {
+        let window = edge_window(c.prop, &at, c.footprint, &c.settings)?;
+        centres.push(Centre {
+            on: WindowCentre::EdgeStress,
+            whole_blade_edge_mpa: sigma / 1e6,
+            window,
+        });
+    }
+    Ok(centres)
 }
 
 #[cfg(test)]

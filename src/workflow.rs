@@ -20,7 +20,7 @@ use crate::error::BrashError;
 use crate::ice::{IceFlowOutcome, Realisation};
 use crate::plan::{Plan, UnitCosts};
 use crate::report::RunFolder;
-use crate::results::{OpenWater, RealisationRow, RunResults, StrengthCase};
+use crate::results::{EdgeWindowCounts, OpenWater, RealisationRow, RunResults, StrengthCase};
 use crate::rules::{self, RuleCheck, RuleInputs};
 use crate::scenario::{Fidelity, Scenario};
 use cfd_core::potential::{self, BladeDescription, Conditions, PressureField, vlm};
@@ -547,9 +547,10 @@ pub fn run(
     } else {
         let step = Instant::now();
         match strength(scenario, &plan, &prop, &mut points, &folder) {
-            Ok(cases) => {
+            Ok((cases, windows)) => {
                 largest_stress_per_run(&mut results.realisations, &points);
                 results.strength = cases;
+                results.edge_windows = windows;
             }
             Err(e) => results.missing.push(format!("strength: {e}")),
         }
@@ -615,7 +616,7 @@ fn strength(
     prop: &Propeller,
     points: &mut [OperatingLoads],
     folder: &RunFolder,
-) -> Result<Vec<StrengthCase>, BrashError> {
+) -> Result<(Vec<StrengthCase>, Option<EdgeWindowCounts>), BrashError> {
     let sigma_ref = sigma_ref(scenario)?;
     let order = element_order(scenario);
     let fem = BladeFem::new(prop, fem_grid(plan), order)?;
@@ -699,7 +700,12 @@ fn strength(
     if scenario.output.vtk {
         crate::output::write_blade_vtu(folder, &fem, &analysis, points, scenario)?;
     }
-    Ok(cases)
+    let (solved, factorisations) = windows.counts();
+    let counts = (solved > 0).then_some(EdgeWindowCounts {
+        solved,
+        factorisations,
+    });
+    Ok((cases, counts))
 }
 
 /// What the full-field cases of the strength stage share.

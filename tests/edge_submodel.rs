@@ -162,10 +162,11 @@ fn contacts_are_sorted_by_where_their_footprint_lies() {
     assert_eq!(crossing, 0.25);
 }
 
-/// `edge_case` re-solves a case on a window about its contact at the edge, and only then:
-/// a unit contact at 0.9 R, 5 % chord, with no other load, gives a window case within the
-/// quick window's measured range, named after the case, its peak under the contact; the
-/// same contact at mid-chord, or no contact, gives none.
+/// `edge_case` re-solves a case on a window about its contact at the edge: a unit contact
+/// at 0.9 R, 5 % chord, with no other load, gives a window case within the quick window's
+/// measured range, named after the case, its peak under the contact; the same contact at
+/// mid-chord is not windowed (a window, if any, goes to the largest edge stress), and no
+/// load gives none.
 #[test]
 fn edge_case_windows_a_contact_at_the_edge_and_nothing_else() {
     use brash::submodel::{EdgeCase, edge_case};
@@ -213,14 +214,26 @@ fn edge_case_windows_a_contact_at_the_edge_and_nothing_else() {
         (at.r_over_r - 0.9).abs() < 0.01 && at.chord_fraction < 0.08,
         "{at}"
     );
-    assert!(run(&[unit_contact(&prop, 0.9, 0.5)]).is_none());
+    // At mid-chord the contact is not windowed; a window there goes to the largest edge
+    // stress instead.
+    let mid = run(&[unit_contact(&prop, 0.9, 0.5)]);
+    if let Some(case) = &mid {
+        let info = case.edge_submodel.as_ref().unwrap();
+        assert_eq!(
+            info.centre,
+            brash::submodel::WindowCentre::EdgeStress,
+            "{case:?}"
+        );
+        assert_eq!(info.contacts, 0, "{case:?}");
+    }
     assert!(run(&[]).is_none());
 }
 
 /// A window met again is not factored again ([`brash::submodel::WindowCache`]): two cases
 /// with their contact at the same station, one 1 N and one 3 N with the blade's own
 /// pressure, give through one cache exactly what fresh windows give (`edge_case`, whose
-/// cache keeps nothing), with one factorisation; a cache of another propeller is refused.
+/// cache keeps nothing), with one factorisation per station; a cache of another propeller
+/// is refused.
 #[test]
 fn a_window_cache_factors_a_station_once_and_changes_nothing() {
     use brash::submodel::{EdgeCase, WindowCache, edge_case, edge_solution};
@@ -286,8 +299,10 @@ fn a_window_cache_factors_a_station_once_and_changes_nothing() {
             .collect();
         (stresses, cache.counts())
     };
+    // Each case has two windows, its contact's and its largest edge stress outside it,
+    // both on the same stations in the two cases.
     let (kept, counts) = run(brash::submodel::WINDOW_CACHE_BYTES);
-    assert_eq!(counts, (2, 1));
+    assert_eq!(counts, (4, 2));
     for (k, f) in fresh.iter().enumerate() {
         assert_eq!(kept[k], f.max_von_mises_mpa, "case {k}");
     }
@@ -363,4 +378,64 @@ fn an_open_water_case_is_windowed_at_its_leading_edge_suction() {
     };
     let (coarse, fine) = (window_stress(12, 10), window_stress(20, 16));
     assert!((fine / coarse - 1.0).abs() < 0.1, "{coarse} {fine}");
+}
+
+/// An ice case's own hydrodynamic edge peak is windowed beside its contact's: at bollard,
+/// with tier 1's pressure (12×10 panels, floored) and a 0.05 N contact on the leading edge
+/// at 0.7 R, the case is governed by the window at the suction near the tip (0.94 R, the
+/// open-water test's 4.6 MPa), and the contact's window is reported as the other one.
+#[test]
+fn an_ice_case_windows_its_suction_beside_its_contact() {
+    use brash::submodel::{EdgeCase, WindowCentre, edge_case};
+    use brash::workflow::LoadSet;
+    use cfd_core::potential::{BladeDescription, Conditions, vlm};
+    let (scenario, prop) = seed();
+    let material = elastic_material(&scenario).unwrap();
+    let blade = BladeDescription::from_propeller(&prop).unwrap();
+    let floor = brash::workflow::cavitation_floor(&scenario, blade.diameter).unwrap();
+    let rps = scenario.operation.rps;
+    let a = scenario.contact_footprint_radius();
+    let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
+    let analysis = global.analysis(material).unwrap();
+    let cond = Conditions::new(0.0, rps).unwrap();
+    let mut r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(12, 10)).unwrap();
+    r.pressure.apply_cavitation_floor(floor);
+    let samples = vec![ContactSample {
+        tag: BoundaryTag::Face,
+        force: 0.05,
+        position: prop.surface_point(0.7, 0.0, Side::Face),
+        ..unit_contact(&prop, 0.7, 0.0)
+    }];
+    let set = LoadSet {
+        name: "J=0 ice".into(),
+        hydro: &r.pressure,
+        strip_scale: None,
+        contact: global.contact_pressures(&samples, a),
+    };
+    let solution = brash::workflow::solve_set(&global, &analysis, &set, None, rps).unwrap();
+    let edge = EdgeCase {
+        prop: &prop,
+        global: (&global, &solution),
+        material,
+        set: &set,
+        samples: &samples,
+        footprint: a,
+        rps,
+        settings: WindowSettings::default(),
+        vtu: None,
+    };
+    let case = edge_case(&edge, "J=0 ice, full field, edge submodel".into(), 364.0)
+        .unwrap()
+        .expect("windows");
+    let info = case.edge_submodel.clone().unwrap();
+    let at = case.peak_at.unwrap();
+    eprintln!(
+        "governing {:.2} MPa at {at} ({:?}), other window {:?}",
+        case.max_von_mises_mpa, info.centre, info.other_window_mpa
+    );
+    assert_eq!(info.centre, WindowCentre::EdgeStress);
+    assert!(at.r_over_r > 0.85 && at.chord_fraction < 0.1, "{at}");
+    assert!((4.3..4.9).contains(&case.max_von_mises_mpa), "{case:?}");
+    let other = info.other_window_mpa.expect("the contact's window");
+    assert!(other < case.max_von_mises_mpa, "{other}");
 }
