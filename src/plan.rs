@@ -196,12 +196,7 @@ impl Plan {
             why: "the standard check the superposition result is judged against; the finer \
                   blade shows how far its peaks move with the mesh"
                 .into(),
-            // Each blade is factored once for its five load cases.
-            estimated_s: estimate(
-                (1.0 + 4.0 * FURTHER_LOAD_CASE_COST)
-                    * (fem_cost(res.fem_grid, costs)
-                        + fem_cost(crate::rules::finer_grid(res.fem_grid), costs)),
-            ),
+            estimated_s: estimate(rule_check_cost(res.fem_grid)),
         });
         let estimated_total_s = steps.iter().filter_map(|s| s.estimated_s).sum();
         Self {
@@ -431,11 +426,25 @@ fn tier0_kt(prop: &Propeller, scenario: &Scenario, j: f64) -> f64 {
     kt.map_or(0.2, |r| r.point.kt)
 }
 
-/// Cost of a further load case on an already factored blade, over the first case's
-/// (mesh, assembly, factorisation and solve): fitted to the default run's rule check, five
-/// cases on each of two blades in 2.7 to 3.0 s, against 9.4 s estimated when every case
-/// was costed as a first one.
-const FURTHER_LOAD_CASE_COST: f64 = 0.12;
+/// The rule check's measured wall time on the quick blade and its finer mesh-check blade
+/// (five load cases each, one factorisation per blade): the default run, 2.8 to 2.9 s.
+const RULE_CHECK_QUICK_S: f64 = 2.8;
+
+/// Exponent of the rule check's growth with the blades' TET10 node counts (the
+/// factorisation's fill and flops grow faster than the nodes): fitted so that the quick
+/// measurement above also gives the standard fidelity's, 42.2 s on 48×16×3 and its finer
+/// blade (2026-12-15), from 31,318 against 100,562 nodes.
+const RULE_CHECK_NODE_EXPONENT: f64 = 2.3;
+
+/// Estimated seconds of the UR I3 check on a blade `grid` and its finer mesh-check blade.
+fn rule_check_cost(grid: [usize; 3]) -> f64 {
+    let nodes = |[s, c, t]: [usize; 3]| ((2 * s + 1) * (2 * c + 1) * (2 * t + 1)) as f64;
+    let size = |g: [usize; 3]| {
+        nodes(g).powf(RULE_CHECK_NODE_EXPONENT)
+            + nodes(crate::rules::finer_grid(g)).powf(RULE_CHECK_NODE_EXPONENT)
+    };
+    RULE_CHECK_QUICK_S * size(grid) / size(Resolution::of(Fidelity::Quick).fem_grid)
+}
 
 /// Seconds of one FEM load case on a fresh blade of `grid` (TET10 node count times
 /// [`UnitCosts::fem_dof_s`] per dof).
