@@ -326,45 +326,9 @@ fn a_window_cache_factors_a_station_once_and_changes_nothing() {
 /// panel counts.
 #[test]
 fn an_open_water_case_is_windowed_at_its_leading_edge_suction() {
-    use brash::submodel::{EdgeCase, WindowCentre, edge_case};
-    use brash::workflow::LoadSet;
-    use cfd_core::potential::{BladeDescription, Conditions, vlm};
-    let (scenario, prop) = seed();
-    let material = elastic_material(&scenario).unwrap();
-    let blade = BladeDescription::from_propeller(&prop).unwrap();
-    let floor = brash::workflow::cavitation_floor(&scenario, blade.diameter).unwrap();
-    let rps = scenario.operation.rps;
-    let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
-    let analysis = global.analysis(material).unwrap();
+    use brash::submodel::WindowCentre;
     let window_stress = |m: usize, n: usize| {
-        let cond = Conditions::new(0.0, rps).unwrap();
-        let mut r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(m, n)).unwrap();
-        assert!(r.pressure.apply_cavitation_floor(floor) > 0);
-        let set = LoadSet {
-            name: "J=0 open water".into(),
-            hydro: &r.pressure,
-            strip_scale: None,
-            contact: vec![],
-        };
-        let solution = brash::workflow::solve_set(&global, &analysis, &set, None, rps).unwrap();
-        let edge = EdgeCase {
-            prop: &prop,
-            global: (&global, &solution),
-            material,
-            set: &set,
-            samples: &[],
-            footprint: scenario.contact_footprint_radius(),
-            rps,
-            settings: WindowSettings::default(),
-            vtu: None,
-        };
-        let case = edge_case(
-            &edge,
-            "J=0 open water, full field, edge submodel".into(),
-            364.0,
-        )
-        .unwrap()
-        .expect("a window at the leading edge");
+        let case = bollard_edge_case(m, n, &[], "J=0 open water").expect("a window at the edge");
         let info = case.edge_submodel.clone().unwrap();
         let at = case.peak_at.unwrap();
         eprintln!(
@@ -380,37 +344,32 @@ fn an_open_water_case_is_windowed_at_its_leading_edge_suction() {
     assert!((fine / coarse - 1.0).abs() < 0.1, "{coarse} {fine}");
 }
 
-/// An ice case's own hydrodynamic edge peak is windowed beside its contact's: at bollard,
-/// with tier 1's pressure (12×10 panels, floored) and a 0.05 N contact on the leading edge
-/// at 0.7 R, the case is governed by the window at the suction near the tip (0.94 R, the
-/// open-water test's 4.6 MPa), and the contact's window is reported as the other one.
-#[test]
-fn an_ice_case_windows_its_suction_beside_its_contact() {
-    use brash::submodel::{EdgeCase, WindowCentre, edge_case};
+/// The edge case `name` at bollard on the quick 36×10×2 blade under tier 1's pressure on
+/// `m` × `n` panels, floored at the vapour pressure (which it reaches), and `samples`.
+fn bollard_edge_case(
+    m: usize,
+    n: usize,
+    samples: &[ContactSample],
+    name: &str,
+) -> Option<brash::results::StrengthCase> {
+    use brash::submodel::{EdgeCase, edge_case};
     use brash::workflow::LoadSet;
     use cfd_core::potential::{BladeDescription, Conditions, vlm};
     let (scenario, prop) = seed();
     let material = elastic_material(&scenario).unwrap();
     let blade = BladeDescription::from_propeller(&prop).unwrap();
     let floor = brash::workflow::cavitation_floor(&scenario, blade.diameter).unwrap();
-    let rps = scenario.operation.rps;
-    let a = scenario.contact_footprint_radius();
+    let (rps, a) = (scenario.operation.rps, scenario.contact_footprint_radius());
     let global = BladeFem::new(&prop, [36, 10, 2], ElementOrder::Quadratic).unwrap();
     let analysis = global.analysis(material).unwrap();
     let cond = Conditions::new(0.0, rps).unwrap();
-    let mut r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(12, 10)).unwrap();
-    r.pressure.apply_cavitation_floor(floor);
-    let samples = vec![ContactSample {
-        tag: BoundaryTag::Face,
-        force: 0.05,
-        position: prop.surface_point(0.7, 0.0, Side::Face),
-        ..unit_contact(&prop, 0.7, 0.0)
-    }];
+    let mut r = vlm::solve(&blade, &cond, &vlm::VlmSettings::with_panels(m, n)).unwrap();
+    assert!(r.pressure.apply_cavitation_floor(floor) > 0);
     let set = LoadSet {
-        name: "J=0 ice".into(),
+        name: name.into(),
         hydro: &r.pressure,
         strip_scale: None,
-        contact: global.contact_pressures(&samples, a),
+        contact: global.contact_pressures(samples, a),
     };
     let solution = brash::workflow::solve_set(&global, &analysis, &set, None, rps).unwrap();
     let edge = EdgeCase {
@@ -418,22 +377,36 @@ fn an_ice_case_windows_its_suction_beside_its_contact() {
         global: (&global, &solution),
         material,
         set: &set,
-        samples: &samples,
+        samples,
         footprint: a,
         rps,
         settings: WindowSettings::default(),
         vtu: None,
     };
-    let case = edge_case(&edge, "J=0 ice, full field, edge submodel".into(), 364.0)
-        .unwrap()
-        .expect("windows");
+    edge_case(&edge, format!("{name}, full field, edge submodel"), 364.0).unwrap()
+}
+
+/// An ice case's own hydrodynamic edge peak is windowed beside its contact's: at bollard,
+/// with tier 1's pressure (12×10 panels, floored) and a 0.05 N contact on the leading edge
+/// at 0.7 R, the case is governed by the window at the suction near the tip (0.94 R, the
+/// open-water test's 4.6 MPa), and the contact's window is reported as the other one.
+#[test]
+fn an_ice_case_windows_its_suction_beside_its_contact() {
+    let (_, prop) = seed();
+    let samples = [ContactSample {
+        tag: BoundaryTag::Face,
+        force: 0.05,
+        position: prop.surface_point(0.7, 0.0, Side::Face),
+        ..unit_contact(&prop, 0.7, 0.0)
+    }];
+    let case = bollard_edge_case(12, 10, &samples, "J=0 ice").expect("windows");
     let info = case.edge_submodel.clone().unwrap();
     let at = case.peak_at.unwrap();
     eprintln!(
         "governing {:.2} MPa at {at} ({:?}), other window {:?}",
         case.max_von_mises_mpa, info.centre, info.other_window_mpa
     );
-    assert_eq!(info.centre, WindowCentre::EdgeStress);
+    assert_eq!(info.centre, brash::submodel::WindowCentre::EdgeStress);
     assert!(at.r_over_r > 0.85 && at.chord_fraction < 0.1, "{at}");
     assert!((4.3..4.9).contains(&case.max_von_mises_mpa), "{case:?}");
     let other = info.other_window_mpa.expect("the contact's window");
