@@ -473,8 +473,8 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
             let centre = match info.centre {
                 crate::submodel::WindowCentre::Contact => "near the contact on the whole blade",
                 crate::submodel::WindowCentre::EdgeStress => {
-                    "at the edge on the whole blade (its largest edge stress away from any \
-                     edge contact's window)"
+                    "at the edge on the whole blade (its largest edge stress outside any \
+                     edge contact window's core)"
                 }
             };
             let other = info.other_window_mpa.map_or(String::new(), |mpa| {
@@ -502,7 +502,7 @@ fn edge_contact_peaks(md: &mut Markdown, results: &RunResults) {
         md.paragraph(&format!(
             "Edge submodels (finer windows of the blade about the contact at an edge under \
              which the whole blade is most stressed and about its largest stress at an edge \
-             outside that window, the larger of the two kept, the cuts held at the whole blade's \
+             outside that window's core, the larger of the two kept, the cuts held at the whole blade's \
              displacement, the stress read at least one footprint radius from the cuts; \
              docs/workflow.md, \"Edge submodel\"): {}.",
             resolved.join("; ")

@@ -97,6 +97,7 @@ impl Resolution {
         self.cells_per_diameter = s.cells_per_diameter.unwrap_or(self.cells_per_diameter);
         self.run_in_s = s.run_in_s.unwrap_or(self.run_in_s);
         self.fem_grid = s.fem_grid.unwrap_or(self.fem_grid);
+        self.edge_window = s.edge_window.unwrap_or(self.edge_window);
         self
     }
 

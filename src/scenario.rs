@@ -301,6 +301,12 @@ pub struct FidelitySettings {
     /// FEM blade grid, span x chord x thickness (default: the level's).
     #[serde(default)]
     pub fem_grid: Option<[usize; 3]>,
+    /// The edge windows' size and cells, every field given, lengths in contact footprint
+    /// radii (`crate::submodel::WindowSettings`; default: the level's), e.g.
+    /// `{ half_span = 6.0, chord_extent = 6.0, finest_cell = 0.125, coarsest_cell = 0.5,
+    /// growth = 1.2, thickness_cells = 6 }` for the quick window 1.5 times as wide.
+    #[serde(default)]
+    pub edge_window: Option<crate::submodel::WindowSettings>,
     /// What the ice-flow rotor is trimmed to during the run-in: `"force"` (default), tier
     /// 1's strip forces, which keeps the rotor's thrust and torque consistent with tier 1, or
     /// `"circulation"`, tier 1's circulation, whose torque is 14-20 % low
@@ -338,6 +344,7 @@ impl Default for FidelitySettings {
             cells_per_diameter: None,
             run_in_s: None,
             fem_grid: None,
+            edge_window: None,
             rotor_trim: RotorTrim::Force,
         }
     }
@@ -398,6 +405,11 @@ impl FidelitySettings {
         }
         if let Some(t) = self.run_in_s {
             positive("fidelity.run_in_s", t)?;
+        }
+        if let Some(w) = &self.edge_window
+            && let Err(e) = w.validate()
+        {
+            return invalid("fidelity.edge_window", format!("{w:?}"), e.to_string());
         }
         if let Some(grid) = self.fem_grid {
             let max = fem_grid_max();

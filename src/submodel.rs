@@ -32,6 +32,7 @@ use typed_arena::Arena;
 
 /// How an edge window is sized and meshed, lengths in contact footprint radii a.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct WindowSettings {
     /// Half the window's radial extent, in a.
     pub half_span: f64,
@@ -471,9 +472,9 @@ pub struct SubmodelInfo {
 pub enum WindowCentre {
     /// The edge contact under which the whole blade is most stressed.
     Contact,
-    /// The whole blade's largest stress at an edge outside the contact's window (anywhere
-    /// at an edge in a case without contacts): the hydrodynamic suction at the leading
-    /// edge, or another contact's stress.
+    /// The whole blade's largest stress at an edge outside the contact window's core
+    /// (anywhere at an edge in a case without contacts): the hydrodynamic suction at the
+    /// leading edge, or another contact's stress.
     EdgeStress,
 }
 
@@ -565,7 +566,8 @@ pub fn strongest_edge_contact<'s>(
 /// 1. its contact on an edge under which the whole blade is most stressed
 ///    ([`strongest_edge_contact`]);
 /// 2. the whole blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge outside
-///    that contact's window (anywhere at an edge in a case without contacts: open water,
+///    the core of that contact's window (where its stress is read, [`core_peak`]; anywhere
+///    at an edge in a case without contacts: open water,
 ///    or an ice instant that has none). That is the hydrodynamic suction at the leading
 ///    edge, which tier 1 resolves at fixed leading-edge stations with Lighthill's
 ///    correction ([`cfd_core::potential::leading_edge`]), and which in an ice case is the
@@ -717,7 +719,7 @@ fn solve_window(
 ///
 /// - with contacts, the edge contact under which the whole blade is most stressed;
 /// - the whole blade's largest stress within [`CONTACT_EDGE_BAND`] of an edge outside that
-///   contact's window (anywhere at an edge without contacts): the hydrodynamic suction at
+///   contact window's core (anywhere at an edge without contacts): the hydrodynamic suction at
 ///   the leading edge, whose load in an ice case is the open-water one times the strip
 ///   scale, or another contact's stress.
 fn window_centres(c: &EdgeCase<'_>, whole_mpa: f64) -> Result<Vec<Centre>, BrashError> {
@@ -741,16 +743,20 @@ fn window_centres(c: &EdgeCase<'_>, whole_mpa: f64) -> Result<Vec<Centre>, Brash
             window,
         });
     }
-    let outside_contact_window = |e: usize| {
+    // Outside the contact window's core, where its stress is read ([`core_peak`]): a peak
+    // next to its cuts is not resolved there.
+    let outside_contact_core = |e: usize| {
         let [r, u, _] = global.element_params(e);
         let at_edge = !(CONTACT_EDGE_BAND..=1.0 - CONTACT_EDGE_BAND).contains(&u);
-        let inside = |w: &BladeWindow| {
+        let in_core = |w: &BladeWindow| {
             let ([r0, r1], [u0, u1]) = (ends(&w.r_over_r), ends(&w.chord_fraction));
-            (r0..=r1).contains(&r) && (u0..=u1).contains(&u)
+            (r0..=r1).contains(&r)
+                && (u0..=u1).contains(&u)
+                && clear_of_cuts(c.prop, w, r, u, c.footprint)
         };
-        at_edge && !centres.iter().any(|k| inside(&k.window))
+        at_edge && !centres.iter().any(|k| in_core(&k.window))
     };
-    if let Some((e, sigma)) = crate::blade::peak_element_where(solution, outside_contact_window)
+    if let Some((e, sigma)) = crate::blade::peak_element_where(solution, outside_contact_core)
         && passes(sigma / 1e6)
         && let Some(at) = global.location_of(e)
     {

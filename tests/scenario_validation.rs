@@ -573,3 +573,28 @@ fn the_full_scale_scenario_is_the_froude_image_of_the_seeds() {
         assert!(refused(&text).contains("propeller.diameter_m"), "{bad}");
     }
 }
+
+/// `fidelity.edge_window` replaces the level's window: a valid one reaches the plan, one out
+/// of range is refused by the field and the setting's name, an unknown key at parse time.
+#[test]
+fn an_edge_window_override_reaches_the_plan_and_bad_ones_are_named() {
+    let wide = "edge_window = { half_span = 6.0, chord_extent = 6.0, finest_cell = 0.125, \
+                coarsest_cell = 0.5, growth = 1.2, thickness_cells = 6 }";
+    let scenario = Scenario::from_toml_str(&seed_with("fidelity", wide)).unwrap();
+    let prop = seed_propeller();
+    let plan = Plan::new(
+        &scenario,
+        &prop,
+        scenario.fidelity.level,
+        &UnitCosts::default(),
+    );
+    assert_eq!(plan.resolution.edge_window.half_span, 6.0);
+    let err = refused(&seed_with(
+        "fidelity",
+        &wide.replace("growth = 1.2", "growth = 3.0"),
+    ));
+    assert!(err.contains("fidelity.edge_window"), "{err}");
+    assert!(err.contains("growth"), "{err}");
+    let err = refused(&seed_with("fidelity", &wide.replace("growth", "grow")));
+    assert!(err.contains("grow"), "{err}");
+}
